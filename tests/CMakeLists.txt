@@ -1,0 +1,44 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Tests that read ../shared (reference data) skip themselves when it is absent.
+get_filename_component(PRIVMAP_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" ABSOLUTE)
+
+function(privmap_test_suite name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main privmap_warnings)
+  target_compile_definitions(${name} PRIVATE
+    PRIVMAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    PRIVMAP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    PRIVMAP_SHARED_DIR="${PRIVMAP_SHARED_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+privmap_test_suite(kernels_tests
+  kernels/kinematic_tree_test.cpp
+  kernels/collision_primitives_test.cpp
+  kernels/triangle_scene_test.cpp
+)
+target_link_libraries(kernels_tests PRIVATE privmap::kernels)
+
+privmap_test_suite(roadmap_tests
+  roadmap/robot_model_test.cpp
+  roadmap/fetch_reference_test.cpp
+  roadmap/configuration_checker_test.cpp
+)
+target_link_libraries(roadmap_tests PRIVATE privmap::roadmap urdfdom::urdfdom_model)
+
+privmap_test_suite(scenes_tests
+  scenes/scene_loader_test.cpp
+  scenes/crowd_test.cpp
+  scenes/shipped_scenes_test.cpp
+)
+target_link_libraries(scenes_tests PRIVATE privmap::scenes)
+
+privmap_test_suite(batch_tests
+  batch/config_csv_test.cpp
+  batch/cli_test.cpp
+)
+target_link_libraries(batch_tests PRIVATE privmap::batch)
+target_compile_definitions(batch_tests PRIVATE PRIVMAP_EXE="$<TARGET_FILE:privmap>")
+add_dependencies(batch_tests privmap)

@@ -1,0 +1,68 @@
+#pragma once
+// Shared helpers for the test suites: temporary folders and error-message checks.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <initializer_list>
+#include <random>
+#include <string>
+
+#include "privmap/roadmap/input_error.hpp"
+
+namespace privmap::test {
+
+/// A fresh folder under the system temp dir, removed with everything in it at scope exit.
+class TempDir {
+ public:
+  TempDir() {
+    std::random_device rd;
+    path_ = std::filesystem::temp_directory_path() /
+            ("privmap_test_" + std::to_string(rd()) + std::to_string(rd()));
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+
+  std::filesystem::path write(const std::string& name, const std::string& text) const {
+    const auto p = path_ / name;
+    std::filesystem::create_directories(p.parent_path());
+    std::ofstream(p) << text;
+    return p;
+  }
+
+ private:
+  std::filesystem::path path_;
+};
+
+/// Runs fn, expects an InputError whose message contains every fragment, and is one line.
+inline void expectInputError(const std::function<void()>& fn,
+                             std::initializer_list<std::string> fragments) {
+  try {
+    fn();
+    ADD_FAILURE() << "expected an InputError";
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(message.find('\n'), std::string::npos) << "not one line: " << message;
+    for (const auto& f : fragments)
+      EXPECT_NE(message.find(f), std::string::npos) << "'" << f << "' not in: " << message;
+  }
+}
+
+inline std::filesystem::path sourceDir() { return PRIVMAP_SOURCE_DIR; }
+inline std::filesystem::path testData() { return PRIVMAP_TEST_DATA_DIR; }
+inline std::filesystem::path sharedDir() { return PRIVMAP_SHARED_DIR; }
+inline std::filesystem::path shippedScene(const std::string& name) {
+  return sourceDir() / "scenes" / name;
+}
+
+}  // namespace privmap::test
