@@ -1,0 +1,90 @@
+#pragma once
+// Is a configuration of a planning group valid? Inside the bounds, no robot sphere in an
+// obstacle, and no pair of robot spheres outside the allowed list overlapping.
+//
+// The checker is the constant part (what to test); a Workspace is the per-thread scratch
+// (link poses, world spheres). Checks whose answer the group cannot change — pairs of links
+// that move together, links the group does not move — are answered once, at construction.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "privmap/kernels/collision_world.hpp"
+#include "privmap/kernels/robot_spheres.hpp"
+#include "privmap/roadmap/robot_model.hpp"
+
+namespace privmap::roadmap {
+
+/// Why a configuration is invalid (or that it is valid).
+struct Contact {
+  enum class Kind : std::uint8_t {
+    None,          ///< valid
+    NotFinite,     ///< a value is NaN or infinite; `variable` names it
+    OutOfBounds,   ///< `variable` (group index) is outside the group's bounds
+    SelfCollision, ///< links `link_a` and `link_b` overlap
+    Obstacle,      ///< link `link_a` penetrates `obstacle`
+  };
+  Kind kind = Kind::None;
+  std::int32_t variable = -1;
+  std::int32_t link_a = -1;
+  std::int32_t link_b = -1;
+  kernels::ObstacleHit obstacle;
+
+  bool valid() const noexcept { return kind == Kind::None; }
+};
+
+class ConfigurationChecker {
+ public:
+  /// `group` carries the bounds to enforce (the scene may narrow the robot's); `fixed` is the
+  /// full configuration that supplies every variable outside the group.
+  ConfigurationChecker(std::shared_ptr<const RobotModel> robot, PlanningGroup group,
+                       std::shared_ptr<const kernels::CollisionWorld> world,
+                       Eigen::VectorXd fixed);
+
+  /// Per-thread scratch: reuse one per thread, never share.
+  struct Workspace {
+    Eigen::VectorXd full;
+    std::vector<Eigen::Isometry3d> link_poses;
+    kernels::WorldSpheres spheres;
+  };
+  Workspace makeWorkspace() const;
+
+  /// The first reason q (group variables, in group order) is invalid, or Kind::None.
+  Contact check(std::span<const double> q, Workspace& ws) const noexcept;
+  bool isValid(std::span<const double> q, Workspace& ws) const noexcept {
+    return check(q, ws).valid();
+  }
+
+  /// Writes the full configuration for group values q into `full`.
+  void toFull(std::span<const double> q, Eigen::VectorXd& full) const noexcept;
+
+  const RobotModel& robot() const noexcept { return *robot_; }
+  const PlanningGroup& group() const noexcept { return group_; }
+  const kernels::CollisionWorld& world() const noexcept { return *world_; }
+  const Eigen::VectorXd& fixedConfiguration() const noexcept { return fixed_; }
+
+  /// Counts of the sphere tests a check performs (for reports and benchmarks).
+  std::size_t selfPairCount() const noexcept { return self_pairs_.size(); }
+  std::size_t movingSphereCount() const noexcept { return moving_spheres_.size(); }
+
+ private:
+  std::shared_ptr<const RobotModel> robot_;
+  PlanningGroup group_;
+  std::shared_ptr<const kernels::CollisionWorld> world_;
+  Eigen::VectorXd fixed_;
+  std::vector<kernels::SpherePair> self_pairs_;   ///< pairs whose distance the group changes
+  std::vector<std::uint32_t> moving_spheres_;     ///< spheres the group moves in the world
+  Contact static_contact_;                        ///< answer of the checks the group can't change
+};
+
+/// A one-line description of a contact, with link, joint and obstacle names.
+/// `obstacle_name` maps an obstacle hit to a scene name (may be empty: kind and index are used).
+std::string describeContact(const Contact& contact, const ConfigurationChecker& checker,
+                            const std::function<std::string(const kernels::ObstacleHit&)>& obstacle_name = {});
+
+}  // namespace privmap::roadmap

@@ -1,0 +1,73 @@
+#include "privmap/roadmap/self_collision_sampling.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "privmap/kernels/kinematic_tree.hpp"
+
+namespace privmap::roadmap {
+
+std::vector<AllowedCollision> sampleAllowedCollisions(const RobotModel& robot,
+                                                      const SelfCollisionSampling& settings) {
+  const std::size_t links = robot.linkNames().size();
+  const auto& spheres = robot.spheres();
+  std::vector<std::vector<bool>> adjacent(links, std::vector<bool>(links, false));
+  for (const auto& [a, b] : robot.adjacentLinkPairs()) adjacent[a][b] = adjacent[b][a] = true;
+
+  // Candidate pairs: spheres of two different, non-adjacent links.
+  struct LinkPair {
+    std::int32_t a, b;
+    std::vector<kernels::SpherePair> spheres;
+    std::size_t collisions = 0;
+  };
+  std::vector<LinkPair> pairs;
+  {
+    std::vector<std::vector<std::int64_t>> slot(links, std::vector<std::int64_t>(links, -1));
+    for (std::uint32_t i = 0; i < spheres.size(); ++i) {
+      for (std::uint32_t j = i + 1; j < spheres.size(); ++j) {
+        std::int32_t a = spheres.link[i], b = spheres.link[j];
+        if (a == b || adjacent[a][b]) continue;
+        if (a > b) std::swap(a, b);
+        if (slot[a][b] < 0) {
+          slot[a][b] = static_cast<std::int64_t>(pairs.size());
+          pairs.push_back({a, b, {}, 0});
+        }
+        pairs[slot[a][b]].spheres.push_back({i, j});
+      }
+    }
+  }
+
+  std::mt19937_64 rng(settings.seed);
+  Eigen::VectorXd q = robot.defaultConfiguration();
+  std::vector<Eigen::Isometry3d> poses(robot.tree().linkCount());
+  kernels::WorldSpheres world;
+  world.resize(spheres.size());
+  for (std::size_t s = 0; s < settings.samples; ++s) {
+    for (std::size_t v = 0; v < robot.variableCount(); ++v) {
+      const Variable& var = robot.variables()[v];
+      if (!std::isfinite(var.lower) || !std::isfinite(var.upper)) continue;  // planar base
+      const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;
+      q[v] = var.lower + u * (var.upper - var.lower);
+    }
+    kernels::forwardKinematics(robot.tree(), q.data(), poses.data());
+    kernels::placeSpheres(spheres, poses.data(), world);
+    for (auto& p : pairs)
+      if (kernels::firstOverlappingPair(world, p.spheres) >= 0) ++p.collisions;
+  }
+
+  std::vector<AllowedCollision> out;
+  for (const auto& [a, b] : robot.adjacentLinkPairs())
+    out.push_back({std::min(a, b), std::max(a, b), "adjacent"});
+  const double always = settings.always_fraction * static_cast<double>(settings.samples);
+  for (const auto& p : pairs) {
+    if (p.collisions == 0) out.push_back({p.a, p.b, "never"});
+    else if (static_cast<double>(p.collisions) >= always) out.push_back({p.a, p.b, "always"});
+  }
+  std::sort(out.begin(), out.end(), [](const AllowedCollision& x, const AllowedCollision& y) {
+    return std::tie(x.link_a, x.link_b) < std::tie(y.link_a, y.link_b);
+  });
+  return out;
+}
+
+}  // namespace privmap::roadmap

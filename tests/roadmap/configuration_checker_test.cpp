@@ -1,0 +1,106 @@
+#include "privmap/roadmap/configuration_checker.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "../test_support.hpp"
+
+namespace privmap::roadmap {
+namespace {
+
+using Kind = Contact::Kind;
+
+// The two-link test robot (base sphere at z 0.4, shoulder at z 0.5, links 0.5 m) in a world
+// of one box, one ball and the floor.
+class TwoLinkChecker : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    robot_ = std::make_shared<const RobotModel>(RobotModel::load(test::testData() / "two_link.yaml"));
+    auto world = std::make_shared<kernels::CollisionWorld>();
+    world->floor_height = 0.0;
+    Eigen::Isometry3d box = Eigen::Isometry3d::Identity();
+    box.translation() = Eigen::Vector3d(0.0, 0.8, 0.5);
+    world->boxes.push_back(kernels::makeBox(box, Eigen::Vector3d(0.2, 0.2, 0.2)));
+    world->balls.push_back({Eigen::Vector3d(-0.8, 0.0, 0.5), 0.1});
+    world_ = world;
+  }
+  ConfigurationChecker checker(const std::string& group) const {
+    PlanningGroup g = robot_->group(group);
+    for (std::size_t i = 0; i < g.dimension(); ++i) {
+      if (!std::isfinite(g.lower[i])) g.lower[i] = -2.0;
+      if (!std::isfinite(g.upper[i])) g.upper[i] = 2.0;
+    }
+    return ConfigurationChecker(robot_, g, world_, robot_->defaultConfiguration());
+  }
+  std::shared_ptr<const RobotModel> robot_;
+  std::shared_ptr<const kernels::CollisionWorld> world_;
+};
+
+TEST_F(TwoLinkChecker, FreeConfigurationsAreValid) {
+  const auto c = checker("arm");
+  auto ws = c.makeWorkspace();
+  EXPECT_TRUE(c.isValid(std::vector<double>{0.0, 0.0}, ws));
+  EXPECT_TRUE(c.isValid(std::vector<double>{-1.0, 0.5}, ws));
+  // Reaching straight down leaves the tip sphere touching the floor: touching is free.
+  EXPECT_TRUE(c.isValid(std::vector<double>{0.0, 1.2}, ws));
+}
+
+TEST_F(TwoLinkChecker, ObstacleFloorAndSelfCollisionsAreFound) {
+  const auto c = checker("arm");
+  auto ws = c.makeWorkspace();
+  Contact hit = c.check(std::vector<double>{1.5, 0.0}, ws);  // arm swung into the box
+  EXPECT_EQ(hit.kind, Kind::Obstacle);
+  EXPECT_EQ(hit.obstacle.kind, kernels::ObstacleKind::Box);
+  EXPECT_EQ(robot_->linkNames()[hit.link_a], "lower");
+
+  hit = c.check(std::vector<double>{0.0, 1.4}, ws);
+  EXPECT_EQ(hit.kind, Kind::Obstacle);  // tip sphere 2.3 cm into the floor
+  EXPECT_EQ(hit.obstacle.kind, kernels::ObstacleKind::Floor);
+
+  hit = c.check(std::vector<double>{0.0, 3.0}, ws);  // folded back onto the base
+  EXPECT_EQ(hit.kind, Kind::SelfCollision);
+  EXPECT_EQ(robot_->linkNames()[hit.link_a], "base");
+  EXPECT_EQ(robot_->linkNames()[hit.link_b], "lower");
+  EXPECT_NE(describeContact(hit, c).find("self-collision between 'base' and 'lower'"), std::string::npos);
+}
+
+TEST_F(TwoLinkChecker, BoundsAndNonFiniteValuesAreRejectedFirst) {
+  const auto c = checker("arm");
+  auto ws = c.makeWorkspace();
+  Contact hit = c.check(std::vector<double>{1.6, 0.0}, ws);
+  EXPECT_EQ(hit.kind, Kind::OutOfBounds);
+  EXPECT_EQ(hit.variable, 0);
+  hit = c.check(std::vector<double>{0.0, std::numeric_limits<double>::quiet_NaN()}, ws);
+  EXPECT_EQ(hit.kind, Kind::NotFinite);
+  EXPECT_EQ(hit.variable, 1);
+  EXPECT_NE(describeContact(hit, c).find("'elbow'"), std::string::npos);
+}
+
+TEST_F(TwoLinkChecker, MobileGroupMovesTheWholeRobot) {
+  const auto c = checker("mobile");
+  auto ws = c.makeWorkspace();
+  EXPECT_TRUE(c.isValid(std::vector<double>{0.0, 0.0, 0.0}, ws));
+  // Turned around, the straight arm reaches into the ball behind the base.
+  const Contact hit = c.check(std::vector<double>{0.0, 0.0, 3.14159}, ws);
+  EXPECT_EQ(hit.kind, Kind::Obstacle);
+  EXPECT_EQ(hit.obstacle.kind, kernels::ObstacleKind::Ball);
+  // The arm's shape is fixed in this group, so no self-collision pair is left to test.
+  EXPECT_EQ(c.selfPairCount(), 0u);
+}
+
+TEST_F(TwoLinkChecker, AStaticCollisionInvalidatesEveryConfiguration) {
+  // Fold the arm onto the base in the fixed configuration, then plan only the base.
+  PlanningGroup g = robot_->group("mobile");
+  g.lower.setConstant(-2.0);
+  g.upper.setConstant(2.0);
+  Eigen::VectorXd fixed = robot_->defaultConfiguration();
+  fixed[robot_->variableIndex("elbow")] = 3.0;
+  const ConfigurationChecker c(robot_, g, world_, fixed);
+  auto ws = c.makeWorkspace();
+  EXPECT_EQ(c.check(std::vector<double>{0.5, 0.5, 0.0}, ws).kind, Kind::SelfCollision);
+}
+
+}  // namespace
+}  // namespace privmap::roadmap
