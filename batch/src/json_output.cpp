@@ -1,0 +1,18 @@
+#include "privmap/batch/json_output.hpp"
+
+namespace privmap::batch {
+
+nlohmann::json toJson(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+nlohmann::json toJsonWxyz(const Eigen::Quaterniond& q) {
+  // One sign convention (w >= 0) so equal rotations print equal.
+  const Eigen::Quaterniond c = q.w() < 0 ? Eigen::Quaterniond(-q.coeffs()) : q;
+  return {c.w(), c.x(), c.y(), c.z()};
+}
+
+nlohmann::json poseJson(const Eigen::Isometry3d& pose) {
+  return {{"xyz", toJson(pose.translation())},
+          {"quat_wxyz", toJsonWxyz(Eigen::Quaterniond(pose.rotation()))}};
+}
+
+}  // namespace privmap::batch

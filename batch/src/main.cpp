@@ -1,0 +1,99 @@
+// The privmap command line: parses arguments and dispatches to batch/. Every failure becomes
+// one line on stderr and a non-zero exit status.
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "privmap/batch/allowed_collisions_io.hpp"
+#include "privmap/batch/bench.hpp"
+#include "privmap/batch/inspect.hpp"
+#include "privmap/kernels/embree_device.hpp"
+#include "privmap/roadmap/input_error.hpp"
+
+namespace {
+
+using namespace privmap;
+
+struct InspectArgs {
+  std::string scene, group, configs;
+};
+
+void addInspect(CLI::App& app) {
+  auto* inspect = app.add_subcommand("inspect", "Describe a scene, poses or collisions as JSON lines");
+  inspect->require_subcommand(1);
+  auto args = std::make_shared<InspectArgs>();
+
+  auto* scene = inspect->add_subcommand("scene", "Groups, privacy regions, camera, obstacles");
+  scene->add_option("--scene", args->scene, "Scene YAML")->required();
+  scene->callback([args] { batch::inspectScene(args->scene, std::cout); });
+
+  auto* fk = inspect->add_subcommand("fk", "World pose of every link and of the camera, per row");
+  auto* collision = inspect->add_subcommand("collision", "Validity of each configuration row");
+  for (auto* sub : {fk, collision}) {
+    sub->add_option("--scene", args->scene, "Scene YAML")->required();
+    sub->add_option("--group", args->group, "Planning group")->required();
+    sub->add_option("--configs", args->configs, "CSV: header of joint names, one row each")->required();
+  }
+  fk->callback([args] { batch::inspectFk(args->scene, args->group, args->configs, std::cout); });
+  collision->callback(
+      [args] { batch::inspectCollision(args->scene, args->group, args->configs, std::cout); });
+}
+
+void addRobot(CLI::App& app) {
+  auto* robot = app.add_subcommand("robot", "Tools for robot descriptions");
+  robot->require_subcommand(1);
+  auto* acm = robot->add_subcommand(
+      "allowed-collisions", "Sample the robot and write the link pairs exempt from self-collision");
+  struct Args {
+    std::string robot, output;
+    roadmap::SelfCollisionSampling settings;
+  };
+  auto args = std::make_shared<Args>();
+  acm->add_option("--robot", args->robot, "Robot description YAML")->required();
+  acm->add_option("--samples", args->settings.samples, "Random configurations")->capture_default_str();
+  acm->add_option("--seed", args->settings.seed, "Random seed")->capture_default_str();
+  acm->add_option("-o,--output", args->output, "Output YAML")->required();
+  acm->callback([args] {
+    const std::size_t n = batch::writeAllowedCollisions(args->robot, args->settings, args->output);
+    std::cerr << "wrote " << n << " allowed pairs to " << args->output << '\n';
+  });
+}
+
+void addBench(CLI::App& app) {
+  auto* bench = app.add_subcommand("bench", "Measure the real code paths; JSON report on stdout");
+  auto name = std::make_shared<std::string>();
+  auto options = std::make_shared<batch::BenchOptions>();
+  bench->add_option("name", *name, "Benchmark to run (default: all)")
+      ->check(CLI::IsMember(batch::benchmarkNames()));
+  bench->add_flag("--quick", options->quick, "Short runs (smoke test)");
+  bench->add_option("--threads", options->threads, "Threads for the parallel measurements")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  bench->callback([name, options] { batch::runBenchmarks(*name, *options, std::cout); });
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"privmap: what a robot's camera sees of people while it plans"};
+  app.require_subcommand(1);
+  addInspect(app);
+  addRobot(app);
+  addBench(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const privmap::InputError& e) {
+    std::cerr << "privmap: error: " << e.what() << '\n';
+    return 1;
+  } catch (const privmap::kernels::EmbreeError& e) {
+    std::cerr << "privmap: embree error: " << e.what() << '\n';
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "privmap: error: " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,75 @@
+#include "privmap/scenes/mesh_loader.hpp"
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <map>
+#include <mutex>
+
+#include "privmap/roadmap/input_error.hpp"
+
+namespace privmap::scenes {
+
+namespace {
+
+void appendNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent,
+                kernels::TriangleMesh& out) {
+  const aiMatrix4x4 transform = parent * node.mTransformation;
+  for (unsigned m = 0; m < node.mNumMeshes; ++m) {
+    const aiMesh& mesh = *scene.mMeshes[node.mMeshes[m]];
+    const auto base = static_cast<std::uint32_t>(out.vertices.size());
+    for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+      const aiVector3D p = transform * mesh.mVertices[v];
+      out.vertices.emplace_back(p.x, p.y, p.z);
+    }
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+      const aiFace& face = mesh.mFaces[f];
+      if (face.mNumIndices != 3) continue;  // points and lines left by triangulation
+      out.triangles.push_back({base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]});
+    }
+  }
+  for (unsigned c = 0; c < node.mNumChildren; ++c) appendNode(scene, *node.mChildren[c], transform, out);
+}
+
+kernels::TriangleMesh readMesh(const std::filesystem::path& file) {
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(
+      file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                         aiProcess_SortByPType | aiProcess_DropNormals);
+  if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
+    throw InputError(file.string() + ": assimp cannot read the mesh: " + importer.GetErrorString());
+  kernels::TriangleMesh mesh;
+  appendNode(*scene, *scene->mRootNode, aiMatrix4x4(), mesh);
+  if (mesh.triangles.empty()) throw InputError(file.string() + ": the mesh has no triangles");
+  return mesh;
+}
+
+}  // namespace
+
+const kernels::TriangleMesh& loadMeshCached(const std::filesystem::path& file) {
+  static std::mutex mutex;
+  static std::map<std::filesystem::path, kernels::TriangleMesh> cache;
+  const std::lock_guard lock(mutex);
+  const auto key = std::filesystem::weakly_canonical(file);
+  auto it = cache.find(key);
+  if (it == cache.end()) it = cache.emplace(key, readMesh(file)).first;
+  return it->second;
+}
+
+kernels::TriangleMesh transformed(const kernels::TriangleMesh& mesh, double scale,
+                                  const Eigen::Isometry3d& pose) {
+  kernels::TriangleMesh out;
+  out.triangles = mesh.triangles;
+  out.vertices.reserve(mesh.vertices.size());
+  for (const auto& v : mesh.vertices)
+    out.vertices.push_back((pose * (scale * v.cast<double>())).cast<float>());
+  return out;
+}
+
+kernels::TriangleMesh loadMesh(const std::filesystem::path& file, double scale,
+                               const Eigen::Isometry3d& pose) {
+  return transformed(loadMeshCached(file), scale, pose);
+}
+
+}  // namespace privmap::scenes

@@ -1,0 +1,281 @@
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <set>
+
+#include "privmap/roadmap/input_error.hpp"
+#include "privmap/roadmap/yaml_input.hpp"
+#include "privmap/scenes/crowd.hpp"
+#include "privmap/scenes/data_dir.hpp"
+#include "privmap/scenes/scene.hpp"
+
+namespace privmap::scenes {
+
+namespace {
+
+using yaml::YamlNode;
+
+double positive(const YamlNode& node) {
+  const double v = node.asDouble();
+  if (!(v > 0.0)) node.fail("must be greater than 0, found " + std::to_string(v));
+  return v;
+}
+
+/// {xyz: [x, y, z], rpy: [r, p, y]} or {xyz: [...], yaw: y}; both parts optional.
+Eigen::Isometry3d readPose(const YamlNode& node) {
+  node.allowOnly({"xyz", "rpy", "yaw"});
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  if (const auto xyz = node.optional("xyz")) pose.translation() = xyz->asVector3();
+  if (node.has("rpy") && node.has("yaw")) node["yaw"].fail("give either rpy or yaw, not both");
+  if (const auto rpy = node.optional("rpy")) {
+    const Eigen::Vector3d a = rpy->asVector3();
+    // URDF convention: fixed-axis roll, pitch, yaw, i.e. R = Rz(yaw) Ry(pitch) Rx(roll).
+    pose.linear() = (Eigen::AngleAxisd(a.z(), Eigen::Vector3d::UnitZ()) *
+                     Eigen::AngleAxisd(a.y(), Eigen::Vector3d::UnitY()) *
+                     Eigen::AngleAxisd(a.x(), Eigen::Vector3d::UnitX()))
+                        .toRotationMatrix();
+  }
+  if (const auto yaw = node.optional("yaw"))
+    pose.linear() = Eigen::AngleAxisd(yaw->asDouble(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return pose;
+}
+
+std::pair<double, double> readRange(const YamlNode& node) {
+  const std::vector<double> v = node.asDoubles();
+  if (v.size() != 2) node.fail("expected [min, max]");
+  if (!(v[0] < v[1])) node.fail("expected min < max");
+  return {v[0], v[1]};
+}
+
+Workspace readRectangle(const YamlNode& node) {
+  node.allowOnly({"x", "y"});
+  const auto [x0, x1] = readRange(node["x"]);
+  const auto [y0, y1] = readRange(node["y"]);
+  return {x0, x1, y0, y1};
+}
+
+std::filesystem::path readMeshPath(const YamlNode& node) {
+  const std::filesystem::path p = node.asPath();
+  if (!std::ifstream(p)) node.fail("cannot read mesh file '" + p.string() + "'");
+  return p;
+}
+
+Obstacle readObstacle(const YamlNode& node, std::size_t index) {
+  node.allowOnly({"name", "type", "size", "radius", "length", "path", "scale", "pose"});
+  Obstacle o;
+  o.name = node.get("name", "obstacle_" + std::to_string(index));
+  const YamlNode type = node["type"];
+  const std::string t = type.asString();
+  if (const auto pose = node.optional("pose")) o.pose = readPose(*pose);
+  auto forbid = [&](std::initializer_list<const char*> keys) {
+    for (const char* k : keys)
+      if (node.has(k)) node[k].fail(std::string("not a field of a ") + t + " obstacle");
+  };
+  if (t == "box") {
+    forbid({"radius", "length", "path", "scale"});
+    o.shape = Shape::Box;
+    o.size = node["size"].asVector3();
+    if ((o.size.array() <= 0.0).any()) node["size"].fail("every extent must be greater than 0");
+  } else if (t == "sphere") {
+    forbid({"size", "length", "path", "scale"});
+    o.shape = Shape::Sphere;
+    o.radius = positive(node["radius"]);
+  } else if (t == "cylinder") {
+    forbid({"size", "path", "scale"});
+    o.shape = Shape::Cylinder;
+    o.radius = positive(node["radius"]);
+    o.length = positive(node["length"]);
+  } else if (t == "mesh") {
+    forbid({"size", "radius", "length"});
+    o.shape = Shape::Mesh;
+    o.mesh = readMeshPath(node["path"]);
+    if (const auto scale = node.optional("scale")) o.scale = positive(*scale);
+  } else {
+    type.fail("unknown obstacle type '" + t + "' (expected box, sphere, cylinder or mesh)");
+  }
+  return o;
+}
+
+Human readHuman(const YamlNode& node, std::size_t index) {
+  node.allowOnly({"name", "mesh", "pose", "height", "head", "privacy_radius"});
+  Human h;
+  h.name = node.get("name", "human_" + std::to_string(index));
+  h.mesh = node.has("mesh") ? readMeshPath(node["mesh"]) : shippedHumanMesh();
+  if (const auto pose = node.optional("pose")) h.pose = readPose(*pose);
+  if (const auto height = node.optional("height")) h.scale = positive(*height) / kShippedHumanHeight;
+  h.head_local = node.has("head") ? node["head"].asVector3() : shippedHumanHead();
+  if (node.has("mesh") && !node.has("head"))
+    node["mesh"].fail("a human with its own mesh needs 'head' (head centre in the mesh frame)");
+  if (const auto r = node.optional("privacy_radius")) h.privacy_radius = positive(*r);
+  return h;
+}
+
+CrowdSpec readCrowd(const YamlNode& node) {
+  node.allowOnly({"count", "region", "min_spacing", "seed", "height", "facing", "privacy_radius",
+                  "mesh"});
+  CrowdSpec c;
+  const long long count = node["count"].asInteger();
+  if (count < 0) node["count"].fail("must not be negative");
+  c.count = static_cast<std::size_t>(count);
+  c.region = readRectangle(node["region"]);
+  if (const auto s = node.optional("min_spacing")) c.min_spacing = positive(*s);
+  if (const auto seed = node.optional("seed")) {
+    const long long v = seed->asInteger();
+    if (v < 0) seed->fail("must not be negative");
+    c.seed = static_cast<std::uint64_t>(v);
+  }
+  if (const auto height = node.optional("height")) {
+    if (height->isSequence()) {
+      std::tie(c.height_min, c.height_max) = readRange(*height);
+      if (c.height_min <= 0.0) height->fail("heights must be greater than 0");
+    } else {
+      c.height_min = c.height_max = positive(*height);
+    }
+  }
+  if (const auto facing = node.optional("facing")) {
+    if (facing->isSequence()) {
+      const std::vector<double> p = facing->asDoubles();
+      if (p.size() != 2) facing->fail("expected 'random' or a point [x, y] to face");
+      c.face_point = Eigen::Vector2d(p[0], p[1]);
+    } else if (facing->asString() != "random") {
+      facing->fail("expected 'random' or a point [x, y] to face");
+    }
+  }
+  if (const auto r = node.optional("privacy_radius")) c.privacy_radius = positive(*r);
+  c.mesh = node.has("mesh") ? readMeshPath(node["mesh"]) : shippedHumanMesh();
+  return c;
+}
+
+}  // namespace
+
+double CameraSpec::halfAngle() const noexcept { return 0.5 * fov_deg * std::numbers::pi / 180.0; }
+
+Eigen::Vector3d shippedHumanHead() { return {0.0, 0.0, 1.64}; }
+
+roadmap::PlanningGroup Scene::group(const std::string& name) const {
+  if (std::find(groups.begin(), groups.end(), name) == groups.end()) {
+    std::string known;
+    for (const auto& g : groups) known += (known.empty() ? "" : ", ") + g;
+    throw InputError(file.string() + ": groups: the scene does not set up group '" + name +
+                     "' (it has: " + known + ")");
+  }
+  roadmap::PlanningGroup g = robot->group(name);
+  for (std::size_t i = 0; i < g.dimension(); ++i) {
+    const std::string& var = robot->variables()[g.variables[i]].name;
+    if (var != "base_x" && var != "base_y") continue;
+    // Scene loading guarantees a workspace whenever a group moves the base.
+    const bool x = var == "base_x";
+    g.lower[i] = x ? workspace->x_min : workspace->y_min;
+    g.upper[i] = x ? workspace->x_max : workspace->y_max;
+  }
+  return g;
+}
+
+Scene loadScene(const std::filesystem::path& file) {
+  const YamlNode root = YamlNode::loadFile(file);
+  root.allowOnly({"name", "description", "robot", "groups", "base_pose", "state", "joints",
+                  "workspace", "floor", "camera", "obstacles", "humans", "privacy_regions",
+                  "crowd"});
+  Scene scene;
+  scene.file = file;
+
+  const std::filesystem::path robot_file =
+      root.has("robot") ? root["robot"].asPath() : shippedFetch();
+  scene.robot = std::make_shared<const roadmap::RobotModel>(roadmap::RobotModel::load(robot_file));
+  const roadmap::RobotModel& robot = *scene.robot;
+
+  for (const auto& g : root["groups"].items()) {
+    const std::string name = g.asString();
+    if (!robot.groups().count(name)) {
+      std::string known;
+      for (const auto& [n, grp] : robot.groups()) known += (known.empty() ? "" : ", ") + n;
+      g.fail("unknown group '" + name + "' (the robot has: " + known + ")");
+    }
+    scene.groups.push_back(name);
+  }
+  if (scene.groups.empty()) root["groups"].fail("list at least one planning group");
+
+  // Full configuration: robot defaults, then a named state, then joint values, then the base.
+  Eigen::VectorXd q = robot.defaultConfiguration();
+  if (const auto state = root.optional("state")) {
+    const auto it = robot.namedStates().find(state->asString());
+    if (it == robot.namedStates().end()) state->fail("unknown named state '" + state->asString() + "'");
+    q = it->second;
+  }
+  auto setVariable = [&](const YamlNode& node, const std::string& name, double value) {
+    const std::int32_t var = robot.variableIndex(name);
+    if (var < 0) node.fail("unknown joint '" + name + "'");
+    const auto& spec = robot.variables()[var];
+    if (value < spec.lower || value > spec.upper)
+      node.fail("value " + std::to_string(value) + " is outside the joint's limits");
+    q[var] = value;
+  };
+  if (const auto joints = root.optional("joints"))
+    for (const auto& [name, value] : joints->entries()) setVariable(value, name, value.asDouble());
+  if (const auto base = root.optional("base_pose")) {
+    base->allowOnly({"x", "y", "yaw"});
+    for (const char* key : {"x", "y", "yaw"})
+      if (const auto v = base->optional(key))
+        setVariable(*v, std::string("base_") + key, v->asDouble());
+  }
+  scene.fixed_configuration = q;
+
+  if (const auto ws = root.optional("workspace")) scene.workspace = readRectangle(*ws);
+  for (const auto& name : scene.groups) {
+    for (const std::int32_t var : robot.group(name).variables) {
+      const std::string& v = robot.variables()[var].name;
+      if ((v == "base_x" || v == "base_y") && !scene.workspace)
+        root["groups"].fail("group '" + name + "' moves the base: the scene needs 'workspace'");
+    }
+  }
+
+  if (const auto floor = root.optional("floor")) scene.floor = floor->asBool();
+  if (const auto cam = root.optional("camera")) {
+    cam->allowOnly({"fov_deg", "range"});
+    if (const auto fov = cam->optional("fov_deg")) {
+      scene.camera.fov_deg = positive(*fov);
+      if (scene.camera.fov_deg >= 180.0) fov->fail("must be below 180 degrees");
+    }
+    if (const auto range = cam->optional("range")) scene.camera.range = positive(*range);
+  }
+
+  if (const auto obstacles = root.optional("obstacles")) {
+    const auto items = obstacles->items();
+    for (std::size_t i = 0; i < items.size(); ++i) scene.obstacles.push_back(readObstacle(items[i], i));
+  }
+  if (const auto humans = root.optional("humans")) {
+    const auto items = humans->items();
+    for (std::size_t i = 0; i < items.size(); ++i) scene.humans.push_back(readHuman(items[i], i));
+  }
+  if (const auto crowd = root.optional("crowd")) {
+    scene.crowd = readCrowd(*crowd);
+    for (Human& h : generateCrowd(*scene.crowd, scene.humans, file.string() + ": crowd"))
+      scene.humans.push_back(std::move(h));
+  }
+
+  std::set<std::string> names;
+  for (const auto& o : scene.obstacles)
+    if (!names.insert(o.name).second)
+      throw InputError(file.string() + ": obstacles: the name '" + o.name + "' is used twice");
+  for (const auto& h : scene.humans) {
+    if (!names.insert(h.name).second)
+      throw InputError(file.string() + ": humans: the name '" + h.name + "' is used twice");
+    scene.regions.push_back({h.name, h.headCenter(), h.privacy_radius,
+                             static_cast<std::int32_t>(&h - scene.humans.data())});
+  }
+  if (const auto regions = root.optional("privacy_regions")) {
+    const auto items = regions->items();
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      items[i].allowOnly({"name", "center", "radius"});
+      PrivacyRegion r;
+      r.name = items[i].get("name", "region_" + std::to_string(i));
+      r.center = items[i]["center"].asVector3();
+      r.radius = items[i].has("radius") ? positive(items[i]["radius"]) : 0.4;
+      scene.regions.push_back(std::move(r));
+    }
+  }
+  return scene;
+}
+
+}  // namespace privmap::scenes

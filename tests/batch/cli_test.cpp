@@ -1,0 +1,135 @@
+// The privmap executable end to end: real output for good input; for bad input one line on
+// stderr, a non-zero exit and nothing on stdout.
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+
+#include "../test_support.hpp"
+
+namespace privmap::batch {
+namespace {
+
+using nlohmann::json;
+
+struct CommandRun {
+  int status = -1;
+  std::string out, err;
+  std::vector<json> lines() const {
+    std::vector<json> v;
+    std::istringstream in(out);
+    for (std::string line; std::getline(in, line);) v.push_back(json::parse(line));
+    return v;
+  }
+};
+
+CommandRun privmap(const std::string& args) {
+  test::TempDir dir;
+  const auto err_file = dir / "stderr";
+  const std::string command = std::string(PRIVMAP_EXE) + " " + args + " 2>" + err_file.string();
+  CommandRun run;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  std::array<char, 4096> buffer{};
+  while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe)) run.out.append(buffer.data(), n);
+  run.status = WEXITSTATUS(::pclose(pipe));
+  std::ifstream err(err_file);
+  run.err.assign(std::istreambuf_iterator<char>(err), {});
+  return run;
+}
+
+std::string scene(const std::string& name) { return test::shippedScene(name).string(); }
+
+void expectCleanFailure(const CommandRun& run, const std::string& fragment) {
+  EXPECT_NE(run.status, 0);
+  EXPECT_TRUE(run.out.empty()) << run.out;
+  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+  EXPECT_NE(run.err.find(fragment), std::string::npos) << run.err;
+}
+
+TEST(Cli, InspectSceneListsGroupsRegionsAndCamera) {
+  const CommandRun run = privmap("inspect scene --scene " + scene("navigation_9.yaml"));
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto lines = run.lines();
+  ASSERT_FALSE(lines.empty());
+  EXPECT_EQ(lines[0]["type"], "scene");
+  EXPECT_EQ(lines[0]["privacy_regions"], 9);
+  EXPECT_DOUBLE_EQ(lines[0]["camera"]["fov_deg"].get<double>(), 42.0);
+  std::size_t regions = 0, groups = 0;
+  for (const auto& l : lines) {
+    regions += l["type"] == "region";
+    if (l["type"] == "group") {
+      ++groups;
+      EXPECT_EQ(l["name"], "base_head");
+      EXPECT_EQ(l["joints"][0]["name"], "base_x");
+      EXPECT_DOUBLE_EQ(l["joints"][0]["upper"].get<double>(), 4.0);
+    }
+  }
+  EXPECT_EQ(regions, 9u);
+  EXPECT_EQ(groups, 1u);
+}
+
+TEST(Cli, InspectFkAndCollisionAnswerEveryRow) {
+  test::TempDir dir;
+  const auto csv = dir.write("c.csv",
+                             "base_x,base_y,base_yaw,head_pan_joint,head_tilt_joint\n"
+                             "3.3,-1.0,0.0,0.0,0.0\n"
+                             "-2.8,-2.0,0.0,0.0,0.0\n");
+  CommandRun run = privmap("inspect fk --scene " + scene("navigation_9.yaml") + " --group base_head --configs " + csv.string());
+  ASSERT_EQ(run.status, 0) << run.err;
+  auto lines = run.lines();
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_NEAR(lines[0]["links"]["base_link"]["xyz"][0].get<double>(), 3.3, 1e-12);
+  EXPECT_EQ(lines[0]["camera"]["link"], "head_camera_rgb_optical_frame");
+  EXPECT_NEAR(lines[0]["camera"]["axis"][0].get<double>(), 1.0, 1e-9);
+  EXPECT_EQ(lines[0]["links"].count("world"), 0u) << "virtual links are not reported";
+
+  run = privmap("inspect collision --scene " + scene("navigation_9.yaml") + " --group base_head --configs " + csv.string());
+  ASSERT_EQ(run.status, 0) << run.err;
+  lines = run.lines();
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_TRUE(lines[0]["valid"].get<bool>());
+  EXPECT_FALSE(lines[1]["valid"].get<bool>());
+  EXPECT_EQ(lines[1]["reason"], "obstacle");
+  EXPECT_EQ(lines[1]["obstacle"], "human 'worker_1'");
+}
+
+TEST(Cli, BadInputFailsCleanly) {
+  test::TempDir dir;
+  expectCleanFailure(privmap("inspect scene --scene " + (dir / "none.yaml").string()), "none.yaml");
+  const auto bad_scene = dir.write("bad.yaml", "groups: [arm_torso]\nwings: 2\n");
+  expectCleanFailure(privmap("inspect scene --scene " + bad_scene.string()), "bad.yaml:2: wings");
+  const auto rows = dir.write("rows.csv", "base_x,base_y,base_yaw,head_pan_joint,head_tilt_joint\n"
+                                          "0,0,0,0,0\n1,2,3\n");
+  expectCleanFailure(privmap("inspect collision --scene " + scene("navigation_9.yaml") +
+                             " --group base_head --configs " + rows.string()),
+                     "rows.csv:3: expected 5 values, found 3");
+  const auto nan = dir.write("nan.csv", "base_x,base_y,base_yaw,head_pan_joint,head_tilt_joint\n"
+                                        "0,0,0,0,0\nnan,0,0,0,0\n");
+  expectCleanFailure(privmap("inspect fk --scene " + scene("navigation_9.yaml") +
+                             " --group base_head --configs " + nan.string()),
+                     "nan.csv:3: column 'base_x'");
+  expectCleanFailure(privmap("inspect fk --scene " + scene("navigation_9.yaml") +
+                             " --group arm_torso --configs " + nan.string()),
+                     "arm_torso");
+}
+
+TEST(Cli, QuickBenchReportsFkAndCollisionRates) {
+  const CommandRun run = privmap("bench --quick");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const json report = json::parse(run.out);
+  for (const char* group : {"arm_torso", "base_head"}) {
+    EXPECT_GT(report["fk"][group]["fk_calls_per_second"].get<double>(), 0.0);
+    EXPECT_GT(report["collision"][group]["checks_per_second_1_thread"].get<double>(), 0.0);
+    const double valid = report["collision"][group]["valid_fraction"].get<double>();
+    EXPECT_GT(valid, 0.0);
+    EXPECT_LT(valid, 1.0);
+  }
+}
+
+}  // namespace
+}  // namespace privmap::batch

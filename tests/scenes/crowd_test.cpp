@@ -1,0 +1,71 @@
+#include "privmap/scenes/crowd.hpp"
+
+#include <gtest/gtest.h>
+
+#include "../test_support.hpp"
+
+namespace privmap::scenes {
+namespace {
+
+CrowdSpec spec(std::size_t n, std::uint64_t seed) {
+  CrowdSpec c;
+  c.count = n;
+  c.region = {-3, 3, -2, 2};
+  c.min_spacing = 0.8;
+  c.seed = seed;
+  c.height_min = 1.6;
+  c.height_max = 1.9;
+  c.mesh = "human.obj";
+  return c;
+}
+
+TEST(Crowd, RespectsRegionSpacingAndHeights) {
+  Human fixed;
+  fixed.pose.translation() = Eigen::Vector3d(0, 0, 0);
+  const auto crowd = generateCrowd(spec(20, 3), {fixed}, "test");
+  ASSERT_EQ(crowd.size(), 20u);
+  for (std::size_t i = 0; i < crowd.size(); ++i) {
+    const Eigen::Vector3d p = crowd[i].pose.translation();
+    EXPECT_GE(p.x(), -3.0);
+    EXPECT_LE(p.x(), 3.0);
+    EXPECT_GE(p.y(), -2.0);
+    EXPECT_LE(p.y(), 2.0);
+    EXPECT_GE(p.head<2>().norm(), 0.8) << "too close to the listed human";
+    const double height = crowd[i].scale * kShippedHumanHeight;
+    EXPECT_GE(height, 1.6);
+    EXPECT_LE(height, 1.9);
+    for (std::size_t j = 0; j < i; ++j)
+      EXPECT_GE((p - crowd[j].pose.translation()).norm(), 0.8);
+  }
+}
+
+TEST(Crowd, SameSeedSameCrowdOtherSeedOtherCrowd) {
+  const auto a = generateCrowd(spec(10, 5), {}, "test");
+  const auto b = generateCrowd(spec(10, 5), {}, "test");
+  const auto c = generateCrowd(spec(10, 6), {}, "test");
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].pose.matrix(), b[i].pose.matrix());
+    EXPECT_EQ(a[i].scale, b[i].scale);
+  }
+  EXPECT_NE(a[0].pose.translation(), c[0].pose.translation());
+}
+
+TEST(Crowd, FacingAPointTurnsEveryone) {
+  CrowdSpec s = spec(6, 1);
+  s.face_point = Eigen::Vector2d(0, 0);
+  for (const Human& h : generateCrowd(s, {}, "test")) {
+    const Eigen::Vector3d forward = h.pose.rotation() * Eigen::Vector3d::UnitX();
+    const Eigen::Vector3d to_point = -h.pose.translation().normalized();
+    EXPECT_GT(forward.dot(to_point), 0.999);
+  }
+}
+
+TEST(Crowd, ImpossibleCrowdIsAClearError) {
+  CrowdSpec s = spec(200, 1);
+  s.min_spacing = 1.0;
+  test::expectInputError([&] { generateCrowd(s, {}, "scene.yaml: crowd"); },
+                         {"scene.yaml: crowd", "cannot place 200"});
+}
+
+}  // namespace
+}  // namespace privmap::scenes
