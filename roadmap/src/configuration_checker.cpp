@@ -14,7 +14,8 @@ std::vector<std::vector<bool>> groupVariablesAbove(const RobotModel& robot,
                                                    const PlanningGroup& group) {
   const auto& tree = robot.tree();
   std::vector<std::int32_t> group_slot(robot.variableCount(), -1);
-  for (std::size_t i = 0; i < group.dimension(); ++i) group_slot[group.variables[i]] = static_cast<std::int32_t>(i);
+  for (std::size_t i = 0; i < group.dimension(); ++i)
+    group_slot[group.variables[i]] = static_cast<std::int32_t>(i);
   std::vector<std::vector<bool>> above(tree.linkCount(), std::vector<bool>(group.dimension(), false));
   for (std::size_t link = 0; link < tree.linkCount(); ++link) {
     if (tree.parent[link] >= 0) above[link] = above[tree.parent[link]];
@@ -30,6 +31,10 @@ bool anyTrue(const std::vector<bool>& v) {
   return false;
 }
 
+Eigen::Vector3d centre(const kernels::WorldSpheres& s, std::uint32_t i) {
+  return {s.x[i], s.y[i], s.z[i]};
+}
+
 }  // namespace
 
 ConfigurationChecker::ConfigurationChecker(std::shared_ptr<const RobotModel> robot,
@@ -41,41 +46,63 @@ ConfigurationChecker::ConfigurationChecker(std::shared_ptr<const RobotModel> rob
   const auto& spheres = robot_->spheres();
   const auto above = groupVariablesAbove(*robot_, group_);
 
-  // Evaluate everything the group cannot change once, at the fixed configuration.
+  // Each link's spheres are contiguous (the loader reads them link by link): find the ranges
+  // and the bounding sphere of each.
+  struct Range {
+    std::int32_t link;
+    std::uint32_t begin, end;
+  };
+  std::vector<Range> ranges;
+  for (std::uint32_t i = 0; i < spheres.size(); ++i) {
+    if (ranges.empty() || ranges.back().link != spheres.link[i]) ranges.push_back({spheres.link[i], i, i});
+    ranges.back().end = i + 1;
+  }
+  for (const Range& r : ranges) {
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (std::uint32_t i = r.begin; i < r.end; ++i) c += spheres.center[i];
+    c /= static_cast<double>(r.end - r.begin);
+    double radius = 0.0;
+    for (std::uint32_t i = r.begin; i < r.end; ++i)
+      radius = std::max(radius, (spheres.center[i] - c).norm() + spheres.radius[i]);
+    link_bounds_.link.push_back(r.link);
+    link_bounds_.center.push_back(c);
+    link_bounds_.radius.push_back(radius);
+  }
+
+  // Links the group does not move are tested against the world once, here.
   Workspace ws = makeWorkspace();
-  ws.full = fixed_;
   kernels::forwardKinematics(robot_->tree(), ws.full.data(), ws.link_poses.data());
   kernels::placeSpheres(spheres, ws.link_poses.data(), ws.spheres);
-
-  for (std::uint32_t i = 0; i < spheres.size(); ++i) {
-    const std::int32_t link = spheres.link[i];
-    if (anyTrue(above[link])) {
-      moving_spheres_.push_back(i);
-    } else if (static_contact_.valid()) {
-      const auto hit = kernels::firstObstacleHit(
-          *world_, {ws.spheres.x[i], ws.spheres.y[i], ws.spheres.z[i]}, ws.spheres.r[i],
-          !robot_->touchesFloor(link));
-      if (hit) static_contact_ = {Contact::Kind::Obstacle, -1, link, -1, hit};
+  for (std::uint32_t b = 0; b < ranges.size(); ++b) {
+    const Range& r = ranges[b];
+    const bool check_floor = !robot_->touchesFloor(r.link);
+    if (anyTrue(above[r.link])) {
+      moving_links_.push_back({b, r.begin, r.end, check_floor});
+      continue;
+    }
+    for (std::uint32_t i = r.begin; i < r.end && static_contact_.valid(); ++i) {
+      const auto hit = kernels::firstObstacleHit(*world_, centre(ws.spheres, i), ws.spheres.r[i], check_floor);
+      if (hit) static_contact_ = {Contact::Kind::Obstacle, -1, r.link, -1, hit};
     }
   }
 
-  std::vector<kernels::SpherePair> static_pairs;
-  for (std::uint32_t i = 0; i < spheres.size(); ++i) {
-    for (std::uint32_t j = i + 1; j < spheres.size(); ++j) {
-      const std::int32_t a = spheres.link[i], b = spheres.link[j];
-      if (robot_->isCollisionAllowed(a, b)) continue;
-      bool relative_motion = false;
-      for (std::size_t k = 0; k < group_.dimension() && !relative_motion; ++k)
-        relative_motion = above[a][k] != above[b][k];
-      (relative_motion ? self_pairs_ : static_pairs).push_back({i, j});
+  // Self-collision: only link pairs the group moves relative to each other.
+  for (std::uint32_t a = 0; a < ranges.size(); ++a) {
+    for (std::uint32_t b = a + 1; b < ranges.size(); ++b) {
+      const std::int32_t la = ranges[a].link, lb = ranges[b].link;
+      if (robot_->isCollisionAllowed(la, lb) || above[la] == above[lb]) continue;
+      const auto begin = static_cast<std::uint32_t>(self_pairs_.size());
+      for (std::uint32_t i = ranges[a].begin; i < ranges[a].end; ++i)
+        for (std::uint32_t j = ranges[b].begin; j < ranges[b].end; ++j) self_pairs_.push_back({i, j});
+      link_pairs_.push_back({{a, b}, begin, static_cast<std::uint32_t>(self_pairs_.size())});
     }
   }
-  if (static_contact_.valid()) {
-    const std::int64_t hit = kernels::firstOverlappingPair(ws.spheres, static_pairs);
-    if (hit >= 0)
-      static_contact_ = {Contact::Kind::SelfCollision, -1, spheres.link[static_pairs[hit].a],
-                         spheres.link[static_pairs[hit].b], {}};
-  }
+}
+
+std::size_t ConfigurationChecker::movingSphereCount() const noexcept {
+  std::size_t n = 0;
+  for (const auto& l : moving_links_) n += l.sphere_end - l.sphere_begin;
+  return n;
 }
 
 ConfigurationChecker::Workspace ConfigurationChecker::makeWorkspace() const {
@@ -83,6 +110,7 @@ ConfigurationChecker::Workspace ConfigurationChecker::makeWorkspace() const {
   ws.full = fixed_;
   ws.link_poses.resize(robot_->tree().linkCount(), Eigen::Isometry3d::Identity());
   ws.spheres.resize(robot_->spheres().size());
+  ws.link_bounds.resize(link_bounds_.size());
   return ws;
 }
 
@@ -100,19 +128,27 @@ Contact ConfigurationChecker::check(std::span<const double> q, Workspace& ws) co
 
   toFull(q, ws.full);
   kernels::forwardKinematics(robot_->tree(), ws.full.data(), ws.link_poses.data());
+  kernels::placeSpheres(link_bounds_, ws.link_poses.data(), ws.link_bounds);
   kernels::placeSpheres(robot_->spheres(), ws.link_poses.data(), ws.spheres);
 
   const auto& links = robot_->spheres().link;
-  for (const std::uint32_t i : moving_spheres_) {
-    const auto hit = kernels::firstObstacleHit(
-        *world_, {ws.spheres.x[i], ws.spheres.y[i], ws.spheres.z[i]}, ws.spheres.r[i],
-        !robot_->touchesFloor(links[i]));
-    if (hit) return {Contact::Kind::Obstacle, -1, links[i], -1, hit};
+  for (const MovingLink& l : moving_links_) {
+    if (!kernels::firstObstacleHit(*world_, centre(ws.link_bounds, l.bound), ws.link_bounds.r[l.bound],
+                                   l.check_floor))
+      continue;
+    for (std::uint32_t i = l.sphere_begin; i < l.sphere_end; ++i) {
+      const auto hit = kernels::firstObstacleHit(*world_, centre(ws.spheres, i), ws.spheres.r[i], l.check_floor);
+      if (hit) return {Contact::Kind::Obstacle, -1, links[i], -1, hit};
+    }
   }
-  const std::int64_t pair = kernels::firstOverlappingPair(ws.spheres, self_pairs_);
-  if (pair >= 0)
-    return {Contact::Kind::SelfCollision, -1, links[self_pairs_[pair].a],
-            links[self_pairs_[pair].b], {}};
+  for (const LinkPair& p : link_pairs_) {
+    if (kernels::firstOverlappingPair(ws.link_bounds, {&p.bounds, 1}) < 0) continue;
+    const std::span<const kernels::SpherePair> pairs(self_pairs_.data() + p.pair_begin,
+                                                     p.pair_end - p.pair_begin);
+    const std::int64_t k = kernels::firstOverlappingPair(ws.spheres, pairs);
+    if (k >= 0)
+      return {Contact::Kind::SelfCollision, -1, links[pairs[k].a], links[pairs[k].b], {}};
+  }
   return {};
 }
 

@@ -38,15 +38,30 @@ std::vector<AllowedCollision> sampleAllowedCollisions(const RobotModel& robot,
     }
   }
 
-  std::mt19937_64 rng(settings.seed);
-  Eigen::VectorXd q = robot.defaultConfiguration();
+  // Only variables some planning group moves are drawn; the rest (grippers, bellows, wheels)
+  // stay at their defaults, so pairs they keep overlapping come out as "always".
+  std::vector<bool> sampled(robot.variableCount(), robot.groups().empty());
+  for (const auto& [name, g] : robot.groups())
+    for (const std::int32_t v : g.variables) sampled[v] = true;
+
   std::vector<Eigen::Isometry3d> poses(robot.tree().linkCount());
   kernels::WorldSpheres world;
   world.resize(spheres.size());
+
+  // Pairs overlapping in the default configuration (as MoveIt's "Default" reason): parts like
+  // the bellows, modelled rigid, that touch their neighbours on the real robot too.
+  Eigen::VectorXd q = robot.defaultConfiguration();
+  kernels::forwardKinematics(robot.tree(), q.data(), poses.data());
+  kernels::placeSpheres(spheres, poses.data(), world);
+  std::vector<bool> in_default(pairs.size(), false);
+  for (std::size_t k = 0; k < pairs.size(); ++k)
+    in_default[k] = kernels::firstOverlappingPair(world, pairs[k].spheres) >= 0;
+
+  std::mt19937_64 rng(settings.seed);
   for (std::size_t s = 0; s < settings.samples; ++s) {
     for (std::size_t v = 0; v < robot.variableCount(); ++v) {
       const Variable& var = robot.variables()[v];
-      if (!std::isfinite(var.lower) || !std::isfinite(var.upper)) continue;  // planar base
+      if (!sampled[v] || !std::isfinite(var.lower) || !std::isfinite(var.upper)) continue;
       const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;
       q[v] = var.lower + u * (var.upper - var.lower);
     }
@@ -60,9 +75,11 @@ std::vector<AllowedCollision> sampleAllowedCollisions(const RobotModel& robot,
   for (const auto& [a, b] : robot.adjacentLinkPairs())
     out.push_back({std::min(a, b), std::max(a, b), "adjacent"});
   const double always = settings.always_fraction * static_cast<double>(settings.samples);
-  for (const auto& p : pairs) {
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const LinkPair& p = pairs[k];
     if (p.collisions == 0) out.push_back({p.a, p.b, "never"});
     else if (static_cast<double>(p.collisions) >= always) out.push_back({p.a, p.b, "always"});
+    else if (in_default[k]) out.push_back({p.a, p.b, "default"});
   }
   std::sort(out.begin(), out.end(), [](const AllowedCollision& x, const AllowedCollision& y) {
     return std::tie(x.link_a, x.link_b) < std::tie(y.link_a, y.link_b);

@@ -90,8 +90,9 @@ TEST_F(TwoLinkChecker, MobileGroupMovesTheWholeRobot) {
   EXPECT_EQ(c.selfPairCount(), 0u);
 }
 
-TEST_F(TwoLinkChecker, AStaticCollisionInvalidatesEveryConfiguration) {
-  // Fold the arm onto the base in the fixed configuration, then plan only the base.
+TEST_F(TwoLinkChecker, PairsTheGroupCannotMoveRelativelyAreNotTested) {
+  // Fold the arm onto the base in the fixed configuration, then plan only the base: the
+  // overlap is the same for every configuration of the group, so it is not a reason to refuse.
   PlanningGroup g = robot_->group("mobile");
   g.lower.setConstant(-2.0);
   g.upper.setConstant(2.0);
@@ -99,7 +100,20 @@ TEST_F(TwoLinkChecker, AStaticCollisionInvalidatesEveryConfiguration) {
   fixed[robot_->variableIndex("elbow")] = 3.0;
   const ConfigurationChecker c(robot_, g, world_, fixed);
   auto ws = c.makeWorkspace();
-  EXPECT_EQ(c.check(std::vector<double>{0.5, 0.5, 0.0}, ws).kind, Kind::SelfCollision);
+  EXPECT_TRUE(c.isValid(std::vector<double>{0.5, -0.5, 0.0}, ws));
+  EXPECT_EQ(c.linkPairCount(), 0u);
+}
+
+TEST_F(TwoLinkChecker, AStaticLinkInAnObstacleInvalidatesEveryConfiguration) {
+  auto world = std::make_shared<kernels::CollisionWorld>(*world_);
+  world->balls.push_back({Eigen::Vector3d(0.0, 0.0, 0.4), 0.05});  // inside the base sphere
+  PlanningGroup g = robot_->group("arm");
+  const ConfigurationChecker c(robot_, g, world, robot_->defaultConfiguration());
+  auto ws = c.makeWorkspace();
+  const Contact hit = c.check(std::vector<double>{0.0, 0.0}, ws);
+  EXPECT_EQ(hit.kind, Kind::Obstacle);
+  EXPECT_EQ(robot_->linkNames()[hit.link_a], "base");
+  EXPECT_EQ(c.check(std::vector<double>{-1.0, 1.0}, ws).kind, Kind::Obstacle);
 }
 
 }  // namespace

@@ -3,8 +3,14 @@
 // obstacle, and no pair of robot spheres outside the allowed list overlapping.
 //
 // The checker is the constant part (what to test); a Workspace is the per-thread scratch
-// (link poses, world spheres). Checks whose answer the group cannot change — pairs of links
-// that move together, links the group does not move — are answered once, at construction.
+// (link poses, world spheres). Tests run link first: a link's bounding sphere is tested before
+// its spheres, so most links and link pairs cost one sphere test.
+//
+// Checks whose answer the group cannot change are settled at construction: links the group
+// does not move are tested against the world once (a hit makes every configuration invalid),
+// and pairs of links the group cannot move relative to each other are never tested, as if
+// allowed (an overlap there is an artefact of conservative spheres in the fixed posture, such
+// as the Fetch's tucked arm over its base, and the same for every configuration).
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -50,7 +56,8 @@ class ConfigurationChecker {
   struct Workspace {
     Eigen::VectorXd full;
     std::vector<Eigen::Isometry3d> link_poses;
-    kernels::WorldSpheres spheres;
+    kernels::WorldSpheres spheres;      ///< every robot sphere
+    kernels::WorldSpheres link_bounds;  ///< one bounding sphere per link with spheres
   };
   Workspace makeWorkspace() const;
 
@@ -70,15 +77,30 @@ class ConfigurationChecker {
 
   /// Counts of the sphere tests a check performs (for reports and benchmarks).
   std::size_t selfPairCount() const noexcept { return self_pairs_.size(); }
-  std::size_t movingSphereCount() const noexcept { return moving_spheres_.size(); }
+  std::size_t linkPairCount() const noexcept { return link_pairs_.size(); }
+  std::size_t movingSphereCount() const noexcept;
 
  private:
+  /// A link the group moves: its bounding sphere and its range of spheres.
+  struct MovingLink {
+    std::uint32_t bound;
+    std::uint32_t sphere_begin, sphere_end;
+    bool check_floor;
+  };
+  /// Two links the group moves relative to each other: their bounds and their sphere pairs.
+  struct LinkPair {
+    kernels::SpherePair bounds;
+    std::uint32_t pair_begin, pair_end;
+  };
+
   std::shared_ptr<const RobotModel> robot_;
   PlanningGroup group_;
   std::shared_ptr<const kernels::CollisionWorld> world_;
   Eigen::VectorXd fixed_;
-  std::vector<kernels::SpherePair> self_pairs_;   ///< pairs whose distance the group changes
-  std::vector<std::uint32_t> moving_spheres_;     ///< spheres the group moves in the world
+  kernels::LinkSpheres link_bounds_;              ///< bounding sphere of each link's spheres
+  std::vector<MovingLink> moving_links_;
+  std::vector<LinkPair> link_pairs_;
+  std::vector<kernels::SpherePair> self_pairs_;   ///< sphere pairs, grouped by link pair
   Contact static_contact_;                        ///< answer of the checks the group can't change
 };
 

@@ -1,7 +1,8 @@
 #pragma once
 // Finding the link pairs that need no self-collision test, by sampling (as MoveIt's setup
 // assistant does): adjacent links always touch; pairs that collide in every sample are
-// artefacts of the sphere approximation; pairs that never collide in many samples cannot.
+// artefacts of the sphere approximation; pairs that collide in the default configuration are
+// parts that touch on the real robot too; pairs that never collide in many samples cannot.
 
 #include <cstdint>
 #include <vector>
@@ -17,8 +18,9 @@ struct SelfCollisionSampling {
   double always_fraction = 0.99;
 };
 
-/// Adjacent pairs, then "always" and "never" pairs, sorted by link index. Every variable is
-/// drawn uniformly within its limits, except the planar base (it cannot change self-collision).
+/// Adjacent, "always", "default" and "never" pairs, sorted by link index. Variables of the planning groups
+/// are drawn uniformly within their limits, except the planar base (it cannot change
+/// self-collision); all others stay at their defaults.
 std::vector<AllowedCollision> sampleAllowedCollisions(const RobotModel& robot,
                                                       const SelfCollisionSampling& settings);
 
