@@ -6,6 +6,11 @@ add_library(privmap_kernels
   src/robot_spheres.cpp
   src/embree_device.cpp
   src/triangle_scene.cpp
+  src/embree_mesh.cpp
+  src/cone.cpp
+  src/ray_bundle.cpp
+  src/occluder_scene.cpp
+  src/visibility.cpp
 )
 add_library(privmap::kernels ALIAS privmap_kernels)
 target_include_directories(privmap_kernels PUBLIC
@@ -14,3 +19,10 @@ target_compile_features(privmap_kernels PUBLIC cxx_std_20)
 target_link_libraries(privmap_kernels
   PUBLIC Eigen3::Eigen
   PRIVATE embree privmap_warnings)
+
+# visibility.cpp's tile loop must vectorise: no errno from sqrt, and comparisons that may be
+# evaluated unconditionally (neither changes a result). The ray-sphere entry is evaluated in the
+# tile loop, in the second stage and in the exhaustive reference, which must agree bit for bit:
+# no contraction into FMAs that one loop may get and another not.
+set_source_files_properties(src/visibility.cpp PROPERTIES
+  COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-fno-trapping-math")
