@@ -9,6 +9,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "privmap/batch/bench_visibility.hpp"
 #include "privmap/batch/loaded_scene.hpp"
 #include "privmap/kernels/kinematic_tree.hpp"
 #include "privmap/scenes/data_dir.hpp"
@@ -125,7 +126,10 @@ struct Benchmark {
   const char* name;
   json (*run)(const BenchOptions&);
 };
-constexpr Benchmark kBenchmarks[] = {{"fk", benchFk}, {"collision", benchCollision}};
+json benchVisibilityEntry(const BenchOptions& options) { return benchVisibility(options.quick); }
+
+constexpr Benchmark kBenchmarks[] = {
+    {"fk", benchFk}, {"collision", benchCollision}, {"visibility", benchVisibilityEntry}};
 
 }  // namespace
 

@@ -25,12 +25,6 @@ const char* shapeName(scenes::Shape s) {
   return "?";
 }
 
-void writeLines(const std::vector<json>& lines, std::ostream& out) {
-  std::ostringstream text;
-  for (const auto& line : lines) text << line.dump() << '\n';
-  out << text.str() << std::flush;
-}
-
 }  // namespace
 
 void inspectScene(const std::filesystem::path& file, std::ostream& out) {
@@ -85,7 +79,7 @@ void inspectScene(const std::filesystem::path& file, std::ostream& out) {
     lines.push_back({{"type", "human"}, {"name", h.name}, {"mesh", h.mesh.string()},
                      {"pose", poseJson(h.pose)}, {"height", h.scale * scenes::kShippedHumanHeight},
                      {"head_center", toJson(h.headCenter())}, {"privacy_radius", h.privacy_radius}});
-  writeLines(lines, out);
+  writeJsonLines(lines, out);
 }
 
 void inspectFk(const std::filesystem::path& file, const std::string& group_name,
@@ -113,7 +107,7 @@ void inspectFk(const std::filesystem::path& file, const std::string& group_name,
                        {"quat_wxyz", toJsonWxyz(cam.orientation)},
                        {"axis", toJson(cam.axis)}}}});
   }
-  writeLines(lines, out);
+  writeJsonLines(lines, out);
 }
 
 void inspectCollision(const std::filesystem::path& file, const std::string& group_name,
@@ -150,7 +144,7 @@ void inspectCollision(const std::filesystem::path& file, const std::string& grou
           c, checker, [&](const kernels::ObstacleHit& h) { return s.world.describe(h); });
     lines.push_back(line);
   }
-  writeLines(lines, out);
+  writeJsonLines(lines, out);
 }
 
 }  // namespace privmap::batch

@@ -1,5 +1,7 @@
 #include "privmap/batch/json_output.hpp"
 
+#include <sstream>
+
 namespace privmap::batch {
 
 nlohmann::json toJson(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
@@ -13,6 +15,12 @@ nlohmann::json toJsonWxyz(const Eigen::Quaterniond& q) {
 nlohmann::json poseJson(const Eigen::Isometry3d& pose) {
   return {{"xyz", toJson(pose.translation())},
           {"quat_wxyz", toJsonWxyz(Eigen::Quaterniond(pose.rotation()))}};
+}
+
+void writeJsonLines(const std::vector<nlohmann::json>& lines, std::ostream& out) {
+  std::ostringstream text;
+  for (const auto& line : lines) text << line.dump() << '\n';
+  out << text.str() << std::flush;
 }
 
 }  // namespace privmap::batch

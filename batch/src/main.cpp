@@ -8,6 +8,7 @@
 #include "privmap/batch/allowed_collisions_io.hpp"
 #include "privmap/batch/bench.hpp"
 #include "privmap/batch/inspect.hpp"
+#include "privmap/batch/inspect_visibility.hpp"
 #include "privmap/kernels/embree_device.hpp"
 #include "privmap/roadmap/input_error.hpp"
 
@@ -17,6 +18,8 @@ using namespace privmap;
 
 struct InspectArgs {
   std::string scene, group, configs;
+  std::string model = "rays", occlusion = "on";
+  kernels::VisibilitySettings visibility;
 };
 
 void addInspect(CLI::App& app) {
@@ -35,6 +38,24 @@ void addInspect(CLI::App& app) {
     sub->add_option("--group", args->group, "Planning group")->required();
     sub->add_option("--configs", args->configs, "CSV: header of joint names, one row each")->required();
   }
+  auto* visibility = inspect->add_subcommand(
+      "visibility", "Privacy regions the camera sees, exposure and rays per region, per row");
+  visibility->add_option("--scene", args->scene, "Scene YAML")->required();
+  visibility->add_option("--group", args->group, "Planning group")->required();
+  visibility->add_option("--configs", args->configs, "CSV: header of joint names, one row each")->required();
+  visibility->add_option("--model", args->model, "rays (Embree bundle) or analytic (exact cone)")
+      ->check(CLI::IsMember({"rays", "analytic"}))
+      ->capture_default_str();
+  visibility->add_option("--occlusion", args->occlusion, "Humans and obstacles hide what is behind them")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
+  visibility->add_option("--rays", args->visibility.rays, "Rays in the bundle")->capture_default_str();
+  visibility->callback([args] {
+    args->visibility.model = args->model == "rays" ? kernels::VisibilityModel::Rays
+                                                   : kernels::VisibilityModel::Analytic;
+    args->visibility.occlusion = args->occlusion == "on";
+    batch::inspectVisibility(args->scene, args->group, args->configs, args->visibility, std::cout);
+  });
   fk->callback([args] { batch::inspectFk(args->scene, args->group, args->configs, std::cout); });
   collision->callback(
       [args] { batch::inspectCollision(args->scene, args->group, args->configs, std::cout); });

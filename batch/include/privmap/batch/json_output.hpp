@@ -1,9 +1,10 @@
 #pragma once
 // Small conversions from Eigen to JSON used by every JSON-lines command.
 
-#include <nlohmann/json.hpp>
-
 #include <Eigen/Geometry>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <vector>
 
 namespace privmap::batch {
 
@@ -11,5 +12,9 @@ nlohmann::json toJson(const Eigen::Vector3d& v);
 nlohmann::json toJsonWxyz(const Eigen::Quaterniond& q);
 /// {"xyz": [...], "quat_wxyz": [...]}
 nlohmann::json poseJson(const Eigen::Isometry3d& pose);
+
+/// Writes one compact JSON document per line, all at once (the output is built first, so a
+/// command that throws while building it prints nothing).
+void writeJsonLines(const std::vector<nlohmann::json>& lines, std::ostream& out);
 
 }  // namespace privmap::batch

@@ -12,6 +12,20 @@
 
 namespace privmap::scenes {
 
+/// A scene's obstacles and humans as kernel primitives and world-space meshes (mesh obstacles
+/// first, then one mesh per human), each with the name messages use. The one place scene
+/// poses become world geometry: the collision world and the camera's occluders both start here.
+struct SceneGeometry {
+  std::vector<kernels::Box> boxes;
+  std::vector<kernels::Ball> balls;
+  std::vector<kernels::Cylinder> cylinders;
+  std::vector<kernels::TriangleMesh> meshes;
+  std::vector<std::string> box_names, ball_names, cylinder_names, mesh_names;
+};
+
+/// Throws InputError when a mesh cannot be read.
+SceneGeometry sceneGeometry(const Scene& scene);
+
 struct SceneWorld {
   std::shared_ptr<const kernels::CollisionWorld> world;
   std::vector<std::string> box_names, ball_names, cylinder_names, mesh_names;
