@@ -7,6 +7,12 @@ add_library(privmap_batch
   src/inspect.cpp
   src/bench.cpp
   src/json_output.cpp
+  src/progress.cpp
+  src/roadmap_io.cpp
+  src/roadmap_command.cpp
+  src/bench_roadmap.cpp
+  src/inspect_visibility.cpp
+  src/bench_visibility.cpp
 )
 add_library(privmap::batch ALIAS privmap_batch)
 target_include_directories(privmap_batch PUBLIC
@@ -14,7 +20,8 @@ target_include_directories(privmap_batch PUBLIC
 target_compile_features(privmap_batch PUBLIC cxx_std_20)
 target_link_libraries(privmap_batch
   PUBLIC privmap::scenes privmap::roadmap privmap::kernels
-  PRIVATE nlohmann_json::nlohmann_json TBB::tbb privmap_warnings)
+  PUBLIC nlohmann_json::nlohmann_json
+  PRIVATE TBB::tbb privmap_warnings)
 
 add_executable(privmap src/main.cpp)
 target_link_libraries(privmap PRIVATE privmap::batch CLI11::CLI11 privmap_warnings)

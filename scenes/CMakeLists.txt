@@ -4,7 +4,9 @@ add_library(privmap_scenes
   src/mesh_loader.cpp
   src/crowd.cpp
   src/world_builder.cpp
+  src/occluders.cpp
   src/data_dir.cpp
+  src/scene_hash.cpp
 )
 add_library(privmap::scenes ALIAS privmap_scenes)
 target_include_directories(privmap_scenes PUBLIC

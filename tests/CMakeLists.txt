@@ -18,13 +18,21 @@ privmap_test_suite(kernels_tests
   kernels/kinematic_tree_test.cpp
   kernels/collision_primitives_test.cpp
   kernels/triangle_scene_test.cpp
+  kernels/cone_test.cpp
+  kernels/ray_bundle_test.cpp
+  kernels/occluder_scene_test.cpp
+  kernels/visibility_test.cpp
+  kernels/allocation_counter.cpp
 )
-target_link_libraries(kernels_tests PRIVATE privmap::kernels)
+target_link_libraries(kernels_tests PRIVATE privmap::kernels TBB::tbb)
 
 privmap_test_suite(roadmap_tests
   roadmap/robot_model_test.cpp
   roadmap/fetch_reference_test.cpp
   roadmap/configuration_checker_test.cpp
+  roadmap/self_collision_sampling_test.cpp
+  roadmap/roadmap_builder_test.cpp
+  roadmap/roadmap_file_test.cpp
 )
 target_link_libraries(roadmap_tests PRIVATE privmap::roadmap urdfdom::urdfdom_model)
 
@@ -32,13 +40,18 @@ privmap_test_suite(scenes_tests
   scenes/scene_loader_test.cpp
   scenes/crowd_test.cpp
   scenes/shipped_scenes_test.cpp
+  scenes/visibility_scene_test.cpp
+  scenes/scene_hash_test.cpp
 )
 target_link_libraries(scenes_tests PRIVATE privmap::scenes)
 
 privmap_test_suite(batch_tests
   batch/config_csv_test.cpp
   batch/cli_test.cpp
+  batch/visibility_commands_test.cpp
+  batch/roadmap_command_test.cpp
+  batch/shipped_roadmap_test.cpp
 )
-target_link_libraries(batch_tests PRIVATE privmap::batch)
+target_link_libraries(batch_tests PRIVATE privmap::batch TBB::tbb)
 target_compile_definitions(batch_tests PRIVATE PRIVMAP_EXE="$<TARGET_FILE:privmap>")
 add_dependencies(batch_tests privmap)

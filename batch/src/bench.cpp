@@ -9,6 +9,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "privmap/batch/bench_roadmap.hpp"
 #include "privmap/batch/bench_visibility.hpp"
 #include "privmap/batch/loaded_scene.hpp"
 #include "privmap/kernels/kinematic_tree.hpp"
@@ -127,9 +128,14 @@ struct Benchmark {
   json (*run)(const BenchOptions&);
 };
 json benchVisibilityEntry(const BenchOptions& options) { return benchVisibility(options.quick); }
+json benchRoadmapEntry(const BenchOptions& options) {
+  return benchRoadmap(options.quick, options.threads);
+}
 
-constexpr Benchmark kBenchmarks[] = {
-    {"fk", benchFk}, {"collision", benchCollision}, {"visibility", benchVisibilityEntry}};
+constexpr Benchmark kBenchmarks[] = {{"fk", benchFk},
+                                     {"collision", benchCollision},
+                                     {"visibility", benchVisibilityEntry},
+                                     {"roadmap", benchRoadmapEntry}};
 
 }  // namespace
 

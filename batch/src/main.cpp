@@ -9,6 +9,7 @@
 #include "privmap/batch/bench.hpp"
 #include "privmap/batch/inspect.hpp"
 #include "privmap/batch/inspect_visibility.hpp"
+#include "privmap/batch/roadmap_command.hpp"
 #include "privmap/kernels/embree_device.hpp"
 #include "privmap/roadmap/input_error.hpp"
 
@@ -81,6 +82,40 @@ void addRobot(CLI::App& app) {
   });
 }
 
+void addRoadmap(CLI::App& app) {
+  auto* cmd = app.add_subcommand("roadmap", "Build a PRM* roadmap of a group in a scene");
+  struct Args {
+    batch::RoadmapCommandOptions options;
+    std::size_t vertices = 0;
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("--scene", args->options.scene, "Scene YAML")->required();
+  cmd->add_option("--group", args->options.group, "Planning group")->required();
+  cmd->add_option("--vertices", args->vertices, "Milestones (default: per group, see README)");
+  cmd->add_option("--seed", args->options.seed, "Random seed")->capture_default_str();
+  cmd->add_option("--builder", args->options.builder, "parallel (TBB) or ompl (PRMstar)")
+      ->check(CLI::IsMember({"parallel", "ompl"}))
+      ->capture_default_str();
+  cmd->add_option("--threads", args->options.threads, "Threads (0: all cores)")->capture_default_str();
+  cmd->add_flag("--quiet", args->options.quiet, "No progress bar");
+  cmd->add_option("-o,--output", args->options.output, "Roadmap file to write")->required();
+  cmd->callback([args, cmd] {
+    if (cmd->count("--vertices")) args->options.vertices = args->vertices;
+    batch::buildRoadmapCommand(args->options, std::cout);
+  });
+}
+
+void addExport(CLI::App& app) {
+  auto* cmd = app.add_subcommand("export", "Write a roadmap as GraphML (networkx, OMPL layout) or JSON");
+  auto options = std::make_shared<batch::ExportOptions>();
+  cmd->add_option("--roadmap", options->roadmap, "Roadmap file")->required();
+  cmd->add_option("--format", options->format, "graphml or json")
+      ->check(CLI::IsMember({"graphml", "json"}))
+      ->required();
+  cmd->add_option("-o,--output", options->output, "Output file")->required();
+  cmd->callback([options] { batch::exportCommand(*options); });
+}
+
 void addBench(CLI::App& app) {
   auto* bench = app.add_subcommand("bench", "Measure the real code paths; JSON report on stdout");
   auto name = std::make_shared<std::string>();
@@ -100,6 +135,8 @@ int main(int argc, char** argv) {
   CLI::App app{"privmap: what a robot's camera sees of people while it plans"};
   app.require_subcommand(1);
   addInspect(app);
+  addRoadmap(app);
+  addExport(app);
   addRobot(app);
   addBench(app);
   try {

@@ -245,6 +245,8 @@ RobotModel RobotModel::load(const std::filesystem::path& description,
       const Eigen::Vector3d axis = camera["axis"].asVector3();
       if (axis.norm() < 1e-9) camera["axis"].fail("the viewing axis must not be zero");
       g.camera.axis = axis.normalized();
+      g.camera.camera_in_link =
+          Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), g.camera.axis).toRotationMatrix();
       m.groups_.emplace(name, std::move(g));
     }
   }
@@ -336,7 +338,8 @@ void RobotModel::setAllowedCollisions(std::vector<AllowedCollision> allowed) {
 
 CameraPose cameraPose(const CameraMount& mount, const Eigen::Isometry3d* link_poses) noexcept {
   const Eigen::Isometry3d& t = link_poses[mount.link];
-  return {t.translation(), Eigen::Quaterniond(t.rotation()), t.rotation() * mount.axis};
+  const Eigen::Matrix3d r = t.rotation();
+  return {t.translation(), Eigen::Quaterniond(r), r * mount.axis, r * mount.camera_in_link};
 }
 
 }  // namespace privmap::roadmap

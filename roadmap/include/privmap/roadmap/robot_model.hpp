@@ -29,6 +29,8 @@ struct Variable {
 struct CameraMount {
   std::int32_t link = -1;
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+  /// Link frame <- camera frame, whose +z is `axis` (the frame ray bundles are laid out in).
+  Eigen::Matrix3d camera_in_link = Eigen::Matrix3d::Identity();
 };
 
 /// A planning group: the variables a planner moves, in order, and the camera it carries.
@@ -116,8 +118,9 @@ class RobotModel {
 /// World pose of a group's camera and its unit viewing direction.
 struct CameraPose {
   Eigen::Vector3d position;
-  Eigen::Quaterniond orientation;
-  Eigen::Vector3d axis;
+  Eigen::Quaterniond orientation;  ///< of the camera's link
+  Eigen::Vector3d axis;            ///< unit viewing direction in the world
+  Eigen::Matrix3d frame;           ///< world <- camera frame; frame.col(2) == axis
 };
 
 CameraPose cameraPose(const CameraMount& mount, const Eigen::Isometry3d* link_poses) noexcept;

@@ -1,0 +1,188 @@
+#include "privmap/batch/roadmap_command.hpp"
+
+#include <charconv>
+#include <chrono>
+#include <cstdio>
+#include <sstream>
+
+#include "privmap/batch/atomic_file.hpp"
+#include "privmap/batch/loaded_scene.hpp"
+#include "privmap/batch/progress.hpp"
+#include "privmap/batch/roadmap_io.hpp"
+#include "privmap/roadmap/input_error.hpp"
+#include "privmap/scenes/scene_hash.hpp"
+
+namespace privmap::batch {
+
+namespace {
+
+/// Shortest text that reads back as the same double.
+void putNumber(std::ostream& out, double v) {
+  char text[32];
+  const auto r = std::to_chars(text, text + sizeof text, v);
+  out.write(text, r.ptr - text);
+}
+
+std::string fixed(double v, int digits) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", digits, v);
+  return text;
+}
+
+void xmlEscape(std::ostream& out, const std::string& s) {
+  for (const char c : s) {
+    switch (c) {
+      case '&':
+        out << "&amp;";
+        break;
+      case '<':
+        out << "&lt;";
+        break;
+      case '>':
+        out << "&gt;";
+        break;
+      case '"':
+        out << "&quot;";
+        break;
+      default:
+        out << c;
+    }
+  }
+}
+
+}  // namespace
+
+std::string RoadmapSummary::line() const {
+  std::ostringstream s;
+  const double share =
+      vertices ? 100.0 * static_cast<double>(largest_component) / static_cast<double>(vertices)
+               : 0.0;
+  s << "roadmap " << group << ": " << vertices << " vertices, " << edges << " edges, " << components
+    << (components == 1 ? " component" : " components") << " (largest " << largest_component
+    << " = " << fixed(share, 1) << "%), mean degree " << fixed(mean_degree, 2) << ", "
+    << fixed(seconds, 1) << " s (" << builder << ", " << threads
+    << (threads == 1 ? " thread" : " threads") << ")";
+  if (!output.empty()) s << " -> " << output.string();
+  return s.str();
+}
+
+RoadmapSummary summarize(const roadmap::RoadmapGraph& graph) {
+  RoadmapSummary s;
+  const roadmap::Components c = roadmap::connectedComponents(graph);
+  s.vertices = graph.vertexCount();
+  s.edges = graph.edgeCount();
+  s.components = c.count;
+  s.largest_component = c.largest;
+  s.mean_degree =
+      s.vertices ? 2.0 * static_cast<double>(s.edges) / static_cast<double>(s.vertices) : 0.0;
+  return s;
+}
+
+RoadmapSummary buildRoadmapCommand(const RoadmapCommandOptions& options, std::ostream& out) {
+  roadmap::RoadmapSettings settings;
+  if (options.vertices) {
+    if (*options.vertices < 2)
+      throw InputError("--vertices: a roadmap needs at least 2 vertices, found " +
+                       std::to_string(*options.vertices));
+    settings.vertices = *options.vertices;
+  }
+  settings.seed = options.seed;
+  settings.builder = roadmap::parseBuilder(options.builder);
+  settings.threads = options.threads;
+
+  const LoadedScene scene = LoadedScene::load(options.scene);
+  const roadmap::ConfigurationChecker checker = scene.checker(options.group);
+  const ContentHash hash = scenes::validityHash(scene.scene, options.group);
+  const auto result = roadmap::buildRoadmap(checker, settings, hash, progressBars(options.quiet));
+
+  RoadmapSummary summary = summarize(result.graph);
+  summary.file_bytes = saveRoadmap(options.output, result.info, result.graph);
+  summary.group = options.group;
+  summary.builder = std::string(roadmap::builderName(settings.builder));
+  summary.threads = result.stats.threads;
+  summary.seconds = result.stats.seconds;
+  summary.output = options.output;
+  out << summary.line() << '\n';
+  return summary;
+}
+
+void writeGraphml(const roadmap::Roadmap& roadmap, std::ostream& out) {
+  const auto& g = roadmap.graph;
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+         "<graphml xmlns=\"http://graphml.graphdrawing.org/xmlns\" "
+         "xmlns:xsi=\"http://www.w3.org/2001/XMLSchema-instance\" "
+         "xsi:schemaLocation=\"http://graphml.graphdrawing.org/xmlns "
+         "http://graphml.graphdrawing.org/xmlns/1.0/graphml.xsd\">\n"
+         "  <key id=\"key0\" for=\"node\" attr.name=\"coords\" attr.type=\"string\" />\n"
+         "  <key id=\"key1\" for=\"edge\" attr.name=\"weight\" attr.type=\"double\" />\n"
+         "  <key id=\"key2\" for=\"graph\" attr.name=\"group\" attr.type=\"string\" />\n"
+         "  <key id=\"key3\" for=\"graph\" attr.name=\"joints\" attr.type=\"string\" />\n"
+         "  <key id=\"key4\" for=\"graph\" attr.name=\"scene_hash\" attr.type=\"string\" />\n"
+         "  <graph id=\"G\" edgedefault=\"undirected\" parse.nodeids=\"canonical\" "
+         "parse.edgeids=\"canonical\" parse.order=\"nodesfirst\">\n";
+  out << "    <data key=\"key2\">";
+  xmlEscape(out, roadmap.info.group);
+  out << "</data>\n    <data key=\"key3\">";
+  for (std::size_t j = 0; j < roadmap.info.joints.size(); ++j) {
+    if (j) out << ',';
+    xmlEscape(out, roadmap.info.joints[j]);
+  }
+  out << "</data>\n    <data key=\"key4\">" << roadmap.info.scene_hash.hex() << "</data>\n";
+  for (std::size_t v = 0; v < g.vertexCount(); ++v) {
+    out << "    <node id=\"n" << v << "\">\n      <data key=\"key0\">";
+    const auto q = g.state(v);
+    for (std::size_t j = 0; j < q.size(); ++j) {
+      if (j) out << ',';
+      putNumber(out, q[j]);
+    }
+    out << "</data>\n    </node>\n";
+  }
+  for (std::size_t e = 0; e < g.edgeCount(); ++e) {
+    out << "    <edge id=\"e" << e << "\" source=\"n" << g.source(e) << "\" target=\"n"
+        << g.target(e) << "\">\n      <data key=\"key1\">";
+    putNumber(out, g.length(e));
+    out << "</data>\n    </edge>\n";
+  }
+  out << "  </graph>\n</graphml>\n";
+}
+
+nlohmann::json roadmapJson(const roadmap::Roadmap& roadmap) {
+  using nlohmann::json;
+  const auto& g = roadmap.graph;
+  json vertices = json::array();
+  for (std::size_t v = 0; v < g.vertexCount(); ++v) {
+    const auto q = g.state(v);
+    vertices.push_back(json(std::vector<double>(q.begin(), q.end())));
+  }
+  json edges = json::array();
+  for (std::size_t e = 0; e < g.edgeCount(); ++e)
+    edges.push_back({g.source(e), g.target(e), g.length(e)});
+  return {{"format", "privmap-roadmap"},
+          {"version", roadmap::kRoadmapFormatVersion},
+          {"group", roadmap.info.group},
+          {"joints", roadmap.info.joints},
+          {"lower", roadmap.info.lower},
+          {"upper", roadmap.info.upper},
+          {"scene_hash", roadmap.info.scene_hash.hex()},
+          {"roadmap_checksum", roadmap.checksum.hex()},
+          {"builder", roadmap::builderName(roadmap.info.builder)},
+          {"seed", roadmap.info.seed},
+          {"resolution", roadmap.info.resolution},
+          {"vertices", std::move(vertices)},
+          {"edges", std::move(edges)}};
+}
+
+void exportCommand(const ExportOptions& options) {
+  if (options.format != "graphml" && options.format != "json")
+    throw InputError("--format: unknown format '" + options.format +
+                     "' (expected graphml or json)");
+  const roadmap::Roadmap r = loadRoadmap(options.roadmap);
+  std::ostringstream text;
+  if (options.format == "graphml")
+    writeGraphml(r, text);
+  else
+    text << roadmapJson(r).dump() << '\n';
+  writeFileAtomically(options.output, text.str());
+}
+
+}  // namespace privmap::batch

@@ -1,0 +1,21 @@
+#pragma once
+// The content hash of everything in a scene that decides whether a configuration of a group
+// is valid: a roadmap records it and later stages refuse a roadmap whose hash differs.
+//
+// Covered: the robot description, URDF and allowed-collision file bytes; the group's name
+// and bounds; the fixed configuration; the floor flag; every obstacle's shape, pose, sizes,
+// scale and mesh file bytes; every human's mesh file bytes, pose and scale. Not covered (they
+// change what the camera sees, not what collides): the camera, privacy regions, names.
+
+#include <string>
+
+#include "privmap/roadmap/content_hash.hpp"
+#include "privmap/scenes/scene.hpp"
+
+namespace privmap::scenes {
+
+/// Throws InputError when the scene does not set up `group`, or when a file it names cannot
+/// be read.
+ContentHash validityHash(const Scene& scene, const std::string& group);
+
+}  // namespace privmap::scenes
