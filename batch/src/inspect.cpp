@@ -4,10 +4,8 @@
 
 #include <sstream>
 
-#include "privmap/batch/config_csv.hpp"
 #include "privmap/batch/json_output.hpp"
 #include "privmap/batch/loaded_scene.hpp"
-#include "privmap/kernels/kinematic_tree.hpp"
 
 namespace privmap::batch {
 
@@ -84,42 +82,30 @@ void inspectScene(const std::filesystem::path& file, std::ostream& out) {
 
 void inspectFk(const std::filesystem::path& file, const std::string& group_name,
                const std::filesystem::path& configs, std::ostream& out) {
-  const LoadedScene s = LoadedScene::load(file);
-  const roadmap::ConfigurationChecker checker = s.checker(group_name);
-  const auto rows = readConfigurations(configs, *s.scene.robot, checker.group());
-  const roadmap::RobotModel& robot = *s.scene.robot;
-  auto ws = checker.makeWorkspace();
+  const GroupRows g = GroupRows::load(file, group_name, configs);
+  const roadmap::RobotModel& robot = *g.loaded.scene.robot;
+  auto ws = g.checker.makeWorkspace();
   std::vector<json> lines;
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    checker.toFull(rows[r], ws.full);
-    kernels::forwardKinematics(robot.tree(), ws.full.data(), ws.link_poses.data());
+  for (std::size_t r = 0; r < g.rows.size(); ++r) {
+    const roadmap::CameraPose cam = g.place(r, ws);
     json links = json::object();
     for (std::size_t l = 0; l < robot.linkNames().size(); ++l)
       if (!robot.isVirtualLink(static_cast<std::int32_t>(l)))
         links[robot.linkNames()[l]] = poseJson(ws.link_poses[l]);
-    const roadmap::CameraPose cam = roadmap::cameraPose(checker.group().camera, ws.link_poses.data());
-    lines.push_back({{"row", r},
-                     {"config", rows[r]},
-                     {"links", links},
-                     {"camera",
-                      {{"link", robot.linkNames()[checker.group().camera.link]},
-                       {"xyz", toJson(cam.position)},
-                       {"quat_wxyz", toJsonWxyz(cam.orientation)},
-                       {"axis", toJson(cam.axis)}}}});
+    lines.push_back({{"row", r}, {"config", g.rows[r]}, {"links", links}, {"camera", cameraJson(g, cam)}});
   }
   writeJsonLines(lines, out);
 }
 
 void inspectCollision(const std::filesystem::path& file, const std::string& group_name,
                       const std::filesystem::path& configs, std::ostream& out) {
-  const LoadedScene s = LoadedScene::load(file);
-  const roadmap::ConfigurationChecker checker = s.checker(group_name);
-  const auto rows = readConfigurations(configs, *s.scene.robot, checker.group());
-  const roadmap::RobotModel& robot = *s.scene.robot;
-  auto ws = checker.makeWorkspace();
+  const GroupRows g = GroupRows::load(file, group_name, configs);
+  const roadmap::RobotModel& robot = *g.loaded.scene.robot;
+  const scenes::SceneWorld& world = g.loaded.world;
+  auto ws = g.checker.makeWorkspace();
   std::vector<json> lines;
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    const roadmap::Contact c = checker.check(rows[r], ws);
+  for (std::size_t r = 0; r < g.rows.size(); ++r) {
+    const roadmap::Contact c = g.checker.check(g.rows[r], ws);
     json line = {{"row", r}, {"valid", c.valid()}};
     using Kind = roadmap::Contact::Kind;
     switch (c.kind) {
@@ -127,7 +113,7 @@ void inspectCollision(const std::filesystem::path& file, const std::string& grou
       case Kind::NotFinite:
       case Kind::OutOfBounds:
         line["reason"] = c.kind == Kind::NotFinite ? "not_finite" : "out_of_bounds";
-        line["joint"] = robot.variables()[checker.group().variables[c.variable]].name;
+        line["joint"] = robot.variables()[g.checker.group().variables[c.variable]].name;
         break;
       case Kind::SelfCollision:
         line["reason"] = "self_collision";
@@ -136,12 +122,12 @@ void inspectCollision(const std::filesystem::path& file, const std::string& grou
       case Kind::Obstacle:
         line["reason"] = "obstacle";
         line["link"] = robot.linkNames()[c.link_a];
-        line["obstacle"] = s.world.describe(c.obstacle);
+        line["obstacle"] = world.describe(c.obstacle);
         break;
     }
     if (!c.valid())
       line["message"] = roadmap::describeContact(
-          c, checker, [&](const kernels::ObstacleHit& h) { return s.world.describe(h); });
+          c, g.checker, [&](const kernels::ObstacleHit& h) { return world.describe(h); });
     lines.push_back(line);
   }
   writeJsonLines(lines, out);

@@ -2,10 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "privmap/batch/config_csv.hpp"
 #include "privmap/batch/json_output.hpp"
 #include "privmap/batch/loaded_scene.hpp"
-#include "privmap/kernels/kinematic_tree.hpp"
 #include "privmap/scenes/occluders.hpp"
 
 namespace privmap::batch {
@@ -14,32 +12,24 @@ void inspectVisibility(const std::filesystem::path& file, const std::string& gro
                        const std::filesystem::path& configs,
                        const kernels::VisibilitySettings& settings, std::ostream& out) {
   using nlohmann::json;
-  const LoadedScene s = LoadedScene::load(file);
-  const roadmap::ConfigurationChecker checker = s.checker(group_name);
-  const auto rows = readConfigurations(configs, *s.scene.robot, checker.group());
-  const kernels::VisibilityKernel kernel = scenes::visibilityKernel(s.scene, s.device, settings);
-  const roadmap::RobotModel& robot = *s.scene.robot;
+  const GroupRows g = GroupRows::load(file, group_name, configs);
+  const kernels::VisibilityKernel kernel =
+      scenes::visibilityKernel(g.loaded.scene, g.loaded.device, settings);
+  const auto& rows = g.rows;
   const bool rays = settings.model == kernels::VisibilityModel::Rays;
 
-  auto ws = checker.makeWorkspace();
+  auto ws = g.checker.makeWorkspace();
   auto vis_ws = kernel.makeWorkspace();
   kernels::PoseVisibility result = kernel.makeResult();
   std::vector<json> lines;
   lines.reserve(rows.size());
   for (std::size_t r = 0; r < rows.size(); ++r) {
-    checker.toFull(rows[r], ws.full);
-    kernels::forwardKinematics(robot.tree(), ws.full.data(), ws.link_poses.data());
-    const roadmap::CameraPose cam =
-        roadmap::cameraPose(checker.group().camera, ws.link_poses.data());
+    const roadmap::CameraPose cam = g.place(r, ws);
     kernel.evaluate(cam.position, cam.frame, vis_ws, result);
 
     json line = {{"row", r},
                  {"config", rows[r]},
-                 {"camera",
-                  {{"link", robot.linkNames()[checker.group().camera.link]},
-                   {"xyz", toJson(cam.position)},
-                   {"quat_wxyz", toJsonWxyz(cam.orientation)},
-                   {"axis", toJson(cam.axis)}}},
+                 {"camera", cameraJson(g, cam)},
                  {"model", rays ? "rays" : "analytic"},
                  {"occlusion", rays && settings.occlusion},
                  {"rays", rays ? json(kernel.bundle().size()) : json(nullptr)},

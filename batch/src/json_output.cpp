@@ -1,5 +1,7 @@
 #include "privmap/batch/json_output.hpp"
 
+#include "privmap/batch/loaded_scene.hpp"
+
 #include <sstream>
 
 namespace privmap::batch {
@@ -10,6 +12,14 @@ nlohmann::json toJsonWxyz(const Eigen::Quaterniond& q) {
   // One sign convention (w >= 0) so equal rotations print equal.
   const Eigen::Quaterniond c = q.w() < 0 ? Eigen::Quaterniond(-q.coeffs()) : q;
   return {c.w(), c.x(), c.y(), c.z()};
+}
+
+nlohmann::json cameraJson(const GroupRows& rows, const roadmap::CameraPose& camera) {
+  const auto& robot = *rows.loaded.scene.robot;
+  return {{"link", robot.linkNames()[rows.checker.group().camera.link]},
+          {"xyz", toJson(camera.position)},
+          {"quat_wxyz", toJsonWxyz(camera.orientation)},
+          {"axis", toJson(camera.axis)}};
 }
 
 nlohmann::json poseJson(const Eigen::Isometry3d& pose) {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "../test_support.hpp"
+#include "two_link_world.hpp"
 
 namespace privmap::roadmap {
 namespace {
@@ -13,29 +13,12 @@ namespace {
 using Kind = Contact::Kind;
 
 // The two-link test robot (base sphere at z 0.4, shoulder at z 0.5, links 0.5 m) in a world
-// of one box, one ball and the floor.
+// of one box, one ball and the floor (two_link_world.hpp).
 class TwoLinkChecker : public ::testing::Test {
  protected:
-  void SetUp() override {
-    robot_ = std::make_shared<const RobotModel>(RobotModel::load(test::testData() / "two_link.yaml"));
-    auto world = std::make_shared<kernels::CollisionWorld>();
-    world->floor_height = 0.0;
-    Eigen::Isometry3d box = Eigen::Isometry3d::Identity();
-    box.translation() = Eigen::Vector3d(0.0, 0.8, 0.5);
-    world->boxes.push_back(kernels::makeBox(box, Eigen::Vector3d(0.2, 0.2, 0.2)));
-    world->balls.push_back({Eigen::Vector3d(-0.8, 0.0, 0.5), 0.1});
-    world_ = world;
-  }
-  ConfigurationChecker checker(const std::string& group) const {
-    PlanningGroup g = robot_->group(group);
-    for (std::size_t i = 0; i < g.dimension(); ++i) {
-      if (!std::isfinite(g.lower[i])) g.lower[i] = -2.0;
-      if (!std::isfinite(g.upper[i])) g.upper[i] = 2.0;
-    }
-    return ConfigurationChecker(robot_, g, world_, robot_->defaultConfiguration());
-  }
-  std::shared_ptr<const RobotModel> robot_;
-  std::shared_ptr<const kernels::CollisionWorld> world_;
+  ConfigurationChecker checker(const std::string& group) const { return test::twoLinkChecker(group); }
+  std::shared_ptr<const RobotModel> robot_ = test::twoLinkRobot();
+  std::shared_ptr<const kernels::CollisionWorld> world_ = test::twoLinkWorld();
 };
 
 TEST_F(TwoLinkChecker, FreeConfigurationsAreValid) {

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "privmap/kernels/embree_device.hpp"
 #include "privmap/roadmap/configuration_checker.hpp"
@@ -21,6 +22,20 @@ struct LoadedScene {
 
   /// The validity checker of a group the scene sets up (throws InputError otherwise).
   roadmap::ConfigurationChecker checker(const std::string& group) const;
+};
+
+/// A scene, the checker of one of its groups, and configuration rows read for that group:
+/// what every per-row inspection starts from.
+struct GroupRows {
+  LoadedScene loaded;
+  roadmap::ConfigurationChecker checker;
+  std::vector<std::vector<double>> rows;
+
+  static GroupRows load(const std::filesystem::path& scene, const std::string& group,
+                        const std::filesystem::path& configs);
+
+  /// Forward kinematics of row r into ws.link_poses; returns the group's camera pose.
+  roadmap::CameraPose place(std::size_t r, roadmap::ConfigurationChecker::Workspace& ws) const;
 };
 
 }  // namespace privmap::batch
