@@ -35,7 +35,9 @@ inline Meridian meridian(double vx, double vy, double vz, double ux, double uy,
 
 /// Whether the ball of radius rho around the point with meridian coordinates m meets the
 /// sector. s >= 0 means inside the angle, where only the cap can be far; outside it the closest
-/// part of the sector is the edge segment [0, R] at angle α, parametrised by t.
+/// part of the sector is the edge segment [0, R] at angle α, parametrised by t: the apex
+/// (t <= 0), the rim (t >= R) or the segment between. Every case is evaluated and one is picked
+/// with bitwise logic, so that a loop over many balls has no branch and vectorises.
 inline bool ballMeetsSector(const Meridian& m, const SectorConstants& k, double rho) noexcept {
   const double s = m.along * k.sin_half - m.across * k.cos_half;
   const double t = m.along * k.cos_half + m.across * k.sin_half;
@@ -43,8 +45,13 @@ inline bool ballMeetsSector(const Meridian& m, const SectorConstants& k, double 
   const double rho2 = rho * rho;
   const double rim2 = m.dist2 - 2.0 * k.range * t + k.range * k.range;  // |v - R e|²
   const bool in_angle = m.dist2 <= reach * reach;
-  const bool off_angle = t <= 0.0 ? m.dist2 <= rho2 : (t >= k.range ? rim2 <= rho2 : -s <= rho);
-  return s >= 0.0 ? in_angle : off_angle;
+  const bool by_apex = t <= 0.0;
+  const bool by_rim = !by_apex & (t >= k.range);
+  const bool by_edge = !by_apex & !by_rim;
+  const bool off_angle =
+      (by_apex & (m.dist2 <= rho2)) | (by_rim & (rim2 <= rho2)) | (by_edge & (-s <= rho));
+  const bool inside = s >= 0.0;
+  return (inside & in_angle) | (!inside & off_angle);
 }
 
 }  // namespace privmap::kernels::detail

@@ -5,6 +5,8 @@
 #include <tbb/parallel_for.h>
 
 #include <Eigen/Geometry>
+#include <cstring>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <random>
@@ -77,6 +79,18 @@ struct Room {
     return VisibilityKernel(regions, kAlpha, kRange, s, occluders);
   }
 
+  // The kernel with the AVX-512 loops allowed or not, over the first `count` regions.
+  VisibilityKernel kernel(VisibilitySettings s, bool avx512,
+                          std::size_t count = std::numeric_limits<std::size_t>::max()) const {
+    RegionSpheres some;
+    for (std::size_t r = 0; r < std::min(count, regions.size()); ++r)
+      some.add(regions.center(r), regions.r[r]);
+    detail::allowAvx512(avx512);
+    VisibilityKernel k(some, kAlpha, kRange, s, occluders);
+    detail::allowAvx512(true);
+    return k;
+  }
+
   // Camera poses: half at random, half aimed near a random region so that rays are traced.
   std::vector<std::pair<Eigen::Vector3d, Eigen::Matrix3d>> poses(std::size_t n,
                                                                  std::uint64_t seed) const {
@@ -102,6 +116,23 @@ struct Room {
 bool same(const PoseVisibility& a, const PoseVisibility& b) {
   return a.seen == b.seen && a.rays_seen == b.rays_seen && a.rays_exposed == b.rays_exposed &&
          a.exposure == b.exposure;
+}
+
+// The same calls with the same rays, bit for bit.
+bool sameBits(const std::vector<float>& a, const std::vector<float>& b) {
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0);
+}
+bool same(const RayBatch& a, const RayBatch& b) {
+  if (a.calls.size() != b.calls.size()) return false;
+  for (std::size_t i = 0; i < a.calls.size(); ++i) {
+    const auto &x = a.calls[i], &y = b.calls[i];
+    if (x.intersect != y.intersect || x.first != y.first || x.count != y.count ||
+        std::memcmp(x.origin, y.origin, sizeof x.origin) != 0)
+      return false;
+  }
+  return sameBits(a.dx, b.dx) && sameBits(a.dy, b.dy) && sameBits(a.dz, b.dz) &&
+         sameBits(a.tnear, b.tnear) && sameBits(a.tfar, b.tfar);
 }
 
 TEST(Visibility, RaysWithoutOcclusionAgreeWithTheAnalyticModel) {
@@ -161,21 +192,193 @@ TEST(Visibility, PacketsAndSingleRaysGiveIdenticalAnswers) {
 
 TEST(Visibility, CullingKernelMatchesTheExhaustiveReference) {
   const Room room;
-  for (const bool occlusion : {true, false}) {
-    VisibilitySettings s;
-    s.occlusion = occlusion;
-    const auto k = room.kernel(s);
-    auto ws = k.makeWorkspace();
-    auto a = k.makeResult(), b = k.makeResult();
-    std::size_t equal = 0, n = 0, occluded = 0;
-    for (const auto& [apex, frame] : room.poses(2000, 13)) {
-      k.evaluate(apex, frame, ws, a);
-      k.evaluateExhaustive(apex, frame, ws, b);
-      equal += same(a, b);
-      ++n;
-      for (std::size_t i = 0; i < a.seen.size(); ++i) occluded += a.rays_seen[i] < 1000;
+  // Both implementations of the loops; 1000 rays leave a part tile (padding lanes).
+  for (const bool avx512 : {true, false}) {
+    for (const std::size_t rays : {std::size_t{1024}, std::size_t{1000}}) {
+      for (const bool occlusion : {true, false}) {
+        VisibilitySettings s;
+        s.occlusion = occlusion;
+        s.rays = rays;
+        const auto k = room.kernel(s, avx512);
+        auto ws = k.makeWorkspace();
+        auto a = k.makeResult(), b = k.makeResult();
+        std::size_t equal = 0, n = 0;
+        for (const auto& [apex, frame] : room.poses(rays == 1024 ? 2000 : 500, 13)) {
+          k.evaluate(apex, frame, ws, a);
+          k.evaluateExhaustive(apex, frame, ws, b);
+          equal += same(a, b);
+          ++n;
+        }
+        EXPECT_EQ(equal, n) << "occlusion " << occlusion << ", rays " << rays << ", AVX-512 "
+                            << k.usesAvx512();
+      }
     }
-    EXPECT_EQ(equal, n) << "occlusion " << occlusion;
+  }
+}
+
+// The AVX-512 loops (cull, tile overlaps, tile loop, tally) against the portable ones: the same
+// answers and the same rays handed to Embree, bit for bit, over bundle sizes that leave part
+// tiles or span several 64-tile words, region counts around the cull's vector width, every
+// tracing width, occlusion on and off.
+TEST(Visibility, Avx512AndPortableLoopsAgreeBitForBit) {
+  if (!detail::cpuHasAvx512()) GTEST_SKIP() << "no AVX-512 on this CPU";
+  const Room room;
+  struct Case {
+    std::size_t rays, regions;
+    bool occlusion;
+    RayTracing tracing;
+  };
+  const Case cases[] = {
+      {1024, 12, true, RayTracing::Packet16}, {1024, 12, false, RayTracing::Packet16},
+      {1024, 12, true, RayTracing::Packet8},  {1024, 12, true, RayTracing::Single},
+      {1000, 9, true, RayTracing::Packet16},  {1000, 8, false, RayTracing::Packet16},
+      {4096, 12, true, RayTracing::Packet16}, {4096, 1, true, RayTracing::Packet8},
+      {100, 12, true, RayTracing::Packet16},  {16, 12, true, RayTracing::Packet16},
+      {1024, 8, true, RayTracing::Packet16},  {1024, 1, true, RayTracing::Packet16},
+  };
+  std::size_t traced = 0, second_stage = 0;
+  for (const Case& c : cases) {
+    VisibilitySettings s;
+    s.rays = c.rays;
+    s.occlusion = c.occlusion;
+    s.tracing = c.tracing;
+    const auto fast = room.kernel(s, true, c.regions);
+    const auto portable = room.kernel(s, false, c.regions);
+    ASSERT_TRUE(fast.usesAvx512());
+    ASSERT_FALSE(portable.usesAvx512());
+    auto ws = fast.makeWorkspace();
+    auto a = fast.makeResult(), b = fast.makeResult();
+    RayBatch ra, rb;
+    for (const auto& [apex, frame] : room.poses(c.rays >= 4096 ? 300 : 600, 17)) {
+      ra.clear();
+      rb.clear();
+      fast.evaluateRecorded(apex, frame, ws, a, ra);
+      portable.evaluateRecorded(apex, frame, ws, b, rb);
+      ASSERT_TRUE(same(a, b)) << "rays " << c.rays << ", regions " << c.regions;
+      ASSERT_EQ(a.rays_traced, b.rays_traced);
+      ASSERT_TRUE(same(ra, rb)) << "rays " << c.rays << ", regions " << c.regions;
+      // evaluate() takes the same path as evaluateRecorded().
+      fast.evaluate(apex, frame, ws, b);
+      ASSERT_TRUE(same(a, b));
+      ASSERT_EQ(a.rays_traced, b.rays_traced);
+      traced += a.rays_traced;
+      for (const auto& call : ra.calls) second_stage += call.intersect ? call.count : 0;
+    }
+  }
+  EXPECT_GT(traced, 100000u);
+  EXPECT_GT(second_stage, 100u);  // the second stage was exercised too
+}
+
+// The cull at its edge: spheres that graze the sector (within a few ulps of touching it), with
+// region counts that fill the cull's vectors partly, exactly and over several vectors.
+TEST(Visibility, Avx512AndPortableCullsAgreeOnGrazingSpheres) {
+  if (!detail::cpuHasAvx512()) GTEST_SKIP() << "no AVX-512 on this CPU";
+  std::mt19937_64 rng(21);
+  VisibilitySettings s;
+  s.model = VisibilityModel::Analytic;
+  s.rays = 16;
+  std::size_t seen = 0, grazing = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Eigen::Vector3d apex(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, 0, 2));
+    const Eigen::Matrix3d frame = randomFrame(rng);
+    const Cone cone{apex, frame.col(2), kAlpha, kRange};
+    RegionSpheres regions;
+    const std::size_t count = 1 + rng() % 20;
+    for (std::size_t i = 0; i < count; ++i) {
+      // A point around the cone, and a radius equal to its distance from the sector up to a
+      // relative 1e-15 either way (or a clear miss or hit).
+      const Eigen::Vector3d p =
+          apex + frame * Eigen::Vector3d(uniform(rng, -1.5, 1.5), uniform(rng, -1.5, 1.5),
+                                         uniform(rng, -0.5, 3.0));
+      const double d = distanceToSector(cone, p);
+      const double scale[] = {1.0 - 1e-15, 1.0, 1.0 + 1e-15, 1.0 - 1e-12, 1.0 + 1e-12, 0.5, 2.0};
+      regions.add(p, d * scale[rng() % 7]);
+    }
+    detail::allowAvx512(false);
+    const VisibilityKernel portable(regions, kAlpha, kRange, s, nullptr);
+    detail::allowAvx512(true);
+    const VisibilityKernel fast(regions, kAlpha, kRange, s, nullptr);
+    ASSERT_TRUE(fast.usesAvx512());
+    auto ws = fast.makeWorkspace();
+    auto a = fast.makeResult(), b = fast.makeResult();
+    fast.evaluate(apex, frame, ws, a);
+    portable.evaluate(apex, frame, ws, b);
+    ASSERT_EQ(a.seen, b.seen) << "trial " << trial;
+    seen += a.seen.size();
+    for (std::size_t r = 0; r < regions.size(); ++r)
+      grazing += std::abs(distanceToSector(cone, regions.center(r)) - regions.r[r]) <
+                 1e-9 * (1.0 + regions.r[r]);
+  }
+  EXPECT_GT(seen, 100u);
+  EXPECT_GT(grazing, 1000u);
+}
+
+// The first stage, against a straightforward double-precision reference: the rays listed are
+// the bundle rays that enter a sphere, once each, in bundle order, rotated into the world, with
+// tfar their nearest entry (up to float rounding; rays that only graze a sphere may go either
+// way).
+TEST(Visibility, FirstStageListsEveryEnteringRayOnceInBundleOrder) {
+  const Room room;
+  for (const bool avx512 : {true, false}) {
+    const auto k = room.kernel(VisibilitySettings{}, avx512);
+    const RayBundle& bundle = k.bundle();
+    auto ws = k.makeWorkspace();
+    auto out = k.makeResult();
+    std::size_t checked = 0;
+    for (const auto& [apex, frame] : room.poses(200, 18)) {
+      RayBatch batch;
+      k.evaluateRecorded(apex, frame, ws, out, batch);
+      std::size_t next = 0;  // bundle index the next listed ray may be
+      const std::size_t listed = batch.calls.empty() ? 0 : batch.calls[0].count;
+      std::size_t j = 0;
+      for (std::size_t i = 0; i < bundle.size(); ++i) {
+        const Eigen::Vector3d u(bundle.x()[i], bundle.y()[i], bundle.z()[i]);
+        const Eigen::Vector3d d = frame * u;
+        // Nearest entry into a sphere, before the range and the floor (z = 0), and how clearly
+        // the ray enters (how far inside the sphere its closest approach is, relative).
+        double nearest = std::numeric_limits<double>::infinity(), depth = -1.0;
+        for (std::size_t r = 0; r < room.regions.size(); ++r) {
+          const Eigen::Vector3d c = room.regions.center(r) - apex;
+          const double rho = room.regions.r[r];
+          const double b = c.dot(d) / d.squaredNorm();
+          const double miss2 = (c - b * d).squaredNorm() / d.squaredNorm();
+          if (c.squaredNorm() <= rho * rho) {
+            nearest = 0.0;
+            depth = 1.0;
+            continue;
+          }
+          if (b <= 0.0 || miss2 > rho * rho) continue;
+          const double t = (b - std::sqrt(rho * rho - miss2)) * d.norm();
+          if (t >= kRange || apex.z() + t * d.normalized().z() < 0.0) continue;
+          if (t < nearest) {
+            nearest = t;
+            depth = 1.0 - std::sqrt(miss2) / rho;
+          }
+        }
+        const bool enters = std::isfinite(nearest);
+        const bool listed_here = j < listed && std::abs(batch.dx[j] - d.x()) < 1e-6 &&
+                                 std::abs(batch.dy[j] - d.y()) < 1e-6 &&
+                                 std::abs(batch.dz[j] - d.z()) < 1e-6;
+        if (listed_here) {
+          ASSERT_GE(i, next);
+          EXPECT_EQ(batch.tnear[j], 0.0f);
+          if (enters) {
+            EXPECT_NEAR(batch.tfar[j], nearest, 1e-4);
+          }
+          ++j;
+          next = i + 1;
+          ++checked;
+        } else {
+          // Not listed: it must not clearly enter (1e-3 of the radius is far beyond rounding,
+          // and far from the range and the floor).
+          EXPECT_FALSE(enters && depth > 1e-3 && nearest < kRange - 1e-3 &&
+                       apex.z() + nearest * d.normalized().z() > 1e-3)
+              << "bundle ray " << i << " enters a sphere but was not listed";
+        }
+      }
+      EXPECT_EQ(j, listed) << "listed rays that are not bundle rays, or out of order";
+    }
+    EXPECT_GT(checked, 10000u);
   }
 }
 
@@ -259,10 +462,12 @@ TEST(Visibility, OneAndTwoThreadsGiveIdenticalResults) {
 
 TEST(Visibility, EvaluateAllocatesNothing) {
   const Room room;
-  for (const auto model : {VisibilityModel::Rays, VisibilityModel::Analytic}) {
+  for (const auto& [model, avx512] :
+       {std::pair{VisibilityModel::Rays, true}, std::pair{VisibilityModel::Rays, false},
+        std::pair{VisibilityModel::Analytic, true}, std::pair{VisibilityModel::Analytic, false}}) {
     VisibilitySettings s;
     s.model = model;
-    const auto k = room.kernel(s);
+    const auto k = room.kernel(s, avx512);
     auto ws = k.makeWorkspace();
     auto out = k.makeResult();
     const std::size_t capacity = ws.capacity();

@@ -15,7 +15,9 @@
 //     is done without a ray.
 //  2. Each tile of 16 neighbouring bundle rays has a bounding cone; a tile is skipped for every
 //     region whose angular disc it misses. In the remaining tiles each ray's entry distance into
-//     each sphere is solved analytically (in the camera frame, so no ray is rotated for it).
+//     each sphere is solved analytically (in the camera frame, so no ray is rotated for it), a
+//     tile at a time as one vector of 16 lanes; only the rays that enter a sphere are rotated
+//     into the world and appended to the first-stage list.
 //  3. With occlusion off that is the whole answer. With occlusion on, the floor is a plane test,
 //     and each ray that enters some sphere asks Embree one any-hit question, "is the way to the
 //     nearest entry blocked?" (rtcOccluded with tfar = that entry). Only the rare rays that
@@ -23,6 +25,12 @@
 //     between their first and last entries (rtcIntersect).
 // Rays go to Embree in packets of the width VisibilitySettings::tracing names, in the bundle's
 // Hilbert order, with the coherent-rays context flag.
+//
+// Steps 1 and 2 and the tally of step 3 have two implementations: portable C++ that the
+// compiler vectorises (cloned for AVX2 and AVX-512), and AVX-512 intrinsics (lane masks,
+// compress) used when the CPU has AVX-512F. Both do the same IEEE operations in the same order
+// (no FMA contraction, correctly rounded sqrt), so every answer and every ray handed to Embree is
+// the same bit for bit; the tests run both.
 //
 // The kernel is the constant part (Pinocchio's Model); a Workspace is one thread's scratch
 // (its Data). evaluate() allocates nothing: every buffer is sized by makeWorkspace() and
@@ -91,7 +99,8 @@ struct RayBatch {
 };
 
 /// Traces every ray of the batch with the calls `tracing` names, exactly as the kernel does
-/// (the same packing code), and returns how many rays hit something: the raw-Embree baseline.
+/// (the same packing code: packets loaded and read back as whole vectors), and returns how many
+/// rays hit something: the raw-Embree baseline.
 std::size_t traceRayBatch(const OccluderScene& scene, const RayBatch& batch, RayTracing tracing);
 
 namespace detail {
@@ -99,6 +108,12 @@ struct VisibilityBuffers;  // per-thread arrays and Embree packets, defined in v
 struct VisibilityBuffersDeleter {
   void operator()(VisibilityBuffers* buffers) const noexcept;
 };
+
+/// Whether this CPU (and its OS) runs AVX-512F code.
+bool cpuHasAvx512() noexcept;
+/// For tests: whether kernels constructed from now on may use the AVX-512 loops (default: yes,
+/// where the CPU has them). A kernel keeps its choice; the portable loops give the same answers.
+void allowAvx512(bool allow) noexcept;
 }  // namespace detail
 
 class VisibilityKernel {
@@ -155,6 +170,8 @@ class VisibilityKernel {
   double halfAngle() const noexcept { return half_angle_; }
   double range() const noexcept { return range_; }
   const OccluderScene* occluders() const noexcept { return occluders_.get(); }
+  /// Whether evaluate() runs the AVX-512 loops (else the portable ones; same answers).
+  bool usesAvx512() const noexcept { return avx512_; }
 
  private:
   template <class Recorder>
@@ -162,12 +179,14 @@ class VisibilityKernel {
            PoseVisibility& out, const Recorder& recorder) const;
 
   RegionSpheres regions_;
+  RegionSpheres cull_regions_;  // regions_ padded to whole vectors (the pads' verdicts are unused)
   double half_angle_;
   double cos_half_, sin_half_;
   double range_;
   VisibilitySettings settings_;
   RayBundle bundle_;
   std::shared_ptr<const OccluderScene> occluders_;
+  bool avx512_ = false;  // the AVX-512 loops (same answers as the portable ones)
 };
 
 }  // namespace privmap::kernels
