@@ -25,3 +25,5 @@ target_link_libraries(privmap_batch
 
 add_executable(privmap src/main.cpp)
 target_link_libraries(privmap PRIVATE privmap::batch CLI11::CLI11 privmap_warnings)
+# build/privmap, where the README's commands expect it.
+set_target_properties(privmap PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
