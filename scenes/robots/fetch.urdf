@@ -9,7 +9,7 @@
      in the link's comment (0.03 m, raised where the link's sphere cap binds);
      fewest spheres (set-cover LP/ILP over inner candidate centres). In the tucked pose
      the arm's spheres stay 0.01 m from the body meshes and the body's 0.001 m from the arm's.
-     Centres rounded to 0.1 mm, radii up. 187 spheres. bellows_link2 duplicates bellows_link and has none. -->
+     Centres rounded to 0.1 mm, radii up. 188 spheres. bellows_link2 duplicates bellows_link and has none. -->
 <robot name="fetch">
   <link name="base_link">
     <!-- 47 spheres; protrusion <= 0.055 m -->
@@ -42,6 +42,10 @@
       <geometry><sphere radius="0.1974"/></geometry>
     </collision>
     <collision>
+      <origin xyz="-0.0002 0.2233 0.2825"/>
+      <geometry><sphere radius="0.0955"/></geometry>
+    </collision>
+    <collision>
       <origin xyz="0.0341 -0.2233 0.0764"/>
       <geometry><sphere radius="0.0901"/></geometry>
     </collision>
@@ -59,11 +63,7 @@
     </collision>
     <collision>
       <origin xyz="0.0341 0.1546 0.2138"/>
-      <geometry><sphere radius="0.1552"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="0.0341 0.2233 0.2825"/>
-      <geometry><sphere radius="0.0904"/></geometry>
+      <geometry><sphere radius="0.1553"/></geometry>
     </collision>
     <collision>
       <origin xyz="0.0685 -0.1546 0.2138"/>
@@ -79,19 +79,19 @@
     </collision>
     <collision>
       <origin xyz="0.0685 0.1889 0.2482"/>
-      <geometry><sphere radius="0.1206"/></geometry>
+      <geometry><sphere radius="0.1209"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0685 0.2576 0.3512"/>
-      <geometry><sphere radius="0.0491"/></geometry>
+      <origin xyz="0.0685 0.2233 0.3169"/>
+      <geometry><sphere radius="0.0598"/></geometry>
     </collision>
     <collision>
       <origin xyz="0.1028 -0.1889 0.3169"/>
       <geometry><sphere radius="0.0526"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.1028 0.0859 0.1795"/>
-      <geometry><sphere radius="0.1924"/></geometry>
+      <origin xyz="0.1028 0.0859 0.2138"/>
+      <geometry><sphere radius="0.1594"/></geometry>
     </collision>
     <collision>
       <origin xyz="0.1028 0.1202 0.2138"/>
@@ -100,10 +100,6 @@
     <collision>
       <origin xyz="0.1028 0.1889 0.3169"/>
       <geometry><sphere radius="0.0511"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="0.1028 0.2233 0.3512"/>
-      <geometry><sphere radius="0.0315"/></geometry>
     </collision>
     <collision>
       <origin xyz="0.1372 -0.1546 0.2482"/>
@@ -119,7 +115,7 @@
     </collision>
     <collision>
       <origin xyz="0.1372 0.0172 0.1795"/>
-      <geometry><sphere radius="0.1952"/></geometry>
+      <geometry><sphere radius="0.1956"/></geometry>
     </collision>
     <collision>
       <origin xyz="0.1372 0.0859 0.1108"/>
@@ -131,7 +127,7 @@
     </collision>
     <collision>
       <origin xyz="0.1372 0.2233 0.3169"/>
-      <geometry><sphere radius="0.0649"/></geometry>
+      <geometry><sphere radius="0.0631"/></geometry>
     </collision>
     <collision>
       <origin xyz="0.1715 -0.1889 0.3169"/>
@@ -156,10 +152,6 @@
     <collision>
       <origin xyz="0.1871 0.1812 0.3333"/>
       <geometry><sphere radius="0.0610"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="0.0155 0.2406 0.3436"/>
-      <geometry><sphere radius="0.0480"/></geometry>
     </collision>
     <collision>
       <origin xyz="0.1406 -0.2193 0.3333"/>
@@ -198,8 +190,16 @@
       <geometry><sphere radius="0.1410"/></geometry>
     </collision>
     <collision>
+      <origin xyz="0.0654 0.2437 0.3480"/>
+      <geometry><sphere radius="0.0437"/></geometry>
+    </collision>
+    <collision>
       <origin xyz="0.0144 -0.2415 0.3334"/>
       <geometry><sphere radius="0.0705"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.1090 0.2320 0.3427"/>
+      <geometry><sphere radius="0.0402"/></geometry>
     </collision>
   </link>
   <joint name="r_wheel_joint" type="continuous">
@@ -238,106 +238,110 @@
     <limit effort="450" lower="0" upper="0.38615" velocity="0.1"/>
   </joint>
   <link name="torso_lift_link">
-    <!-- 43 spheres; protrusion <= 0.05 m -->
+    <!-- 44 spheres; protrusion <= 0.05 m -->
     <collision>
-      <origin xyz="-0.1547 -0.0538 0.0603"/>
-      <geometry><sphere radius="0.0758"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="-0.1278 0.1345 0.0603"/>
-      <geometry><sphere radius="0.0730"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="-0.1009 -0.1344 0.0603"/>
-      <geometry><sphere radius="0.0795"/></geometry>
+      <origin xyz="-0.1816 -0.0269 0.0603"/>
+      <geometry><sphere radius="0.0489"/></geometry>
     </collision>
     <collision>
       <origin xyz="-0.0740 -0.0807 0.2485"/>
-      <geometry><sphere radius="0.1308"/></geometry>
+      <geometry><sphere radius="0.1297"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0740 -0.0807 0.3292"/>
-      <geometry><sphere radius="0.1318"/></geometry>
+      <origin xyz="-0.0740 -0.0807 0.4368"/>
+      <geometry><sphere radius="0.1339"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.0740 -0.0807 0.5174"/>
+      <geometry><sphere radius="0.1238"/></geometry>
     </collision>
     <collision>
       <origin xyz="-0.0740 -0.0538 0.1679"/>
-      <geometry><sphere radius="0.1477"/></geometry>
+      <geometry><sphere radius="0.1491"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0740 -0.0538 0.4099"/>
-      <geometry><sphere radius="0.1514"/></geometry>
+      <origin xyz="-0.0740 -0.0538 0.3561"/>
+      <geometry><sphere radius="0.1462"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0740 -0.0538 0.4905"/>
-      <geometry><sphere radius="0.1473"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="-0.0740 0.0538 0.1948"/>
-      <geometry><sphere radius="0.1517"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="-0.0740 0.0538 0.2754"/>
+      <origin xyz="-0.0740 0.0000 0.4905"/>
       <geometry><sphere radius="0.1502"/></geometry>
     </collision>
     <collision>
+      <origin xyz="-0.0740 0.0538 0.2485"/>
+      <geometry><sphere radius="0.1458"/></geometry>
+    </collision>
+    <collision>
       <origin xyz="-0.0740 0.0538 0.3830"/>
-      <geometry><sphere radius="0.1251"/></geometry>
+      <geometry><sphere radius="0.1260"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0740 0.0538 0.4905"/>
-      <geometry><sphere radius="0.1368"/></geometry>
+      <origin xyz="-0.0740 0.0807 0.1679"/>
+      <geometry><sphere radius="0.1323"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0740 0.0807 0.3561"/>
-      <geometry><sphere radius="0.1267"/></geometry>
+      <origin xyz="-0.0740 0.0807 0.3292"/>
+      <geometry><sphere radius="0.1328"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0740 0.0807 0.4637"/>
-      <geometry><sphere radius="0.1240"/></geometry>
+      <origin xyz="-0.0740 0.0807 0.4905"/>
+      <geometry><sphere radius="0.1315"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.0740 0.1076 0.3830"/>
+      <geometry><sphere radius="0.1034"/></geometry>
     </collision>
     <collision>
       <origin xyz="-0.0471 -0.1076 0.0872"/>
-      <geometry><sphere radius="0.1038"/></geometry>
+      <geometry><sphere radius="0.1018"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0471 -0.0538 0.5174"/>
-      <geometry><sphere radius="0.1254"/></geometry>
+      <origin xyz="-0.0471 -0.1076 0.2754"/>
+      <geometry><sphere radius="0.1016"/></geometry>
     </collision>
     <collision>
       <origin xyz="-0.0471 0.0807 0.5174"/>
       <geometry><sphere radius="0.1207"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0471 0.1076 0.0872"/>
-      <geometry><sphere radius="0.1034"/></geometry>
+      <origin xyz="-0.0471 0.1076 0.4368"/>
+      <geometry><sphere radius="0.0915"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0471 0.1076 0.4099"/>
-      <geometry><sphere radius="0.0887"/></geometry>
+      <origin xyz="-0.0202 -0.0269 0.0872"/>
+      <geometry><sphere radius="0.0952"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0202 0.0000 0.0872"/>
-      <geometry><sphere radius="0.0965"/></geometry>
+      <origin xyz="-0.0202 -0.0269 0.5174"/>
+      <geometry><sphere radius="0.1227"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0066 -0.0538 0.0603"/>
-      <geometry><sphere radius="0.0682"/></geometry>
+      <origin xyz="-0.0202 0.0807 0.0872"/>
+      <geometry><sphere radius="0.0941"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0335 -0.1076 0.0334"/>
-      <geometry><sphere radius="0.0252"/></geometry>
+      <origin xyz="-0.0202 0.1345 0.0603"/>
+      <geometry><sphere radius="0.0737"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0335 0.0538 0.0334"/>
-      <geometry><sphere radius="0.0460"/></geometry>
+      <origin xyz="0.0066 -0.1344 0.0334"/>
+      <geometry><sphere radius="0.0440"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0335 0.1076 0.0334"/>
-      <geometry><sphere radius="0.0389"/></geometry>
+      <origin xyz="0.0335 -0.0807 0.0334"/>
+      <geometry><sphere radius="0.0413"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.0335 0.0269 0.0334"/>
+      <geometry><sphere radius="0.0496"/></geometry>
     </collision>
     <collision>
       <origin xyz="0.0604 -0.0269 0.2754"/>
       <geometry><sphere radius="0.0516"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.0604 0.0538 0.5712"/>
+      <geometry><sphere radius="0.0642"/></geometry>
     </collision>
     <collision>
       <origin xyz="0.1142 0.0000 0.2217"/>
@@ -361,15 +365,11 @@
     </collision>
     <collision>
       <origin xyz="0.1098 0.0146 0.5842"/>
-      <geometry><sphere radius="0.0684"/></geometry>
+      <geometry><sphere radius="0.0667"/></geometry>
     </collision>
     <collision>
       <origin xyz="0.0608 -0.0519 0.5801"/>
       <geometry><sphere radius="0.0691"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="0.0630 0.0749 0.5998"/>
-      <geometry><sphere radius="0.0521"/></geometry>
     </collision>
     <collision>
       <origin xyz="0.1575 -0.0191 0.2911"/>
@@ -380,16 +380,20 @@
       <geometry><sphere radius="0.0830"/></geometry>
     </collision>
     <collision>
+      <origin xyz="-0.1119 0.1249 0.0879"/>
+      <geometry><sphere radius="0.0921"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.1213 -0.0973 0.0783"/>
+      <geometry><sphere radius="0.0962"/></geometry>
+    </collision>
+    <collision>
       <origin xyz="0.1192 -0.0492 0.2893"/>
       <geometry><sphere radius="0.0196"/></geometry>
     </collision>
     <collision>
       <origin xyz="0.1543 0.0247 0.2960"/>
       <geometry><sphere radius="0.0307"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="0.0218 0.0139 0.5240"/>
-      <geometry><sphere radius="0.0924"/></geometry>
     </collision>
     <collision>
       <origin xyz="0.1308 0.0466 0.3004"/>
@@ -790,12 +794,12 @@
   <link name="r_gripper_finger_link">
     <!-- 2 spheres; protrusion <= 0.03 m -->
     <collision>
-      <origin xyz="-0.0146 -0.0019 0.0011"/>
-      <geometry><sphere radius="0.0302"/></geometry>
+      <origin xyz="-0.0146 -0.0153 0.0011"/>
+      <geometry><sphere radius="0.0290"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0189 -0.0153 -0.0011"/>
-      <geometry><sphere radius="0.0286"/></geometry>
+      <origin xyz="0.0189 -0.0019 -0.0011"/>
+      <geometry><sphere radius="0.0294"/></geometry>
     </collision>
   </link>
   <joint name="l_gripper_finger_joint" type="prismatic">
@@ -808,12 +812,12 @@
   <link name="l_gripper_finger_link">
     <!-- 2 spheres; protrusion <= 0.03 m -->
     <collision>
-      <origin xyz="-0.0146 0.0019 0.0011"/>
-      <geometry><sphere radius="0.0302"/></geometry>
+      <origin xyz="-0.0146 0.0153 0.0011"/>
+      <geometry><sphere radius="0.0290"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0189 0.0153 -0.0011"/>
-      <geometry><sphere radius="0.0286"/></geometry>
+      <origin xyz="0.0189 0.0019 -0.0011"/>
+      <geometry><sphere radius="0.0294"/></geometry>
     </collision>
   </link>
   <joint name="bellows_joint" type="prismatic">
@@ -826,56 +830,56 @@
   <link name="bellows_link">
     <!-- 13 spheres; protrusion <= 0.0475 m -->
     <collision>
-      <origin xyz="-0.0026 -0.1294 -0.0055"/>
-      <geometry><sphere radius="0.0652"/></geometry>
-    </collision>
-    <collision>
       <origin xyz="-0.0026 0.0990 -0.2643"/>
       <geometry><sphere radius="0.0768"/></geometry>
     </collision>
     <collision>
       <origin xyz="-0.0026 0.0990 -0.0055"/>
-      <geometry><sphere radius="0.0740"/></geometry>
+      <geometry><sphere radius="0.0768"/></geometry>
     </collision>
     <collision>
       <origin xyz="-0.0026 0.1142 -0.1730"/>
       <geometry><sphere radius="0.0763"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0009 -0.1085 -0.2506"/>
+      <origin xyz="0.0058 -0.0979 -0.2643"/>
+      <geometry><sphere radius="0.0795"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.0009 -0.1085 -0.1826"/>
       <geometry><sphere radius="0.0812"/></geometry>
     </collision>
     <collision>
+      <origin xyz="0.0040 -0.0945 -0.1009"/>
+      <geometry><sphere radius="0.0826"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.0004 -0.1109 -0.0192"/>
+      <geometry><sphere radius="0.0750"/></geometry>
+    </collision>
+    <collision>
       <origin xyz="0.0017 0.1050 -0.0804"/>
-      <geometry><sphere radius="0.0796"/></geometry>
+      <geometry><sphere radius="0.0813"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0028 -0.0998 -0.1519"/>
-      <geometry><sphere radius="0.0827"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="0.0053 -0.0887 -0.0804"/>
-      <geometry><sphere radius="0.0850"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="0.0050 0.0280 -0.2336"/>
-      <geometry><sphere radius="0.0854"/></geometry>
+      <origin xyz="0.0050 -0.0185 -0.2336"/>
+      <geometry><sphere radius="0.0853"/></geometry>
     </collision>
     <collision>
       <origin xyz="0.0050 0.0156 -0.0226"/>
-      <geometry><sphere radius="0.0850"/></geometry>
+      <geometry><sphere radius="0.0823"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0050 -0.0390 -0.2472"/>
-      <geometry><sphere radius="0.0817"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="0.0050 -0.0591 -0.0226"/>
-      <geometry><sphere radius="0.0822"/></geometry>
+      <origin xyz="0.0050 0.0308 -0.2336"/>
+      <geometry><sphere radius="0.0844"/></geometry>
     </collision>
     <collision>
       <origin xyz="0.0050 0.0144 -0.1451"/>
-      <geometry><sphere radius="0.0845"/></geometry>
+      <geometry><sphere radius="0.0853"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.0050 -0.0467 -0.0294"/>
+      <geometry><sphere radius="0.0849"/></geometry>
     </collision>
   </link>
   <joint name="bellows_joint2" type="fixed">
@@ -904,76 +908,76 @@
   <link name="torso_fixed_link">
     <!-- 18 spheres; protrusion <= 0.0475 m -->
     <collision>
-      <origin xyz="-0.1211 -0.0627 0.4004"/>
-      <geometry><sphere radius="0.0893"/></geometry>
+      <origin xyz="-0.1002 0.0000 0.0453"/>
+      <geometry><sphere radius="0.1088"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.1002 0.0000 0.0662"/>
-      <geometry><sphere radius="0.1153"/></geometry>
+      <origin xyz="-0.1002 0.0000 0.1497"/>
+      <geometry><sphere radius="0.1148"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0793 -0.1044 0.0244"/>
-      <geometry><sphere radius="0.0885"/></geometry>
+      <origin xyz="-0.1002 0.0000 0.3795"/>
+      <geometry><sphere radius="0.1093"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0584 -0.1253 0.1079"/>
-      <geometry><sphere radius="0.0609"/></geometry>
+      <origin xyz="-0.1002 0.0627 0.3795"/>
+      <geometry><sphere radius="0.1105"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0584 0.1253 0.1288"/>
-      <geometry><sphere radius="0.0731"/></geometry>
+      <origin xyz="-0.1002 0.0836 0.0453"/>
+      <geometry><sphere radius="0.1060"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0992 0.0676 0.0488"/>
-      <geometry><sphere radius="0.1144"/></geometry>
+      <origin xyz="-0.0793 -0.1253 0.0035"/>
+      <geometry><sphere radius="0.0644"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0936 0.0949 0.2316"/>
-      <geometry><sphere radius="0.1071"/></geometry>
+      <origin xyz="-0.0793 -0.1044 0.1288"/>
+      <geometry><sphere radius="0.0940"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0780 0.1085 0.3969"/>
-      <geometry><sphere radius="0.0917"/></geometry>
+      <origin xyz="-0.0793 0.1044 0.1288"/>
+      <geometry><sphere radius="0.0941"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0780 -0.1105 0.3978"/>
-      <geometry><sphere radius="0.0910"/></geometry>
+      <origin xyz="-0.0584 -0.1253 0.4004"/>
+      <geometry><sphere radius="0.0627"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.1002 -0.0196 0.3711"/>
-      <geometry><sphere radius="0.1134"/></geometry>
+      <origin xyz="-0.0961 -0.0817 0.0488"/>
+      <geometry><sphere radius="0.1103"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0792 0.1075 0.2928"/>
-      <geometry><sphere radius="0.0875"/></geometry>
+      <origin xyz="-0.0985 -0.1022 0.2220"/>
+      <geometry><sphere radius="0.0988"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.0961 -0.0817 0.3759"/>
+      <geometry><sphere radius="0.1104"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.0846 0.1101 0.3988"/>
+      <geometry><sphere radius="0.0864"/></geometry>
     </collision>
     <collision>
       <origin xyz="-0.0768 0.1099 0.0340"/>
-      <geometry><sphere radius="0.0913"/></geometry>
+      <geometry><sphere radius="0.0866"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.1002 -0.0106 0.2268"/>
+      <origin xyz="-0.1002 0.0106 0.2268"/>
       <geometry><sphere radius="0.1149"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.1002 -0.0624 0.0557"/>
-      <geometry><sphere radius="0.1151"/></geometry>
+      <origin xyz="-0.0952 -0.0881 0.2931"/>
+      <geometry><sphere radius="0.1091"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.1002 0.0593 0.3691"/>
-      <geometry><sphere radius="0.1142"/></geometry>
+      <origin xyz="-0.0898 0.0978 0.3121"/>
+      <geometry><sphere radius="0.1048"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0958 0.0849 0.1316"/>
-      <geometry><sphere radius="0.1100"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="-0.0952 -0.0881 0.1791"/>
-      <geometry><sphere radius="0.1090"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="-0.0867 -0.1009 0.2836"/>
-      <geometry><sphere radius="0.1015"/></geometry>
+      <origin xyz="-0.0897 0.0978 0.1981"/>
+      <geometry><sphere radius="0.1045"/></geometry>
     </collision>
   </link>
 </robot>
