@@ -8,198 +8,203 @@
      Bounded fit: no point of a link's spheres lies farther from its mesh than the bound
      in the link's comment (0.03 m, raised where the link's sphere cap binds);
      fewest spheres (set-cover LP/ILP over inner candidate centres). In the tucked pose
-     the arm's spheres stay 0.01 m from the body meshes and the body's 0.001 m from the arm's.
-     Centres rounded to 0.1 mm, radii up. 188 spheres. bellows_link2 duplicates bellows_link and has none. -->
+     the arm's spheres stay 0.013 m from the body meshes and the body's 0.001 m from the arm's.
+     Centres rounded to 0.1 mm, radii up. 198 spheres.
+     bellows_link2 duplicates bellows_link and has none. -->
 <robot name="fetch">
   <link name="base_link">
-    <!-- 47 spheres; protrusion <= 0.055 m -->
+    <!-- 48 spheres; protrusion <= 0.0475 m -->
     <collision>
-      <origin xyz="-0.2407 -0.0172 0.3169"/>
-      <geometry><sphere radius="0.0939"/></geometry>
+      <origin xyz="-0.2063 0.0515 0.2825"/>
+      <geometry><sphere radius="0.1222"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.2063 0.0515 0.0764"/>
-      <geometry><sphere radius="0.1267"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="-0.1033 -0.1546 0.1108"/>
-      <geometry><sphere radius="0.1515"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="-0.1033 0.0172 0.1795"/>
-      <geometry><sphere radius="0.2284"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="-0.0689 -0.1546 0.2482"/>
-      <geometry><sphere radius="0.1425"/></geometry>
+      <origin xyz="-0.1720 0.0515 0.1108"/>
+      <geometry><sphere radius="0.1525"/></geometry>
     </collision>
     <collision>
       <origin xyz="-0.0689 0.1546 0.2482"/>
-      <geometry><sphere radius="0.1532"/></geometry>
+      <geometry><sphere radius="0.1423"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0002 -0.0859 0.1795"/>
-      <geometry><sphere radius="0.1974"/></geometry>
+      <origin xyz="-0.0346 0.0172 0.1795"/>
+      <geometry><sphere radius="0.2093"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0002 0.2233 0.2825"/>
-      <geometry><sphere radius="0.0955"/></geometry>
+      <origin xyz="-0.0002 -0.2233 0.0764"/>
+      <geometry><sphere radius="0.0831"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0341 -0.2233 0.0764"/>
-      <geometry><sphere radius="0.0901"/></geometry>
+      <origin xyz="-0.0002 -0.1546 0.2482"/>
+      <geometry><sphere radius="0.1232"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0341 -0.1889 0.2482"/>
-      <geometry><sphere radius="0.1242"/></geometry>
+      <origin xyz="-0.0002 0.1202 0.2138"/>
+      <geometry><sphere radius="0.1604"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0341 0.0172 0.1795"/>
-      <geometry><sphere radius="0.1926"/></geometry>
+      <origin xyz="-0.0002 0.1546 0.1108"/>
+      <geometry><sphere radius="0.1437"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0341 0.0859 0.1795"/>
-      <geometry><sphere radius="0.1892"/></geometry>
+      <origin xyz="-0.0002 0.2233 0.3169"/>
+      <geometry><sphere radius="0.0707"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0341 0.1546 0.2138"/>
-      <geometry><sphere radius="0.1553"/></geometry>
+      <origin xyz="0.0341 -0.2233 0.3169"/>
+      <geometry><sphere radius="0.0740"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0685 -0.1546 0.2138"/>
-      <geometry><sphere radius="0.1549"/></geometry>
+      <origin xyz="0.0341 -0.0859 0.1795"/>
+      <geometry><sphere radius="0.1980"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0685 -0.1202 0.1795"/>
-      <geometry><sphere radius="0.1899"/></geometry>
+      <origin xyz="0.0341 0.1889 0.2825"/>
+      <geometry><sphere radius="0.0887"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0685 -0.0515 0.1795"/>
+      <origin xyz="0.0685 -0.1546 0.2482"/>
+      <geometry><sphere radius="0.1236"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.0685 -0.0172 0.1795"/>
       <geometry><sphere radius="0.1898"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0685 0.1889 0.2482"/>
-      <geometry><sphere radius="0.1209"/></geometry>
+      <origin xyz="0.0685 0.0515 0.1795"/>
+      <geometry><sphere radius="0.1910"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0685 0.2233 0.3169"/>
-      <geometry><sphere radius="0.0598"/></geometry>
+      <origin xyz="0.0685 0.1202 0.2138"/>
+      <geometry><sphere radius="0.1574"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.1028 -0.1889 0.3169"/>
-      <geometry><sphere radius="0.0526"/></geometry>
+      <origin xyz="0.0685 0.1889 0.3169"/>
+      <geometry><sphere radius="0.0562"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.1028 0.0859 0.2138"/>
-      <geometry><sphere radius="0.1594"/></geometry>
+      <origin xyz="0.1028 -0.2233 0.3169"/>
+      <geometry><sphere radius="0.0673"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.1028 0.1202 0.2138"/>
-      <geometry><sphere radius="0.1594"/></geometry>
+      <origin xyz="0.1028 -0.1546 0.2482"/>
+      <geometry><sphere radius="0.1229"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.1028 0.1889 0.3169"/>
-      <geometry><sphere radius="0.0511"/></geometry>
+      <origin xyz="0.1028 0.1546 0.1108"/>
+      <geometry><sphere radius="0.1452"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.1028 0.1546 0.2482"/>
+      <geometry><sphere radius="0.1226"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.1028 0.2233 0.3169"/>
+      <geometry><sphere radius="0.0647"/></geometry>
     </collision>
     <collision>
       <origin xyz="0.1372 -0.1546 0.2482"/>
-      <geometry><sphere radius="0.1217"/></geometry>
+      <geometry><sphere radius="0.1187"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.1372 -0.1202 0.2482"/>
-      <geometry><sphere radius="0.1228"/></geometry>
+      <origin xyz="0.1372 -0.0859 0.2138"/>
+      <geometry><sphere radius="0.1617"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.1372 -0.0515 0.2138"/>
-      <geometry><sphere radius="0.1607"/></geometry>
+      <origin xyz="0.1372 0.1202 0.2482"/>
+      <geometry><sphere radius="0.1313"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.1372 0.0172 0.1795"/>
-      <geometry><sphere radius="0.1956"/></geometry>
+      <origin xyz="0.1715 0.0172 0.2482"/>
+      <geometry><sphere radius="0.1448"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.1372 0.0859 0.1108"/>
-      <geometry><sphere radius="0.1642"/></geometry>
+      <origin xyz="0.2402 -0.0515 0.3169"/>
+      <geometry><sphere radius="0.0794"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.1372 0.1546 0.2482"/>
-      <geometry><sphere radius="0.1218"/></geometry>
+      <origin xyz="0.2336 0.1129 0.3331"/>
+      <geometry><sphere radius="0.0699"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.1372 0.2233 0.3169"/>
-      <geometry><sphere radius="0.0631"/></geometry>
+      <origin xyz="0.2341 -0.1138 0.3333"/>
+      <geometry><sphere radius="0.0724"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.1715 -0.1889 0.3169"/>
-      <geometry><sphere radius="0.0623"/></geometry>
+      <origin xyz="0.2110 -0.1524 0.3333"/>
+      <geometry><sphere radius="0.0704"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.2059 -0.1202 0.3169"/>
-      <geometry><sphere radius="0.0850"/></geometry>
+      <origin xyz="0.1993 0.1688 0.3286"/>
+      <geometry><sphere radius="0.0615"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.2059 0.0859 0.3169"/>
-      <geometry><sphere radius="0.0930"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="0.2402 -0.0172 0.0764"/>
-      <geometry><sphere radius="0.0994"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="0.2402 -0.0172 0.3169"/>
-      <geometry><sphere radius="0.0899"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="0.1871 0.1812 0.3333"/>
-      <geometry><sphere radius="0.0610"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="0.1406 -0.2193 0.3333"/>
+      <origin xyz="0.0654 0.2434 0.3408"/>
       <geometry><sphere radius="0.0490"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.2236 -0.0865 0.0516"/>
-      <geometry><sphere radius="0.0959"/></geometry>
+      <origin xyz="0.1528 -0.2179 0.3397"/>
+      <geometry><sphere radius="0.0560"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.1056 -0.2375 0.3384"/>
-      <geometry><sphere radius="0.0531"/></geometry>
+      <origin xyz="0.1516 0.2168 0.3385"/>
+      <geometry><sphere radius="0.0530"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0604 0.1609 0.1136"/>
-      <geometry><sphere radius="0.1538"/></geometry>
+      <origin xyz="-0.1483 -0.0569 0.1271"/>
+      <geometry><sphere radius="0.1720"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.1271 -0.1189 0.1142"/>
-      <geometry><sphere radius="0.1637"/></geometry>
+      <origin xyz="0.2167 -0.0963 0.0680"/>
+      <geometry><sphere radius="0.0859"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0787 0.1097 0.1534"/>
-      <geometry><sphere radius="0.2049"/></geometry>
+      <origin xyz="0.1793 -0.0419 0.1098"/>
+      <geometry><sphere radius="0.1466"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.1704 0.0936 0.2661"/>
-      <geometry><sphere radius="0.1447"/></geometry>
+      <origin xyz="-0.0981 0.1325 0.1280"/>
+      <geometry><sphere radius="0.1677"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0829 -0.2075 0.3319"/>
-      <geometry><sphere radius="0.0423"/></geometry>
+      <origin xyz="-0.0800 -0.1083 0.1533"/>
+      <geometry><sphere radius="0.1983"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.1673 -0.1101 0.2718"/>
-      <geometry><sphere radius="0.1410"/></geometry>
+      <origin xyz="0.1507 0.0590 0.1243"/>
+      <geometry><sphere radius="0.1659"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0654 0.2437 0.3480"/>
-      <geometry><sphere radius="0.0437"/></geometry>
+      <origin xyz="-0.1959 -0.0875 0.2868"/>
+      <geometry><sphere radius="0.1168"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0144 -0.2415 0.3334"/>
-      <geometry><sphere radius="0.0705"/></geometry>
+      <origin xyz="-0.0350 -0.2110 0.2753"/>
+      <geometry><sphere radius="0.0986"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.1090 0.2320 0.3427"/>
+      <origin xyz="0.1110 -0.1530 0.1084"/>
+      <geometry><sphere radius="0.1433"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.1140 -0.1331 0.2550"/>
+      <geometry><sphere radius="0.1504"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.1290 -0.1710 0.3319"/>
       <geometry><sphere radius="0.0402"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.1472 0.1118 0.2551"/>
+      <geometry><sphere radius="0.1492"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.1673 -0.0341 0.2425"/>
+      <geometry><sphere radius="0.1625"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.2707 0.0380 0.3465"/>
+      <geometry><sphere radius="0.0510"/></geometry>
     </collision>
   </link>
   <joint name="r_wheel_joint" type="continuous">
@@ -238,94 +243,114 @@
     <limit effort="450" lower="0" upper="0.38615" velocity="0.1"/>
   </joint>
   <link name="torso_lift_link">
-    <!-- 44 spheres; protrusion <= 0.05 m -->
+    <!-- 42 spheres; protrusion <= 0.045 m -->
     <collision>
-      <origin xyz="-0.1816 -0.0269 0.0603"/>
-      <geometry><sphere radius="0.0489"/></geometry>
+      <origin xyz="-0.1547 0.0538 0.0603"/>
+      <geometry><sphere radius="0.0728"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0740 -0.0807 0.2485"/>
-      <geometry><sphere radius="0.1297"/></geometry>
+      <origin xyz="-0.1009 -0.1076 0.0872"/>
+      <geometry><sphere radius="0.1024"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0740 -0.0807 0.4368"/>
-      <geometry><sphere radius="0.1339"/></geometry>
+      <origin xyz="-0.1009 -0.0807 0.2754"/>
+      <geometry><sphere radius="0.1002"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0740 -0.0807 0.5174"/>
-      <geometry><sphere radius="0.1238"/></geometry>
+      <origin xyz="-0.1009 0.0807 0.3830"/>
+      <geometry><sphere radius="0.1180"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0740 -0.0538 0.1679"/>
-      <geometry><sphere radius="0.1491"/></geometry>
+      <origin xyz="-0.0740 -0.0807 0.3830"/>
+      <geometry><sphere radius="0.1260"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0740 -0.0538 0.3561"/>
-      <geometry><sphere radius="0.1462"/></geometry>
+      <origin xyz="-0.0740 -0.0538 0.1948"/>
+      <geometry><sphere radius="0.1442"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0740 0.0000 0.4905"/>
-      <geometry><sphere radius="0.1502"/></geometry>
+      <origin xyz="-0.0740 -0.0538 0.3292"/>
+      <geometry><sphere radius="0.1441"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.0740 -0.0538 0.4905"/>
+      <geometry><sphere radius="0.1453"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.0740 0.0269 0.3830"/>
+      <geometry><sphere radius="0.1352"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.0740 0.0538 0.1410"/>
+      <geometry><sphere radius="0.1425"/></geometry>
     </collision>
     <collision>
       <origin xyz="-0.0740 0.0538 0.2485"/>
       <geometry><sphere radius="0.1458"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0740 0.0538 0.3830"/>
-      <geometry><sphere radius="0.1260"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="-0.0740 0.0807 0.1679"/>
-      <geometry><sphere radius="0.1323"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="-0.0740 0.0807 0.3292"/>
-      <geometry><sphere radius="0.1328"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="-0.0740 0.0807 0.4905"/>
-      <geometry><sphere radius="0.1315"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="-0.0740 0.1076 0.3830"/>
-      <geometry><sphere radius="0.1034"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="-0.0471 -0.1076 0.0872"/>
-      <geometry><sphere radius="0.1018"/></geometry>
+      <origin xyz="-0.0740 0.0538 0.4905"/>
+      <geometry><sphere radius="0.1400"/></geometry>
     </collision>
     <collision>
       <origin xyz="-0.0471 -0.1076 0.2754"/>
-      <geometry><sphere radius="0.1016"/></geometry>
+      <geometry><sphere radius="0.1021"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.0471 -0.1076 0.4368"/>
+      <geometry><sphere radius="0.0903"/></geometry>
     </collision>
     <collision>
       <origin xyz="-0.0471 0.0807 0.5174"/>
-      <geometry><sphere radius="0.1207"/></geometry>
+      <geometry><sphere radius="0.1159"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0471 0.1076 0.4368"/>
-      <geometry><sphere radius="0.0915"/></geometry>
+      <origin xyz="-0.0471 0.1076 0.0872"/>
+      <geometry><sphere radius="0.0966"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.0471 0.1076 0.1948"/>
+      <geometry><sphere radius="0.0969"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.0471 0.1076 0.3292"/>
+      <geometry><sphere radius="0.1003"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.0471 0.1076 0.4099"/>
+      <geometry><sphere radius="0.0902"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.0202 -0.1344 0.0603"/>
+      <geometry><sphere radius="0.0650"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.0202 -0.1344 0.5712"/>
+      <geometry><sphere radius="0.0504"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.0202 -0.1076 0.1410"/>
+      <geometry><sphere radius="0.0819"/></geometry>
     </collision>
     <collision>
       <origin xyz="-0.0202 -0.0269 0.0872"/>
-      <geometry><sphere radius="0.0952"/></geometry>
+      <geometry><sphere radius="0.0950"/></geometry>
     </collision>
     <collision>
       <origin xyz="-0.0202 -0.0269 0.5174"/>
       <geometry><sphere radius="0.1227"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0202 0.0807 0.0872"/>
-      <geometry><sphere radius="0.0941"/></geometry>
+      <origin xyz="-0.0202 0.1345 0.4368"/>
+      <geometry><sphere radius="0.0642"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0202 0.1345 0.0603"/>
-      <geometry><sphere radius="0.0737"/></geometry>
+      <origin xyz="0.0066 -0.1076 0.0603"/>
+      <geometry><sphere radius="0.0508"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0066 -0.1344 0.0334"/>
-      <geometry><sphere radius="0.0440"/></geometry>
+      <origin xyz="0.0066 0.1345 0.0334"/>
+      <geometry><sphere radius="0.0496"/></geometry>
     </collision>
     <collision>
       <origin xyz="0.0335 -0.0807 0.0334"/>
@@ -333,87 +358,59 @@
     </collision>
     <collision>
       <origin xyz="0.0335 0.0269 0.0334"/>
-      <geometry><sphere radius="0.0496"/></geometry>
+      <geometry><sphere radius="0.0467"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0604 -0.0269 0.2754"/>
-      <geometry><sphere radius="0.0516"/></geometry>
+      <origin xyz="0.0335 0.0538 0.5712"/>
+      <geometry><sphere radius="0.0649"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0604 0.0538 0.5712"/>
-      <geometry><sphere radius="0.0642"/></geometry>
+      <origin xyz="0.1142 -0.0269 0.5981"/>
+      <geometry><sphere radius="0.0443"/></geometry>
     </collision>
     <collision>
       <origin xyz="0.1142 0.0000 0.2217"/>
-      <geometry><sphere radius="0.0672"/></geometry>
+      <geometry><sphere radius="0.0676"/></geometry>
     </collision>
     <collision>
       <origin xyz="0.1142 0.0000 0.2754"/>
-      <geometry><sphere radius="0.0631"/></geometry>
+      <geometry><sphere radius="0.0664"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.1411 0.0000 0.2485"/>
-      <geometry><sphere radius="0.0622"/></geometry>
+      <origin xyz="0.1411 0.0000 0.2754"/>
+      <geometry><sphere radius="0.0610"/></geometry>
     </collision>
     <collision>
       <origin xyz="0.1680 0.0000 0.1948"/>
       <geometry><sphere radius="0.0378"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.1318 0.0315 0.0810"/>
-      <geometry><sphere radius="0.1017"/></geometry>
+      <origin xyz="-0.1318 -0.0315 0.0810"/>
+      <geometry><sphere radius="0.0947"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.1098 0.0146 0.5842"/>
-      <geometry><sphere radius="0.0667"/></geometry>
+      <origin xyz="0.1024 0.0274 0.5834"/>
+      <geometry><sphere radius="0.0637"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0608 -0.0519 0.5801"/>
-      <geometry><sphere radius="0.0691"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="0.1575 -0.0191 0.2911"/>
-      <geometry><sphere radius="0.0489"/></geometry>
+      <origin xyz="0.0589 -0.0557 0.5807"/>
+      <geometry><sphere radius="0.0651"/></geometry>
     </collision>
     <collision>
       <origin xyz="0.0724 0.0108 0.2239"/>
-      <geometry><sphere radius="0.0830"/></geometry>
+      <geometry><sphere radius="0.0811"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.0737 -0.0287 0.2638"/>
+      <geometry><sphere radius="0.0485"/></geometry>
     </collision>
     <collision>
       <origin xyz="-0.1119 0.1249 0.0879"/>
-      <geometry><sphere radius="0.0921"/></geometry>
+      <geometry><sphere radius="0.0873"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.1213 -0.0973 0.0783"/>
-      <geometry><sphere radius="0.0962"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="0.1192 -0.0492 0.2893"/>
-      <geometry><sphere radius="0.0196"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="0.1543 0.0247 0.2960"/>
-      <geometry><sphere radius="0.0307"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="0.1308 0.0466 0.3004"/>
-      <geometry><sphere radius="0.0138"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="0.1372 0.0453 0.3002"/>
-      <geometry><sphere radius="0.0136"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="0.1271 0.0513 0.2975"/>
-      <geometry><sphere radius="0.0093"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="0.1256 0.0511 0.2996"/>
-      <geometry><sphere radius="0.0094"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="0.1294 0.0508 0.2954"/>
-      <geometry><sphere radius="0.0093"/></geometry>
+      <origin xyz="0.0089 0.0722 0.0445"/>
+      <geometry><sphere radius="0.0589"/></geometry>
     </collision>
   </link>
   <joint name="head_pan_joint" type="revolute">
@@ -584,22 +581,30 @@
     <limit effort="131.76" lower="-1.221" upper="1.518" velocity="1.454"/>
   </joint>
   <link name="shoulder_lift_link">
-    <!-- 4 spheres; protrusion <= 0.03 m -->
+    <!-- 6 spheres; protrusion <= 0.03 m -->
     <collision>
-      <origin xyz="0.1225 -0.0019 0.0014"/>
-      <geometry><sphere radius="0.0769"/></geometry>
+      <origin xyz="0.1586 -0.0061 -0.0359"/>
+      <geometry><sphere radius="0.0412"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.1396 -0.0192 -0.0004"/>
+      <geometry><sphere radius="0.0611"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.0503 0.0199 0.0005"/>
+      <geometry><sphere radius="0.0797"/></geometry>
     </collision>
     <collision>
       <origin xyz="-0.0096 0.0312 -0.0177"/>
-      <geometry><sphere radius="0.0690"/></geometry>
+      <geometry><sphere radius="0.0666"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0068 0.0312 0.0192"/>
-      <geometry><sphere radius="0.0687"/></geometry>
+      <origin xyz="-0.0106 0.0312 0.0173"/>
+      <geometry><sphere radius="0.0678"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0564 0.0177 -0.0021"/>
-      <geometry><sphere radius="0.0791"/></geometry>
+      <origin xyz="0.1213 0.0102 0.0051"/>
+      <geometry><sphere radius="0.0767"/></geometry>
     </collision>
   </link>
   <joint name="upperarm_roll_joint" type="continuous">
@@ -612,16 +617,16 @@
   <link name="upperarm_roll_link">
     <!-- 3 spheres; protrusion <= 0.03 m -->
     <collision>
-      <origin xyz="0.0735 -0.0192 0.0000"/>
-      <geometry><sphere radius="0.0776"/></geometry>
+      <origin xyz="0.1290 -0.0272 -0.0013"/>
+      <geometry><sphere radius="0.0712"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.1334 -0.0292 0.0000"/>
-      <geometry><sphere radius="0.0705"/></geometry>
+      <origin xyz="0.0026 -0.0011 -0.0020"/>
+      <geometry><sphere radius="0.0795"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0012 0.0015 0.0011"/>
-      <geometry><sphere radius="0.0780"/></geometry>
+      <origin xyz="0.0791 -0.0221 0.0049"/>
+      <geometry><sphere radius="0.0750"/></geometry>
     </collision>
   </link>
   <joint name="elbow_flex_joint" type="revolute">
@@ -632,29 +637,41 @@
     <limit effort="66.18" lower="-2.251" upper="2.251" velocity="1.521"/>
   </joint>
   <link name="elbow_flex_link">
-    <!-- 6 spheres; protrusion <= 0.03 m -->
+    <!-- 9 spheres; protrusion <= 0.03 m -->
     <collision>
-      <origin xyz="0.0765 0.0190 0.0000"/>
-      <geometry><sphere radius="0.0678"/></geometry>
+      <origin xyz="0.0667 -0.0005 0.0000"/>
+      <geometry><sphere radius="0.0653"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.0765 0.0287 0.0000"/>
+      <geometry><sphere radius="0.0644"/></geometry>
     </collision>
     <collision>
       <origin xyz="0.1544 -0.0102 0.0292"/>
-      <geometry><sphere radius="0.0382"/></geometry>
+      <geometry><sphere radius="0.0353"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.1544 0.0287 0.0195"/>
-      <geometry><sphere radius="0.0402"/></geometry>
+      <origin xyz="0.1544 0.0190 0.0195"/>
+      <geometry><sphere radius="0.0395"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.1216 -0.0025 -0.0060"/>
-      <geometry><sphere radius="0.0733"/></geometry>
+      <origin xyz="0.0093 0.0657 0.0412"/>
+      <geometry><sphere radius="0.0232"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0018 0.0289 -0.0010"/>
-      <geometry><sphere radius="0.0700"/></geometry>
+      <origin xyz="0.1391 -0.0237 -0.0055"/>
+      <geometry><sphere radius="0.0550"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0367 0.0223 -0.0040"/>
+      <origin xyz="-0.0042 0.0292 -0.0016"/>
+      <geometry><sphere radius="0.0675"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.1209 0.0055 -0.0073"/>
+      <geometry><sphere radius="0.0707"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.0269 0.0243 -0.0071"/>
       <geometry><sphere radius="0.0725"/></geometry>
     </collision>
   </link>
@@ -666,38 +683,42 @@
     <limit effort="29.35" velocity="1.571"/>
   </joint>
   <link name="forearm_roll_link">
-    <!-- 8 spheres; protrusion <= 0.03 m -->
+    <!-- 9 spheres; protrusion <= 0.03 m -->
     <collision>
-      <origin xyz="-0.0286 -0.0037 0.0321"/>
-      <geometry><sphere radius="0.0325"/></geometry>
+      <origin xyz="-0.0286 0.0146 0.0321"/>
+      <geometry><sphere radius="0.0304"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0286 0.0146 -0.0412"/>
-      <geometry><sphere radius="0.0296"/></geometry>
+      <origin xyz="-0.0194 -0.0129 0.0321"/>
+      <geometry><sphere radius="0.0318"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0025 0.0220 0.0054"/>
+      <origin xyz="0.1181 -0.0679 0.0138"/>
+      <geometry><sphere radius="0.0465"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.1272 -0.0587 0.0046"/>
       <geometry><sphere radius="0.0580"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0127 -0.0199 -0.0073"/>
-      <geometry><sphere radius="0.0733"/></geometry>
+      <origin xyz="0.1456 -0.0679 -0.0321"/>
+      <geometry><sphere radius="0.0429"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0645 -0.0368 -0.0050"/>
+      <origin xyz="0.0877 -0.0470 -0.0068"/>
+      <geometry><sphere radius="0.0693"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.0449 -0.0308 -0.0072"/>
+      <geometry><sphere radius="0.0706"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.0101 -0.0182 -0.0083"/>
       <geometry><sphere radius="0.0713"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.1364 -0.0606 -0.0079"/>
-      <geometry><sphere radius="0.0559"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="0.1108 -0.0532 0.0020"/>
-      <geometry><sphere radius="0.0635"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="0.1466 -0.0709 0.0355"/>
-      <geometry><sphere radius="0.0300"/></geometry>
+      <origin xyz="0.0042 0.0103 -0.0044"/>
+      <geometry><sphere radius="0.0658"/></geometry>
     </collision>
   </link>
   <joint name="wrist_flex_joint" type="revolute">
@@ -708,30 +729,38 @@
     <limit effort="25.7" lower="-2.16" upper="2.16" velocity="2.268"/>
   </joint>
   <link name="wrist_flex_link">
-    <!-- 6 spheres; protrusion <= 0.03 m -->
+    <!-- 8 spheres; protrusion <= 0.03 m -->
     <collision>
-      <origin xyz="-0.0014 0.0354 0.0000"/>
-      <geometry><sphere radius="0.0610"/></geometry>
+      <origin xyz="-0.0207 -0.0416 0.0000"/>
+      <geometry><sphere radius="0.0416"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0178 0.0065 0.0000"/>
-      <geometry><sphere radius="0.0814"/></geometry>
+      <origin xyz="-0.0111 0.0450 -0.0096"/>
+      <geometry><sphere radius="0.0476"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0451 -0.0470 -0.0021"/>
-      <geometry><sphere radius="0.0199"/></geometry>
+      <origin xyz="-0.0111 0.0450 0.0096"/>
+      <geometry><sphere radius="0.0489"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.0082 -0.0127 0.0096"/>
+      <geometry><sphere radius="0.0694"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.0178 0.0161 0.0000"/>
+      <geometry><sphere radius="0.0775"/></geometry>
     </collision>
     <collision>
       <origin xyz="0.0667 -0.0037 -0.0028"/>
       <geometry><sphere radius="0.0788"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0151 -0.0364 -0.0305"/>
-      <geometry><sphere radius="0.0473"/></geometry>
+      <origin xyz="-0.0026 -0.0275 -0.0246"/>
+      <geometry><sphere radius="0.0544"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0069 -0.0231 0.0194"/>
-      <geometry><sphere radius="0.0591"/></geometry>
+      <origin xyz="-0.0348 -0.0462 0.0199"/>
+      <geometry><sphere radius="0.0283"/></geometry>
     </collision>
   </link>
   <joint name="wrist_roll_joint" type="continuous">
@@ -744,20 +773,20 @@
   <link name="wrist_roll_link">
     <!-- 4 spheres; protrusion <= 0.03 m -->
     <collision>
-      <origin xyz="-0.0045 -0.0300 -0.0027"/>
+      <origin xyz="-0.0045 0.0027 -0.0300"/>
       <geometry><sphere radius="0.0477"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0067 0.0051 -0.0342"/>
+      <origin xyz="-0.0041 0.0325 0.0053"/>
+      <geometry><sphere radius="0.0479"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.0041 -0.0089 0.0316"/>
+      <geometry><sphere radius="0.0484"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.0067 -0.0343 -0.0022"/>
       <geometry><sphere radius="0.0460"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="-0.0030 0.0282 0.0070"/>
-      <geometry><sphere radius="0.0495"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="-0.0067 -0.0106 0.0328"/>
-      <geometry><sphere radius="0.0459"/></geometry>
     </collision>
   </link>
   <joint name="gripper_axis" type="fixed">
@@ -828,58 +857,62 @@
     <limit effort="5" lower="0" upper="0.4" velocity="0.1"/>
   </joint>
   <link name="bellows_link">
-    <!-- 13 spheres; protrusion <= 0.0475 m -->
+    <!-- 14 spheres; protrusion <= 0.045 m -->
     <collision>
-      <origin xyz="-0.0026 0.0990 -0.2643"/>
-      <geometry><sphere radius="0.0768"/></geometry>
+      <origin xyz="-0.0026 -0.1142 -0.2643"/>
+      <geometry><sphere radius="0.0718"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0026 0.0990 -0.0055"/>
-      <geometry><sphere radius="0.0768"/></geometry>
+      <origin xyz="-0.0026 -0.1142 -0.0207"/>
+      <geometry><sphere radius="0.0728"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.0026 0.1142 -0.2491"/>
+      <geometry><sphere radius="0.0740"/></geometry>
     </collision>
     <collision>
       <origin xyz="-0.0026 0.1142 -0.1730"/>
-      <geometry><sphere radius="0.0763"/></geometry>
+      <geometry><sphere radius="0.0736"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0058 -0.0979 -0.2643"/>
-      <geometry><sphere radius="0.0795"/></geometry>
+      <origin xyz="-0.0026 0.1142 -0.0055"/>
+      <geometry><sphere radius="0.0715"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0009 -0.1085 -0.1826"/>
-      <geometry><sphere radius="0.0812"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="0.0040 -0.0945 -0.1009"/>
-      <geometry><sphere radius="0.0826"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="0.0004 -0.1109 -0.0192"/>
+      <origin xyz="0.0126 -0.0533 -0.0055"/>
       <geometry><sphere radius="0.0750"/></geometry>
     </collision>
     <collision>
+      <origin xyz="0.0074 -0.0311 -0.2622"/>
+      <geometry><sphere radius="0.0805"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="0.0074 0.0311 -0.0076"/>
+      <geometry><sphere radius="0.0791"/></geometry>
+    </collision>
+    <collision>
       <origin xyz="0.0017 0.1050 -0.0804"/>
-      <geometry><sphere radius="0.0813"/></geometry>
+      <geometry><sphere radius="0.0781"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0050 -0.0185 -0.2336"/>
-      <geometry><sphere radius="0.0853"/></geometry>
+      <origin xyz="0.0040 -0.0945 -0.1826"/>
+      <geometry><sphere radius="0.0812"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0050 0.0156 -0.0226"/>
-      <geometry><sphere radius="0.0823"/></geometry>
+      <origin xyz="0.0050 -0.0103 -0.1043"/>
+      <geometry><sphere radius="0.0824"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0050 0.0308 -0.2336"/>
-      <geometry><sphere radius="0.0844"/></geometry>
+      <origin xyz="0.0050 0.0591 -0.2472"/>
+      <geometry><sphere radius="0.0806"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0050 0.0144 -0.1451"/>
-      <geometry><sphere radius="0.0853"/></geometry>
+      <origin xyz="0.0050 0.0218 -0.1655"/>
+      <geometry><sphere radius="0.0819"/></geometry>
     </collision>
     <collision>
-      <origin xyz="0.0050 -0.0467 -0.0294"/>
-      <geometry><sphere radius="0.0849"/></geometry>
+      <origin xyz="0.0036 -0.0965 -0.1043"/>
+      <geometry><sphere radius="0.0814"/></geometry>
     </collision>
   </link>
   <joint name="bellows_joint2" type="fixed">
@@ -906,78 +939,86 @@
     <origin xyz="-0.086875 0 0.377425" rpy="0 0 0"/>
   </joint>
   <link name="torso_fixed_link">
-    <!-- 18 spheres; protrusion <= 0.0475 m -->
+    <!-- 20 spheres; protrusion <= 0.045 m -->
     <collision>
-      <origin xyz="-0.1002 0.0000 0.0453"/>
-      <geometry><sphere radius="0.1088"/></geometry>
+      <origin xyz="-0.1002 -0.0209 0.2750"/>
+      <geometry><sphere radius="0.1107"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.1002 0.0000 0.1497"/>
-      <geometry><sphere radius="0.1148"/></geometry>
+      <origin xyz="-0.1002 0.0209 0.3795"/>
+      <geometry><sphere radius="0.1074"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.1002 0.0000 0.3795"/>
-      <geometry><sphere radius="0.1093"/></geometry>
+      <origin xyz="-0.1002 0.0418 0.1497"/>
+      <geometry><sphere radius="0.1116"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.1002 0.0627 0.3795"/>
-      <geometry><sphere radius="0.1105"/></geometry>
+      <origin xyz="-0.0584 -0.1253 0.1079"/>
+      <geometry><sphere radius="0.0573"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.1002 0.0836 0.0453"/>
-      <geometry><sphere radius="0.1060"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="-0.0793 -0.1253 0.0035"/>
-      <geometry><sphere radius="0.0644"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="-0.0793 -0.1044 0.1288"/>
-      <geometry><sphere radius="0.0940"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="-0.0793 0.1044 0.1288"/>
-      <geometry><sphere radius="0.0941"/></geometry>
-    </collision>
-    <collision>
-      <origin xyz="-0.0584 -0.1253 0.4004"/>
-      <geometry><sphere radius="0.0627"/></geometry>
+      <origin xyz="-0.0375 -0.1462 0.2124"/>
+      <geometry><sphere radius="0.0499"/></geometry>
     </collision>
     <collision>
       <origin xyz="-0.0961 -0.0817 0.0488"/>
-      <geometry><sphere radius="0.1103"/></geometry>
+      <geometry><sphere radius="0.1079"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0985 -0.1022 0.2220"/>
-      <geometry><sphere radius="0.0988"/></geometry>
+      <origin xyz="-0.1004 -0.0641 0.3759"/>
+      <geometry><sphere radius="0.1115"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0961 -0.0817 0.3759"/>
-      <geometry><sphere radius="0.1104"/></geometry>
+      <origin xyz="-0.0780 -0.1105 0.3978"/>
+      <geometry><sphere radius="0.0869"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.0562 -0.1311 0.0342"/>
+      <geometry><sphere radius="0.0670"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.0952 0.0950 0.2260"/>
+      <geometry><sphere radius="0.1026"/></geometry>
     </collision>
     <collision>
       <origin xyz="-0.0846 0.1101 0.3988"/>
-      <geometry><sphere radius="0.0864"/></geometry>
+      <geometry><sphere radius="0.0874"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0768 0.1099 0.0340"/>
-      <geometry><sphere radius="0.0866"/></geometry>
+      <origin xyz="-0.1054 0.0457 0.0444"/>
+      <geometry><sphere radius="0.1045"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.1002 0.0106 0.2268"/>
-      <geometry><sphere radius="0.1149"/></geometry>
+      <origin xyz="-0.1002 -0.0166 0.0536"/>
+      <geometry><sphere radius="0.1119"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0952 -0.0881 0.2931"/>
-      <geometry><sphere radius="0.1091"/></geometry>
+      <origin xyz="-0.0520 0.1362 0.0272"/>
+      <geometry><sphere radius="0.0603"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.0944 0.0914 0.0557"/>
+      <geometry><sphere radius="0.1069"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.0812 -0.1073 0.3026"/>
+      <geometry><sphere radius="0.0924"/></geometry>
     </collision>
     <collision>
       <origin xyz="-0.0898 0.0978 0.3121"/>
-      <geometry><sphere radius="0.1048"/></geometry>
+      <geometry><sphere radius="0.1003"/></geometry>
     </collision>
     <collision>
-      <origin xyz="-0.0897 0.0978 0.1981"/>
-      <geometry><sphere radius="0.1045"/></geometry>
+      <origin xyz="-0.0952 -0.0881 0.1791"/>
+      <geometry><sphere radius="0.1066"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.0897 0.0978 0.1411"/>
+      <geometry><sphere radius="0.0974"/></geometry>
+    </collision>
+    <collision>
+      <origin xyz="-0.1623 0.0729 0.4337"/>
+      <geometry><sphere radius="0.0489"/></geometry>
     </collision>
   </link>
 </robot>

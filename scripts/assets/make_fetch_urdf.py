@@ -10,49 +10,100 @@ Kinematics
     them to [-pi, pi]). Visuals and inertials are left out: privmap only uses collision spheres.
 
 Collision spheres
-    Each link listed in LINK_MESHES gets a few spheres that cover its Fetch collision mesh
-    (binary STL, read from --meshes, placed by the link's collision origin). The cover is
-    exact, not sampled: every point of the mesh surface lies at least --margin inside some
-    sphere. The fit, per link:
+    Each link listed in LINK_MESHES gets spheres that cover its Fetch collision mesh (binary
+    STL, read from --meshes, placed by the link's collision origin). The cover is exact, not
+    sampled: every point of the mesh surface lies at least --margin inside some sphere. What
+    is covered ("items"): the surface split by longest-edge bisection into small triangles (a
+    sphere contains a triangle exactly when it contains its three corners, so "all three
+    corners within radius - margin of one sphere" certifies the whole surface), plus grid
+    points inside the solid (about INTERIOR_POINTS, found by ray parity along x, y and z with
+    a majority vote) as one-point items, so the spheres also fill the solid.
 
-    1. Items to cover. The surface is split by longest-edge bisection into small triangles
-       (edges <= ELEMENT_EDGE_FRACTION of the link's bounding-box diagonal, clamped to
-       [ELEMENT_EDGE_MIN, ELEMENT_EDGE_MAX]). A sphere contains a triangle exactly when it
-       contains its three corners, so "each small triangle has all three corners within
-       radius - margin of one sphere" certifies the whole surface. Grid points inside the
-       solid (about INTERIOR_POINTS of them, found by ray parity along x, y and z with a
-       majority vote) are added as one-point items, so the spheres also fill the solid.
-    2. Lloyd iterations for the k-centre problem, from a principal-axis start and from
-       RESTARTS farthest-point starts: each item goes to the centre whose sphere would need
-       the smallest radius to hold it, then each centre moves to the minimum enclosing ball
-       of its items (Welzl's algorithm on a growing core set).
-    3. Shrinking, which never uncovers anything: repeatedly, each sphere (largest first) is
-       replaced by the minimum enclosing ball of the items no other sphere holds; a sphere
-       that holds nothing of its own is dropped.
-    4. The start with the smallest union volume (Monte Carlo, fixed seed) wins. Centres are
-       rounded to 0.1 mm and radii recomputed from the rounded centres and rounded up to
-       0.1 mm, so the written numbers keep the cover.
-    5. The written spheres are checked against the mesh again: every small-triangle corner,
-       every mesh vertex and edge midpoint and area-weighted random surface points must lie
-       at least margin inside a sphere; the script fails otherwise.
+    Protrusion, the quantity the default fit bounds: the largest distance from a point of the
+    union of a link's spheres to the link's mesh, points inside the mesh counting 0 (the
+    one-sided Hausdorff distance from the union to the solid: how far the spheres reach into
+    free space around the link).
 
+    Bounded fit (default, --fit bounded). Each link gets the fewest spheres whose protrusion
+    is at most a bound p. p starts at --max-protrusion; while the cover needs more spheres
+    than the link's cap (LinkMesh.max_spheres), p grows in PROTRUSION_STEP steps (a guess
+    from the count first, then up to BISECT_ATTEMPTS bisection steps back down). Per p:
+
+    1. Items: surface triangles with edges <= ITEM_EDGE_FACTOR * (p - margin) (and the
+       k-centre rule below), split further where the tucked-pose keep-out (below) leaves
+       too little room, until a sphere centred at the piece's own centroid could hold it;
+       so a cover always exists.
+    2. Candidate centres inside the mesh: a grid of about GRID_CANDIDATES points, plus for
+       about MEDIAL_SAMPLES surface points the centre of the largest inscribed ball touching
+       there (shrinking-ball iteration: an approximate medial axis) and points MEDIAL_FRACTIONS
+       of the way to it, plus, for pieces no candidate holds, the piece centroid. Each gets
+       the largest radius the bound allows, r(c) = max(depth(c) + p, dist(c, band) - delta):
+       a. depth(c) is the exact distance from c to the surface. A point x of the ball outside
+          the mesh is reached from c across the surface at some s with |s - c| >= depth(c),
+          so its distance to the mesh is at most |x - s| <= r - depth(c) <= p.
+       b. band: grid points (spacing BAND_STEP) outside the mesh whose distance to it may be
+          p, so that every point at distance exactly p has one within delta = BAND_STEP *
+          sqrt(3) / 2. A ball around c (inside) that reached a point farther than p would
+          cross distance p at some y with |y - c| <= r, and y has a band point within delta:
+          impossible when r <= dist(c, band) - delta. This lets spheres span slots and
+          pockets (torso_lift_link, base_link) where depth alone is small.
+       The distances come from surface samples (spacing SAMPLE_EDGE; the exact distance is
+       within SAMPLE_EDGE / sqrt(3) below) and, for depth, exact point-triangle distances.
+    3. Set cover: the fewest candidates that hold every item (each with margin). The LP
+       relaxation is solved by row generation (HiGHS via scipy.optimize), then the integer
+       problem over the LP's support and a greedy cover (within ILP_GAP, at most ILP_NODES
+       nodes); costs are 1 plus a 1e-3 share of the radius, so among equal counts smaller
+       spheres win. Then each sphere (largest first) shrinks to what the items only it holds
+       need; centres stay, so every bound above still holds.
+    4. Centres are rounded to 0.1 mm, radii recomputed from the rounded centres and rounded
+       up; the fit aims ROUNDING_ALLOWANCE inside every bound so the written numbers keep it.
+
+    Tucked pose. In Fetch's stowed pose TUCKED the real meshes of the arm and the body
+    (TUCKED_ARM, TUCKED_BODY) are only 21-58 mm apart. The arm links are fitted first, and
+    with an extra bound: in the tucked pose an arm sphere stays KEEP_OUT_DISTANCE from the
+    body meshes. The body links are fitted next and stay KEEP_OUT_CLEARANCE from those arm
+    spheres. So in the tucked pose no arm sphere touches a body sphere, by construction;
+    the script checks it and reports the closest pair. Pairs that privmap treats as adjacent
+    (shoulder_pan_link / torso_lift_link) are exempt.
+
+    k-centre fit (--fit kcentre; the earlier method, no protrusion bound): LinkMesh.spheres
+    spheres per link by Lloyd iterations for the k-centre problem, from a principal-axis
+    start and RESTARTS farthest-point starts (each item goes to the centre whose sphere
+    would need the smallest radius to hold it, then each centre moves to the minimum
+    enclosing ball of its items, by Welzl's algorithm on a growing core set); shrinking
+    (each sphere, largest first, replaced by the minimum enclosing ball of the items no other
+    sphere holds); the start with the smallest union volume wins; rounding as above. Its
+    items have edges <= ELEMENT_EDGE_FRACTION of the link's bounding-box diagonal, clamped
+    to [ELEMENT_EDGE_MIN, ELEMENT_EDGE_MAX].
+
+    Both fits check the written spheres against the mesh again: every item, every mesh
+    vertex and edge midpoint and area-weighted random surface points must lie at least
+    margin inside a sphere; the bounded fit also re-checks the keep-out and measures the
+    protrusion (below), which must not exceed the link's bound. The script fails otherwise.
     The left finger and wheel reuse the right one's centres mirrored in y (radii are refitted
-    on their own mesh), so the pairs are symmetric. Everything is seeded from the link name,
-    so two runs write identical bytes.
+    on their own mesh), so the pairs are symmetric. Everything is deterministic (seeded from
+    the link name where random), so two runs write identical bytes, whatever --jobs.
 
-    Per link the script reports on stderr: sphere count; the coverage gap, the largest
-    distance from a surface point to the nearest sphere boundary (negative: inside, and at
-    most -margin); the union volume over the mesh volume; and the protrusion, the largest
-    distance from the union's boundary to the mesh surface (a one-sided Hausdorff distance:
-    how far the spheres reach into free space around the link).
+    Per link the script reports on stderr: sphere count and cap; the protrusion bound used;
+    the coverage gap, the largest distance from a surface point to the nearest sphere
+    boundary (negative: inside, and at most -margin); the union volume over the mesh volume;
+    the measured protrusion: PROTRUSION_DIRECTIONS points on each sphere (Fibonacci lattice)
+    that lie in no other sphere and outside the mesh, the largest exact distance from one of
+    them to the mesh; and the seconds spent. Then the closest arm/body pair in the tucked pose.
 
 Notes
     The margin (default 5 mm) is pure clearance: the cover is exact, so no part of it is
     spent on sampling gaps. Interior points are covered at grid resolution only (small
-    pockets between spheres deep inside a link are possible and harmless).
-    Few spheres cannot hug large slab-like links: base_link and torso_lift_link protrude
-    by up to about 0.14 m (see the table), so in Fetch's tucked pose the arm's spheres
-    overlap the base's and the torso's.
+    pockets between spheres deep inside a link are possible and harmless); next to the
+    keep-out an interior point no sphere may hold is left out.
+    Sharp convex edges and the margin set the sphere count: a sphere that holds a 90-degree
+    edge with margin m and protrudes at most p from both faces holds at most 2 sqrt(2) (p - m)
+    of it, and the flat end cap of an arm tube of radius a (about 52 mm) is held by a single
+    sphere only when p - m >= a / (1 + sqrt(2)), about 21.5 mm. Hence the 30 mm default, at
+    which the arm links need 2-9 spheres each, and the caps, under which the large boxy links
+    (base, torso, bellows) end near 45-50 mm (about 200 spheres in all; see the table).
+    Run time: about 2-3 minutes with two cores (--jobs), 4-5 with one; needs scipy
+    (Debian: python3-scipy) besides numpy.
     base_link and the wheels reach below z = 0, so they must be exempt from the floor test.
     The published numbers give the wheel, torso_lift and torso_fixed joints a roll of
     -6.1e-17 rad; it is written as 0.
@@ -60,6 +111,7 @@ Notes
 Usage:
     scripts/assets/make_fetch_urdf.py                 # writes scenes/robots/fetch.urdf
     scripts/assets/make_fetch_urdf.py --check         # exit 1 if that file is out of date
+    scripts/assets/make_fetch_urdf.py -v              # also report each bounded fit attempt
 """
 
 from __future__ import annotations
@@ -104,12 +156,16 @@ BAND_REACH = 0.03  # m: one band grid serves bounds from p to p + this
 ITEM_EDGE_FACTOR = 0.5  # surface pieces have edges <= this times (protrusion - margin)
 REFINE_LEVELS = 4  # pieces are split at most this often to fit next to a keep-out
 DOMINANCE_ROWS = 8000  # row-dominance reduction for the integer problem up to this size
+HOPELESS = 1.7  # a greedy cover this many times the cap: a larger bound is tried at once
+GREEDY_EXCESS = 1.3  # typical greedy count / LP bound
 ILP_GAP = 0.02  # stop the integer search within this share of the optimum
+ILP_NODES = 1000  # or after this many branch-and-bound nodes (the best cover found so far)
 LP_ROWS = 1000  # rows per round of the LP's row generation
 ROUNDING_ALLOWANCE = 0.0003  # m: the fit aims this far inside its bounds; rounding uses it up
 PROTRUSION_STEP = 0.0025  # m: bound increments when a link's sphere cap binds
+BISECT_ATTEMPTS = 2  # fits spent narrowing the bound down after the first that fits
 PROTRUSION_LIMIT = 0.15  # m: give up beyond this
-KEEP_OUT_DISTANCE = 0.010  # m: tucked pose, arm spheres stay this far from the body meshes
+KEEP_OUT_DISTANCE = 0.013  # m: tucked pose, arm spheres stay this far from the body meshes
 KEEP_OUT_CLEARANCE = 0.001  # m: tucked pose, body spheres stay this far from the arm spheres
 
 # k-centre fit (--fit kcentre; see the module docstring).
@@ -238,9 +294,9 @@ LINK_MESHES: tuple[LinkMesh, ...] = (
     LinkMesh("shoulder_pan_link", "shoulder_pan_link_collision.STL", 3, 8),
     LinkMesh("shoulder_lift_link", "shoulder_lift_link_collision.STL", 3, 8),
     LinkMesh("upperarm_roll_link", "upperarm_roll_link_collision.STL", 3, 8),
-    LinkMesh("elbow_flex_link", "elbow_flex_link_collision.STL", 3, 8),
-    LinkMesh("forearm_roll_link", "forearm_roll_link_collision.STL", 3, 8),
-    LinkMesh("wrist_flex_link", "wrist_flex_link_collision.STL", 3, 8),
+    LinkMesh("elbow_flex_link", "elbow_flex_link_collision.STL", 3, 10),
+    LinkMesh("forearm_roll_link", "forearm_roll_link_collision.STL", 3, 10),
+    LinkMesh("wrist_flex_link", "wrist_flex_link_collision.STL", 3, 10),
     LinkMesh("wrist_roll_link", "wrist_roll_link_collision.STL", 1, 8),
     LinkMesh("gripper_link", "gripper_link.STL", 4, 8),
     LinkMesh("r_gripper_finger_link", "r_gripper_finger_link.STL", 3, 4, xyz=(0, 0.101425, 0)),
@@ -369,33 +425,6 @@ def inside_points(tris: np.ndarray, points: np.ndarray) -> np.ndarray:
 
 def mesh_volume(tris: np.ndarray) -> float:
     return float(np.einsum("ij,ij->i", tris[:, 0], np.cross(tris[:, 1], tris[:, 2])).sum() / 6)
-
-
-def point_triangle_distance(p: np.ndarray, tris: np.ndarray) -> np.ndarray:
-    """Distance from each point of p (n, 3) to the nearest triangle of tris (m, 3, 3)."""
-    best = np.full(len(p), np.inf)
-    a, b, c = tris[:, 0], tris[:, 1], tris[:, 2]
-    ab, ac = b - a, c - a
-    normal = np.cross(ab, ac)
-    nn = np.einsum("ij,ij->i", normal, normal)
-    chunk = max(1, 1_000_000 // len(tris))
-    for start in range(0, len(p), chunk):
-        q = p[start:start + chunk, None, :]
-        # Inside the prism over the triangle: distance to the plane.
-        ap = q - a
-        s = np.einsum("pmi,mi->pm", np.cross(ap, ac), normal)
-        t = np.einsum("pmi,mi->pm", np.cross(ab, ap), normal)
-        ok = (s >= 0) & (t >= 0) & (s + t <= nn) & (nn > 0)
-        plane = np.abs(np.einsum("pmi,mi->pm", ap, normal)) / np.sqrt(np.where(nn > 0, nn, 1))
-        d = np.where(ok, plane, np.inf)
-        # Otherwise: distance to the nearest edge.
-        for e0, e1 in ((a, b), (b, c), (c, a)):
-            e = e1 - e0
-            ee = np.maximum(np.einsum("mi,mi->m", e, e), 1e-300)
-            h = np.clip(np.einsum("pmi,mi->pm", q - e0, e) / ee, 0, 1)
-            d = np.minimum(d, np.linalg.norm(q - e0 - h[..., None] * e, axis=2))
-        best[start:start + chunk] = d.min(axis=1)
-    return best
 
 
 def fibonacci_sphere(n: int) -> np.ndarray:
@@ -879,6 +908,8 @@ def minimum_cover(lists: list[np.ndarray], weight: np.ndarray, n_items: int, rad
     greedy = greedy_cover(lists, weight, n_items)
     if len(greedy) <= 1 or (len(greedy) == 2 and max(len(x) for x in lists) < n_items):
         return greedy, float(len(greedy))  # optimal already
+    if len(greedy) > HOPELESS * cap:  # the LP would not get under the cap either: an estimate
+        return greedy, len(greedy) / GREEDY_EXCESS
     # Candidates holding the same items are one column: keep the smallest sphere.
     columns, seen = [], {}
     for j in np.argsort(radii, kind="stable"):
@@ -911,16 +942,25 @@ def minimum_cover(lists: list[np.ndarray], weight: np.ndarray, n_items: int, rad
     bound = float(lp.x.sum())
     if bound > cap + 1e-6:
         return sorted(int(columns[j]) for j in greedy), bound
+    # The integer problem over the LP's support and the greedy cover, on the LP's rows; rows
+    # the solution misses are added and it is solved again.
     support = np.union1d(np.nonzero(lp.x > 1e-7)[0], greedy)
-    ilp = milp(cost[support], integrality=np.ones(len(support)), bounds=Bounds(0, 1),
-               constraints=LinearConstraint(essential_rows(distinct_rows(a[:, support])), lb=1,
-                                            ub=np.inf),
-               options={"mip_rel_gap": ILP_GAP})
-    if ilp.x is None:
-        return sorted(int(columns[j]) for j in greedy), bound
-    chosen = support[np.round(ilp.x) > 0.5]
-    if len(chosen) > len(greedy) or not (a[:, chosen].sum(axis=1) > 0).all():
-        chosen = greedy
+    sub = a[:, support]
+    chosen = greedy
+    for _ in range(4):
+        ilp = milp(cost[support], integrality=np.ones(len(support)), bounds=Bounds(0, 1),
+                   constraints=LinearConstraint(essential_rows(distinct_rows(sub[rows])), lb=1,
+                                                ub=np.inf),
+                   options={"mip_rel_gap": ILP_GAP, "node_limit": ILP_NODES})
+        if ilp.x is None:
+            break
+        pick = np.round(ilp.x) > 0.5
+        short = np.nonzero(sub[:, pick].sum(axis=1).A1 == 0)[0]
+        if not len(short):
+            if pick.sum() <= len(greedy):
+                chosen = support[pick]
+            break
+        rows = np.union1d(rows, short)
     return sorted(int(columns[j]) for j in chosen), bound
 
 
@@ -995,9 +1035,6 @@ def bounded_items(geo: MeshGeometry, edge: float, margin: float, max_radius) -> 
 
 def bounded_fit(geo: MeshGeometry, p: float, margin: float, cap: int, limit: Limit | None):
     """One bounded cover at protrusion p: (centres, radii, items, LP bound)."""
-    q = p - margin
-    edge = min(float(np.clip(geo.diag * ELEMENT_EDGE_FRACTION, ELEMENT_EDGE_MIN, ELEMENT_EDGE_MAX)),
-               ITEM_EDGE_FACTOR * q)
     band, delta = geo.band(p)
     band_tree = cKDTree(band) if band is not None and len(band) else None
 
@@ -1007,7 +1044,7 @@ def bounded_fit(geo: MeshGeometry, p: float, margin: float, cap: int, limit: Lim
             r = np.maximum(r, band_tree.query(c, workers=-1)[0] - delta)
         return limit(c, r) if limit is not None else r
 
-    items = bounded_items(geo, edge, margin, max_radius)
+    items = bounded_items(geo, item_edge(geo, p, margin), margin, max_radius)
     centres, depth = geo.candidates()
     radii = max_radius(centres, depth)
     usable = radii > margin
@@ -1256,24 +1293,43 @@ def fit_bounded_link(spec: LinkMesh, geo: MeshGeometry, target: float, margin: f
         centres, radii = round_bounded(items, source.centres * np.array([1.0, -1.0, 1.0]),
                                        source.radii, margin)
         return centres, radii, items, p
-    p = target
-    while True:
+
+    def attempt(p: float):
         started = time.perf_counter()
-        centres, radii, items, bound = bounded_fit(geo, p - ROUNDING_ALLOWANCE, margin,
-                                                   spec.max_spheres, limit)
+        result = bounded_fit(geo, p - ROUNDING_ALLOWANCE, margin, spec.max_spheres, limit)
         if verbose:
-            print(f"  {spec.link}: bound {p * 1000:.1f} mm: {len(radii)} spheres (LP bound {bound:.1f}, "
-                  f"{len(items.corners)} items, {time.perf_counter() - started:.1f} s)",
-                  file=sys.stderr, flush=True)
-        if len(radii) <= spec.max_spheres:
+            print(f"  {spec.link}: bound {p * 1000:.1f} mm: {len(result[1])} spheres (LP bound "
+                  f"{result[3]:.1f}, {len(result[2].corners)} items, "
+                  f"{time.perf_counter() - started:.1f} s)", file=sys.stderr, flush=True)
+        return result
+
+    def on_grid(p: float) -> float:
+        return math.ceil(p / PROTRUSION_STEP - 1e-9) * PROTRUSION_STEP
+
+    # Grow the bound until the cover fits the cap, guessing from the count (about proportional
+    # to (p - margin)^-1.5); then bisect between the last failure and the success.
+    p, failed = target, None
+    while True:
+        result = attempt(p)
+        if len(result[1]) <= spec.max_spheres:
             break
         if p >= PROTRUSION_LIMIT - 1e-12:
-            raise RuntimeError(f"{spec.link}: {len(radii)} spheres > cap {spec.max_spheres} "
+            raise RuntimeError(f"{spec.link}: {len(result[1])} spheres > cap {spec.max_spheres} "
                                f"even at protrusion {p:g} m")
-        need = bound if math.isfinite(bound) and bound > spec.max_spheres else len(radii)
+        failed = p
+        need = result[3] if math.isfinite(result[3]) and result[3] > spec.max_spheres else len(result[1])
         guess = margin + (p - margin) * (need / spec.max_spheres) ** (2 / 3)
-        p = min(PROTRUSION_LIMIT, max(p + PROTRUSION_STEP,
-                                      math.ceil(guess / PROTRUSION_STEP - 1e-9) * PROTRUSION_STEP))
+        p = min(PROTRUSION_LIMIT, max(on_grid(p + PROTRUSION_STEP), on_grid(guess)))
+    for _ in range(BISECT_ATTEMPTS):
+        if failed is None or p - failed <= PROTRUSION_STEP + 1e-9:
+            break
+        middle = on_grid(0.5 * (failed + p) - 0.5 * PROTRUSION_STEP)
+        trial = attempt(middle)
+        if len(trial[1]) <= spec.max_spheres:
+            p, result = middle, trial
+        else:
+            failed = middle
+    centres, radii, items, _ = result
     centres, radii = round_bounded(items, centres, radii, margin)
     return centres, radii, items, p
 
@@ -1391,8 +1447,8 @@ def urdf_text(fits: dict[str, LinkFit], args) -> str:
             f"     k-centre Lloyd iterations from {RESTARTS + 1} seeded starts and shrinking.",
         ]
     header += [
-        f"     Centres rounded to 0.1 mm, radii up. {total} spheres. bellows_link2 duplicates"
-        " bellows_link and has none. -->",
+        f"     Centres rounded to 0.1 mm, radii up. {total} spheres.",
+        "     bellows_link2 duplicates bellows_link and has none. -->",
         '<robot name="fetch">',
     ]
     body = []
