@@ -26,6 +26,17 @@ set(PRIVMAP_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/scenes" CACHE PATH "Shipped sc
 add_library(privmap_warnings INTERFACE)
 target_compile_options(privmap_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-unused-parameter)
 
+# One library per folder: privmap_<name> with the alias privmap::<name>, its include/ folder
+# public, C++20, warnings private.
+function(privmap_add_library name)
+  add_library(privmap_${name} ${ARGN})
+  add_library(privmap::${name} ALIAS privmap_${name})
+  target_include_directories(privmap_${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+  target_compile_features(privmap_${name} PUBLIC cxx_std_20)
+  target_link_libraries(privmap_${name} PRIVATE privmap_warnings)
+endfunction()
+
 add_subdirectory(kernels)
 add_subdirectory(roadmap)
 add_subdirectory(scenes)

@@ -1,5 +1,5 @@
 # privmap::kernels — hot, data-parallel inner loops on flat data. No file I/O, no OMPL.
-add_library(privmap_kernels
+privmap_add_library(kernels
   src/kinematic_tree.cpp
   src/collision_primitives.cpp
   src/collision_world.cpp
@@ -12,13 +12,9 @@ add_library(privmap_kernels
   src/occluder_scene.cpp
   src/visibility.cpp
 )
-add_library(privmap::kernels ALIAS privmap_kernels)
-target_include_directories(privmap_kernels PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_compile_features(privmap_kernels PUBLIC cxx_std_20)
 target_link_libraries(privmap_kernels
   PUBLIC Eigen3::Eigen
-  PRIVATE embree privmap_warnings)
+  PRIVATE embree)
 
 # visibility.cpp's tile loop must vectorise: no errno from sqrt, and comparisons that may be
 # evaluated unconditionally (neither changes a result). The ray-sphere entry is evaluated in the

@@ -1,6 +1,6 @@
 # privmap::roadmap — robot model (URDF), planning groups, configuration validity, PRM*
 # roadmaps (OMPL and a parallel builder), the CSR roadmap graph and its file.
-add_library(privmap_roadmap
+privmap_add_library(roadmap
   src/yaml_input.cpp
   src/robot_model.cpp
   src/configuration_checker.cpp
@@ -16,14 +16,10 @@ add_library(privmap_roadmap
   src/roadmap_builder.cpp
   src/roadmap_queries.cpp
 )
-add_library(privmap::roadmap ALIAS privmap_roadmap)
-target_include_directories(privmap_roadmap PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_compile_features(privmap_roadmap PUBLIC cxx_std_20)
 target_link_libraries(privmap_roadmap
   PUBLIC privmap::kernels Eigen3::Eigen
   PUBLIC yaml-cpp
-  PRIVATE urdfdom::urdfdom_model console_bridge::console_bridge privmap_warnings)
+  PRIVATE urdfdom::urdfdom_model console_bridge::console_bridge)
 
 # OMPL's config exports variables, not a target. Only its own include folder is added: its
 # list also carries /usr/include, which as a -isystem path breaks libstdc++'s #include_next.
