@@ -6,6 +6,7 @@ privmap_add_library(roadmap
   src/configuration_checker.cpp
   src/self_collision_sampling.cpp
   src/content_hash.cpp
+  src/binary_io.cpp
   src/state_space.cpp
   src/motion_validation.cpp
   src/nearest_neighbors.cpp
@@ -15,6 +16,8 @@ privmap_add_library(roadmap
   src/ompl_adapters.cpp
   src/roadmap_builder.cpp
   src/roadmap_queries.cpp
+  src/privacy_cost.cpp
+  src/graph_search.cpp
 )
 target_link_libraries(privmap_roadmap
   PUBLIC privmap::kernels Eigen3::Eigen

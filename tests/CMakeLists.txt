@@ -33,6 +33,8 @@ privmap_test_suite(roadmap_tests
   roadmap/self_collision_sampling_test.cpp
   roadmap/roadmap_builder_test.cpp
   roadmap/roadmap_file_test.cpp
+  roadmap/privacy_cost_test.cpp
+  roadmap/graph_search_test.cpp
 )
 target_link_libraries(roadmap_tests PRIVATE privmap::roadmap urdfdom::urdfdom_model)
 

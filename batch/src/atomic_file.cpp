@@ -5,9 +5,13 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
+#include <memory>
 #include <stdexcept>
 #include <string>
+
+#include "privmap/roadmap/input_error.hpp"
 
 namespace privmap::batch {
 
@@ -44,6 +48,26 @@ void writeFileAtomically(const std::filesystem::path& path, std::string_view byt
     ::unlink(temp.c_str());
     throw std::runtime_error(path.string() + ": cannot rename into place: " + reason);
   }
+}
+
+std::string readWholeFile(const std::filesystem::path& path, const char* kind) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path.string() + ": is a folder, not a " + kind + " file");
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
+  auto fail = [&](const char* what) {
+    throw InputError(path.string() + ": " + what + " the " + kind + " file: " +
+                     std::strerror(errno));
+  };
+  if (!f) fail("cannot open");
+  std::string bytes;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec) bytes.reserve(size);
+  char buffer[1 << 16];
+  while (const std::size_t n = std::fread(buffer, 1, sizeof buffer, f.get()))
+    bytes.append(buffer, n);
+  if (std::ferror(f.get())) fail("cannot read");
+  return bytes;
 }
 
 }  // namespace privmap::batch

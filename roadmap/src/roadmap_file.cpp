@@ -1,89 +1,15 @@
 #include "privmap/roadmap/roadmap_file.hpp"
 
-#include <array>
-#include <cstring>
 #include <span>
 #include <stdexcept>
 
-#include "privmap/roadmap/input_error.hpp"
+#include "privmap/roadmap/binary_io.hpp"
 
 namespace privmap::roadmap {
 
 namespace {
 
 constexpr std::size_t kHeaderBytes = 96;
-constexpr std::size_t kChecksumBytes = 16;
-
-std::size_t padded8(std::size_t n) { return (n + 7) & ~std::size_t{7}; }
-
-class Writer {
- public:
-  template <class T>
-  void put(const T& v) {
-    static_assert(std::is_trivially_copyable_v<T>);
-    out_.append(reinterpret_cast<const char*>(&v), sizeof(T));
-  }
-  template <class T>
-  void putArray(std::span<const T> v) {
-    out_.append(reinterpret_cast<const char*>(v.data()), v.size_bytes());
-  }
-  void putString(const std::string& s) {
-    put(static_cast<std::uint32_t>(s.size()));
-    out_.append(s);
-  }
-  void pad8() { out_.append(padded8(out_.size()) - out_.size(), '\0'); }
-  std::string& bytes() { return out_; }
-
- private:
-  std::string out_;
-};
-
-class Reader {
- public:
-  Reader(std::string_view bytes, const std::string& label) : bytes_(bytes), label_(label) {}
-
-  [[noreturn]] void fail(const std::string& field, const std::string& problem) const {
-    throw InputError(label_ + ": " + field + ": " + problem);
-  }
-  void need(std::size_t n, const char* field) const {
-    if (pos_ + n > limit_) fail(field, "runs past the end of its section (the file is corrupt)");
-  }
-  template <class T>
-  T get(const char* field) {
-    need(sizeof(T), field);
-    T v;
-    std::memcpy(&v, bytes_.data() + pos_, sizeof(T));
-    pos_ += sizeof(T);
-    return v;
-  }
-  template <class T>
-  std::vector<T> getArray(std::size_t count, const char* field) {
-    if (count > (limit_ - pos_) / sizeof(T))
-      fail(field, "runs past the end of its section (the file is corrupt)");
-    std::vector<T> v(count);
-    std::memcpy(v.data(), bytes_.data() + pos_, count * sizeof(T));
-    pos_ += count * sizeof(T);
-    return v;
-  }
-  std::string getString(const char* field) {
-    const auto n = get<std::uint32_t>(field);
-    need(n, field);
-    std::string s(bytes_.substr(pos_, n));
-    pos_ += n;
-    return s;
-  }
-  void seek(std::size_t pos) { pos_ = pos; }
-  void limit(std::size_t end) { limit_ = end; }
-  std::size_t pos() const { return pos_; }
-
- private:
-  std::string_view bytes_;
-  const std::string& label_;
-  std::size_t pos_ = 0;
-  std::size_t limit_ = std::string_view::npos;
-};
-
-std::string sizeText(std::uint64_t n) { return std::to_string(n) + " bytes"; }
 
 }  // namespace
 
@@ -93,7 +19,7 @@ std::string serializeRoadmap(const RoadmapInfo& info, const RoadmapGraph& graph)
     throw std::invalid_argument(
         "serializeRoadmap: the info's joints and bounds do not match the graph's dimension");
 
-  Writer meta;
+  BinaryWriter meta;
   meta.putArray(std::span<const double>(info.lower));
   meta.putArray(std::span<const double>(info.upper));
   meta.putString(info.group);
@@ -103,7 +29,7 @@ std::string serializeRoadmap(const RoadmapInfo& info, const RoadmapGraph& graph)
   const std::size_t n = graph.vertexCount(), arcs = graph.arcCount();
   const std::uint64_t total = kHeaderBytes + meta.bytes().size() + n * d * 8 + (n + 1) * 8 +
                               padded8(arcs * 4) + arcs * 8 + kChecksumBytes;
-  Writer w;
+  BinaryWriter w;
   w.bytes().reserve(total);
   w.bytes().append(kRoadmapMagic, sizeof kRoadmapMagic);
   w.put(kRoadmapFormatVersion);
@@ -111,8 +37,7 @@ std::string serializeRoadmap(const RoadmapInfo& info, const RoadmapGraph& graph)
   w.put(static_cast<std::uint64_t>(n));
   w.put(static_cast<std::uint64_t>(graph.edgeCount()));
   w.put(static_cast<std::uint64_t>(meta.bytes().size()));
-  const auto hash = info.scene_hash.bytes();
-  w.bytes().append(reinterpret_cast<const char*>(hash.data()), hash.size());
+  w.putHash(info.scene_hash);
   w.put(static_cast<std::uint32_t>(info.builder));
   w.put(std::uint32_t{0});
   w.put(info.seed);
@@ -125,19 +50,13 @@ std::string serializeRoadmap(const RoadmapInfo& info, const RoadmapGraph& graph)
   w.putArray(graph.targets());
   w.pad8();
   w.putArray(graph.lengths());
-  const auto checksum = hashBytes(w.bytes()).bytes();
-  w.bytes().append(reinterpret_cast<const char*>(checksum.data()), checksum.size());
+  w.putChecksum();
   return std::move(w.bytes());
 }
 
 Roadmap parseRoadmap(std::string_view bytes, const std::string& label) {
-  Reader r(bytes, label);
-  if (bytes.size() < sizeof kRoadmapMagic ||
-      std::memcmp(bytes.data(), kRoadmapMagic, sizeof kRoadmapMagic) != 0)
-    r.fail("magic", "not a privmap roadmap file (it does not start with \"PRIVMAPR\")");
-  if (bytes.size() < kHeaderBytes)
-    r.fail("header", "truncated: the file has " + sizeText(bytes.size()) +
-                         ", the header alone needs " + sizeText(kHeaderBytes));
+  BinaryReader r(bytes, label);
+  r.requireMagic(std::string_view(kRoadmapMagic, sizeof kRoadmapMagic), kHeaderBytes, "roadmap");
   r.seek(sizeof kRoadmapMagic);
   const auto version = r.get<std::uint32_t>("version");
   if (version != kRoadmapFormatVersion)
@@ -148,29 +67,17 @@ Roadmap parseRoadmap(std::string_view bytes, const std::string& label) {
   const auto n = r.get<std::uint64_t>("vertex count");
   const auto edges = r.get<std::uint64_t>("edge count");
   const auto meta_bytes = r.get<std::uint64_t>("metadata size");
-  std::array<std::uint8_t, 16> hash{};
-  for (auto& b : hash) b = r.get<std::uint8_t>("scene hash");
+  const ContentHash scene_hash = r.getHash("scene hash");
   const auto builder = r.get<std::uint32_t>("builder");
   r.get<std::uint32_t>("reserved");
   RoadmapInfo info;
-  info.scene_hash = ContentHash::fromBytes(hash);
+  info.scene_hash = scene_hash;
   info.seed = r.get<std::uint64_t>("seed");
   info.requested_vertices = r.get<std::uint64_t>("requested vertices");
   info.resolution = r.get<double>("resolution");
   const auto total = r.get<std::uint64_t>("file size");
 
-  if (bytes.size() < total)
-    r.fail("size", "truncated: the header says " + sizeText(total) + ", the file has " +
-                       sizeText(bytes.size()));
-  if (bytes.size() > total)
-    r.fail("size", "the header says " + sizeText(total) + ", the file has " +
-                       sizeText(bytes.size()) + " (trailing bytes: the file is corrupt)");
-  const auto stored = ContentHash::fromBytes(std::span<const std::uint8_t, 16>(
-      reinterpret_cast<const std::uint8_t*>(bytes.data() + total - kChecksumBytes), 16));
-  const ContentHash computed = hashBytes(bytes.substr(0, total - kChecksumBytes));
-  if (stored != computed)
-    r.fail("checksum", "mismatch: the file is corrupt (stored " + stored.hex() + ", computed " +
-                           computed.hex() + ")");
+  const ContentHash stored = r.requireSizeAndChecksum(total);
 
   // The checksum holds, so the counts are what the writer wrote; still check they are coherent.
   if (dimension == 0) r.fail("dimension", "must be at least 1");
