@@ -13,6 +13,9 @@ privmap_add_library(batch
   src/bench_roadmap.cpp
   src/inspect_visibility.cpp
   src/bench_visibility.cpp
+  src/edge_labeller.cpp
+  src/label_file.cpp
+  src/label_command.cpp
 )
 target_link_libraries(privmap_batch
   PUBLIC privmap::scenes privmap::roadmap privmap::kernels

@@ -9,6 +9,7 @@
 #include "privmap/batch/bench.hpp"
 #include "privmap/batch/inspect.hpp"
 #include "privmap/batch/inspect_visibility.hpp"
+#include "privmap/batch/label_command.hpp"
 #include "privmap/batch/roadmap_command.hpp"
 #include "privmap/kernels/embree_device.hpp"
 #include "privmap/roadmap/input_error.hpp"
@@ -109,11 +110,42 @@ void addExport(CLI::App& app) {
   auto* cmd = app.add_subcommand("export", "Write a roadmap as GraphML (networkx, OMPL layout) or JSON");
   auto options = std::make_shared<batch::ExportOptions>();
   cmd->add_option("--roadmap", options->roadmap, "Roadmap file")->required();
+  cmd->add_option("--labels", options->labels, "Label file of the roadmap (adds V, exposure, seen lengths)");
   cmd->add_option("--format", options->format, "graphml or json")
       ->check(CLI::IsMember({"graphml", "json"}))
       ->required();
   cmd->add_option("-o,--output", options->output, "Output file")->required();
   cmd->callback([options] { batch::exportCommand(*options); });
+}
+
+void addLabel(CLI::App& app) {
+  auto* cmd = app.add_subcommand("label", "Label every roadmap edge with what the camera sees");
+  struct Args {
+    batch::LabelCommandOptions options;
+    std::string model = "rays", occlusion = "on";
+    std::size_t rays = kernels::kDefaultRayCount;
+    double resolution = 0.0;
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("--scene", args->options.scene, "Scene YAML")->required();
+  cmd->add_option("--roadmap", args->options.roadmap, "Roadmap file of a group of the scene")->required();
+  cmd->add_option("--model", args->model, "rays (Embree bundle) or analytic (exact cone)")
+      ->check(CLI::IsMember({"rays", "analytic"}))
+      ->capture_default_str();
+  cmd->add_option("--occlusion", args->occlusion, "Humans and obstacles hide what is behind them")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
+  cmd->add_option("--rays", args->rays, "Rays in the bundle")->capture_default_str();
+  cmd->add_option("--resolution", args->resolution,
+                  "Longest segment (default: the roadmap's motion-check resolution)");
+  cmd->add_option("--threads", args->options.threads, "Threads (0: all cores)")->capture_default_str();
+  cmd->add_flag("--quiet", args->options.quiet, "No progress bar");
+  cmd->add_option("-o,--output", args->options.output, "Label file to write")->required();
+  cmd->callback([args, cmd] {
+    args->options.visibility = batch::visibilitySettings(args->model, args->occlusion, args->rays);
+    if (cmd->count("--resolution")) args->options.resolution = args->resolution;
+    batch::labelCommand(args->options, std::cout);
+  });
 }
 
 void addBench(CLI::App& app) {
@@ -136,6 +168,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   addInspect(app);
   addRoadmap(app);
+  addLabel(app);
   addExport(app);
   addRobot(app);
   addBench(app);

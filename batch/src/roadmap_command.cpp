@@ -106,7 +106,7 @@ RoadmapSummary buildRoadmapCommand(const RoadmapCommandOptions& options, std::os
   return summary;
 }
 
-void writeGraphml(const roadmap::Roadmap& roadmap, std::ostream& out) {
+void writeGraphml(const roadmap::Roadmap& roadmap, const LabelFile* labels, std::ostream& out) {
   const auto& g = roadmap.graph;
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
          "<graphml xmlns=\"http://graphml.graphdrawing.org/xmlns\" "
@@ -117,8 +117,18 @@ void writeGraphml(const roadmap::Roadmap& roadmap, std::ostream& out) {
          "  <key id=\"key1\" for=\"edge\" attr.name=\"weight\" attr.type=\"double\" />\n"
          "  <key id=\"key2\" for=\"graph\" attr.name=\"group\" attr.type=\"string\" />\n"
          "  <key id=\"key3\" for=\"graph\" attr.name=\"joints\" attr.type=\"string\" />\n"
-         "  <key id=\"key4\" for=\"graph\" attr.name=\"scene_hash\" attr.type=\"string\" />\n"
-         "  <graph id=\"G\" edgedefault=\"undirected\" parse.nodeids=\"canonical\" "
+         "  <key id=\"key4\" for=\"graph\" attr.name=\"scene_hash\" attr.type=\"string\" />\n";
+  if (labels) {
+    out << "  <key id=\"key5\" for=\"edge\" attr.name=\"violation\" attr.type=\"double\" />\n"
+           "  <key id=\"key6\" for=\"edge\" attr.name=\"exposure\" attr.type=\"double\" />\n"
+           "  <key id=\"key7\" for=\"edge\" attr.name=\"segments\" attr.type=\"int\" />\n";
+    for (std::size_t r = 0; r < labels->info.regions.size(); ++r) {
+      out << "  <key id=\"seen" << r << "\" for=\"edge\" attr.name=\"seen:";
+      xmlEscape(out, labels->info.regions[r]);
+      out << "\" attr.type=\"double\"><default>0</default></key>\n";
+    }
+  }
+  out << "  <graph id=\"G\" edgedefault=\"undirected\" parse.nodeids=\"canonical\" "
          "parse.edgeids=\"canonical\" parse.order=\"nodesfirst\">\n";
   out << "    <data key=\"key2\">";
   xmlEscape(out, roadmap.info.group);
@@ -141,12 +151,27 @@ void writeGraphml(const roadmap::Roadmap& roadmap, std::ostream& out) {
     out << "    <edge id=\"e" << e << "\" source=\"n" << g.source(e) << "\" target=\"n"
         << g.target(e) << "\">\n      <data key=\"key1\">";
     putNumber(out, g.length(e));
-    out << "</data>\n    </edge>\n";
+    out << "</data>\n";
+    if (labels) {
+      const EdgeLabels& l = labels->labels;
+      const MotionMeasures m = l.measuresOf(e, g.length(e), labels->info.bundleRays());
+      out << "      <data key=\"key5\">";
+      putNumber(out, m.violation);
+      out << "</data>\n      <data key=\"key6\">";
+      putNumber(out, m.exposure);
+      out << "</data>\n      <data key=\"key7\">" << l.segments[e] << "</data>\n";
+      for (const RegionSeen& seen : l.regionsSeen(e)) {
+        out << "      <data key=\"seen" << seen.region << "\">";
+        putNumber(out, seenLength(g.length(e), l.segments[e], seen));
+        out << "</data>\n";
+      }
+    }
+    out << "    </edge>\n";
   }
   out << "  </graph>\n</graphml>\n";
 }
 
-nlohmann::json roadmapJson(const roadmap::Roadmap& roadmap) {
+nlohmann::json roadmapJson(const roadmap::Roadmap& roadmap, const LabelFile* labels) {
   using nlohmann::json;
   const auto& g = roadmap.graph;
   json vertices = json::array();
@@ -157,7 +182,7 @@ nlohmann::json roadmapJson(const roadmap::Roadmap& roadmap) {
   json edges = json::array();
   for (std::size_t e = 0; e < g.edgeCount(); ++e)
     edges.push_back({g.source(e), g.target(e), g.length(e)});
-  return {{"format", "privmap-roadmap"},
+  json out = {{"format", "privmap-roadmap"},
           {"version", roadmap::kRoadmapFormatVersion},
           {"group", roadmap.info.group},
           {"joints", roadmap.info.joints},
@@ -170,6 +195,30 @@ nlohmann::json roadmapJson(const roadmap::Roadmap& roadmap) {
           {"resolution", roadmap.info.resolution},
           {"vertices", std::move(vertices)},
           {"edges", std::move(edges)}};
+  if (!labels) return out;
+
+  const LabelInfo& info = labels->info;
+  const bool rays = info.visibility.model == kernels::VisibilityModel::Rays;
+  out["labels"] = {{"model", rays ? "rays" : "analytic"},
+                   {"occlusion", rays && info.visibility.occlusion},
+                   {"rays", rays ? json(info.visibility.rays) : json(nullptr)},
+                   {"resolution", info.resolution},
+                   {"regions", info.regions},
+                   {"label_checksum", labels->checksum.hex()}};
+  json edge_labels = json::array();
+  for (std::size_t e = 0; e < g.edgeCount(); ++e) {
+    const EdgeLabels& l = labels->labels;
+    const MotionMeasures m = l.measuresOf(e, g.length(e), info.bundleRays());
+    json seen = json::object();
+    for (const RegionSeen& s : l.regionsSeen(e))
+      seen[info.regions[s.region]] = seenLength(g.length(e), l.segments[e], s);
+    edge_labels.push_back({{"violation", m.violation},
+                           {"exposure", rays ? json(m.exposure) : json(nullptr)},
+                           {"segments", l.segments[e]},
+                           {"seen", std::move(seen)}});
+  }
+  out["edge_labels"] = std::move(edge_labels);
+  return out;
 }
 
 void exportCommand(const ExportOptions& options) {
@@ -177,11 +226,17 @@ void exportCommand(const ExportOptions& options) {
     throw InputError("--format: unknown format '" + options.format +
                      "' (expected graphml or json)");
   const roadmap::Roadmap r = loadRoadmap(options.roadmap);
+  std::optional<LabelFile> labels;
+  if (!options.labels.empty()) {
+    labels = loadLabels(options.labels);
+    requireLabelsForRoadmap(*labels, options.labels.string(), r, options.roadmap.string());
+  }
+  const LabelFile* l = labels ? &*labels : nullptr;
   std::ostringstream text;
   if (options.format == "graphml")
-    writeGraphml(r, text);
+    writeGraphml(r, l, text);
   else
-    text << roadmapJson(r).dump() << '\n';
+    text << roadmapJson(r, l).dump() << '\n';
   writeFileAtomically(options.output, text.str());
 }
 

@@ -32,6 +32,24 @@ class FileHashes {
 
 void pose(Hasher& h, const Eigen::Isometry3d& p) { h.f64s({p.matrix().data(), 16}); }
 
+/// The solid geometry: what collides with the robot and what hides people from the camera.
+void hashGeometry(Hasher& h, const Scene& scene, FileHashes& files) {
+  h.u64(scene.floor ? 1 : 0);
+  h.u64(scene.obstacles.size());
+  for (const Obstacle& o : scene.obstacles) {
+    h.u64(static_cast<std::uint64_t>(o.shape));
+    pose(h, o.pose);
+    h.f64(o.size.x()).f64(o.size.y()).f64(o.size.z()).f64(o.radius).f64(o.length).f64(o.scale);
+    if (o.shape == Shape::Mesh) h.hash(files.of(o.mesh, "obstacles." + o.name + ".path"));
+  }
+  h.u64(scene.humans.size());
+  for (const Human& person : scene.humans) {
+    h.hash(files.of(person.mesh, "humans." + person.name + ".mesh"));
+    pose(h, person.pose);
+    h.f64(person.scale);
+  }
+}
+
 }  // namespace
 
 ContentHash validityHash(const Scene& scene, const std::string& group_name) {
@@ -57,21 +75,24 @@ ContentHash validityHash(const Scene& scene, const std::string& group_name) {
   h.f64s({group.upper.data(), static_cast<std::size_t>(group.upper.size())});
   h.f64s({scene.fixed_configuration.data(),
           static_cast<std::size_t>(scene.fixed_configuration.size())});
-  h.u64(scene.floor ? 1 : 0);
+  hashGeometry(h, scene, files);
+  return h.digest();
+}
 
-  h.u64(scene.obstacles.size());
-  for (const Obstacle& o : scene.obstacles) {
-    h.u64(static_cast<std::uint64_t>(o.shape));
-    pose(h, o.pose);
-    h.f64(o.size.x()).f64(o.size.y()).f64(o.size.z()).f64(o.radius).f64(o.length).f64(o.scale);
-    if (o.shape == Shape::Mesh) h.hash(files.of(o.mesh, "obstacles." + o.name + ".path"));
-  }
-  h.u64(scene.humans.size());
-  for (const Human& person : scene.humans) {
-    h.hash(files.of(person.mesh, "humans." + person.name + ".mesh"));
-    pose(h, person.pose);
-    h.f64(person.scale);
-  }
+ContentHash visibilityHash(const Scene& scene, const kernels::VisibilitySettings& settings) {
+  FileHashes files(scene);
+  Hasher h;
+  h.string("privmap scene visibility v1");
+  const bool rays = settings.model == kernels::VisibilityModel::Rays;
+  h.u64(rays ? 1 : 0);
+  h.u64(rays ? settings.rays : 0);
+  const bool occlusion = rays && settings.occlusion;
+  h.u64(occlusion ? 1 : 0);
+  h.f64(scene.camera.fov_deg).f64(scene.camera.range);
+  h.u64(scene.regions.size());
+  for (const PrivacyRegion& r : scene.regions)
+    h.f64(r.center.x()).f64(r.center.y()).f64(r.center.z()).f64(r.radius);
+  if (occlusion) hashGeometry(h, scene, files);
   return h.digest();
 }
 

@@ -149,7 +149,7 @@ TEST(Export, GraphmlAndJsonCarryEveryVertexAndEdge) {
   buildRoadmapCommand(o, out);
   const auto r = loadRoadmap(dir / "r.roadmap");
 
-  exportCommand({dir / "r.roadmap", "json", dir / "r.json"});
+  exportCommand({dir / "r.roadmap", "json", dir / "r.json", {}});
   const auto j = nlohmann::json::parse(readAll(dir / "r.json"));
   EXPECT_EQ(j["format"], "privmap-roadmap");
   EXPECT_EQ(j["group"], "mobile");
@@ -162,7 +162,7 @@ TEST(Export, GraphmlAndJsonCarryEveryVertexAndEdge) {
   }
   EXPECT_EQ(j["vertices"][7][1].get<double>(), r.graph.state(7)[1]);
 
-  exportCommand({dir / "r.roadmap", "graphml", dir / "r.graphml"});
+  exportCommand({dir / "r.roadmap", "graphml", dir / "r.graphml", {}});
   const std::string g = readAll(dir / "r.graphml");
   EXPECT_NE(g.find("attr.name=\"coords\" attr.type=\"string\""), std::string::npos);
   EXPECT_NE(g.find("attr.name=\"weight\" attr.type=\"double\""), std::string::npos);
@@ -177,7 +177,7 @@ TEST(Export, GraphmlAndJsonCarryEveryVertexAndEdge) {
 
   test::expectInputError(
       [&] {
-        exportCommand({dir / "r.roadmap", "dot", dir / "r.dot"});
+        exportCommand({dir / "r.roadmap", "dot", dir / "r.dot", {}});
       },
       {"--format", "dot"});
   EXPECT_FALSE(std::filesystem::exists(dir / "r.dot"));

@@ -9,6 +9,7 @@
 
 #include <string>
 
+#include "privmap/kernels/visibility.hpp"
 #include "privmap/roadmap/content_hash.hpp"
 #include "privmap/scenes/scene.hpp"
 
@@ -17,5 +18,15 @@ namespace privmap::scenes {
 /// Throws InputError when the scene does not set up `group`, or when a file it names cannot
 /// be read.
 ContentHash validityHash(const Scene& scene, const std::string& group);
+
+/// The content hash of everything that decides what the camera sees with these settings: a
+/// label file records it, and a sweep refuses labels whose hash differs from the scene's.
+///
+/// Covered: the model, the bundle size (rays), whether occlusion is on; the camera's field of
+/// view and range; every privacy region's centre and radius; with occlusion on (rays), the
+/// solid geometry as validityHash covers it (floor, obstacles, humans). Not covered: the ray
+/// tracing mode (every mode gives the same answers), names, the robot (the roadmap's own hash
+/// covers it).
+ContentHash visibilityHash(const Scene& scene, const kernels::VisibilitySettings& settings);
 
 }  // namespace privmap::scenes

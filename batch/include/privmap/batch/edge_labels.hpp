@@ -1,0 +1,83 @@
+#pragma once
+// What the camera sees along each roadmap edge, as exact counts (DESIGN.md, "Edge label").
+//
+// An edge of length L is cut into n = ceil(L / resolution) equal segments and visibility is
+// evaluated at each segment's midpoint. The label keeps counts, not lengths: the number of
+// violating segments k (V = k·L/n), per region the number of segments that see it, and the sum
+// over segments of the bundle rays that see some region (exposure integral = L/n · sum / N).
+// Counts are exact and compact (integers, sparse per region); the lengths follow from them
+// and the roadmap's edge length through one function, so every stage derives the same doubles.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace privmap::batch {
+
+/// A region seen by some segments of a motion.
+struct RegionSeen {
+  std::uint32_t region = 0;    ///< index into the scene's regions
+  std::uint32_t segments = 0;  ///< segments whose midpoint sees it
+  friend bool operator==(const RegionSeen&, const RegionSeen&) = default;
+};
+
+/// The label of one straight motion, without its per-region part.
+struct MotionTally {
+  std::uint32_t segments = 0;      ///< n
+  std::uint32_t violating = 0;     ///< segments whose midpoint sees some region
+  std::uint64_t exposed_rays = 0;  ///< Σ over segments of bundle rays that see some region
+  // Work done, for reports (not part of the label).
+  std::uint64_t rays_traced = 0;       ///< rays handed to Embree
+  std::uint32_t segments_traced = 0;   ///< segments that handed Embree at least one ray
+};
+
+/// Lengths of one motion, from its counts (the only place they are computed).
+struct MotionMeasures {
+  double length = 0.0;     ///< L
+  double violation = 0.0;  ///< V = violating · L / n
+  double exposure = 0.0;   ///< ∫ exposure ds = exposed_rays / N · L / n (0 for the analytic model)
+};
+
+/// `bundle_rays`: N of the rays model, 0 for the analytic model (which has no exposure).
+inline MotionMeasures measures(double length, std::uint32_t segments, std::uint32_t violating,
+                               std::uint64_t exposed_rays, std::uint64_t bundle_rays) noexcept {
+  const double piece = segments ? length / static_cast<double>(segments) : 0.0;
+  MotionMeasures m;
+  m.length = length;
+  m.violation = piece * static_cast<double>(violating);
+  m.exposure = bundle_rays ? piece * static_cast<double>(exposed_rays) /
+                                 static_cast<double>(bundle_rays)
+                           : 0.0;
+  return m;
+}
+
+/// Seen length of a region along a motion.
+inline double seenLength(double length, std::uint32_t segments, const RegionSeen& r) noexcept {
+  return segments ? length / static_cast<double>(segments) * static_cast<double>(r.segments) : 0.0;
+}
+
+/// The labels of every edge of a roadmap, in its canonical edge order: per-edge arrays and the
+/// per-region part in CSR form (edge e's regions are region_seen[offsets[e] .. offsets[e+1]),
+/// ascending by region).
+struct EdgeLabels {
+  std::vector<std::uint32_t> segments;
+  std::vector<std::uint32_t> violating;
+  std::vector<std::uint64_t> exposed_rays;
+  std::vector<std::uint64_t> region_offsets{0};
+  std::vector<RegionSeen> region_seen;
+
+  std::size_t edgeCount() const noexcept { return segments.size(); }
+  std::span<const RegionSeen> regionsSeen(std::size_t e) const noexcept {
+    return {region_seen.data() + region_offsets[e], region_offsets[e + 1] - region_offsets[e]};
+  }
+  MotionMeasures measuresOf(std::size_t e, double length, std::uint64_t bundle_rays) const noexcept {
+    return measures(length, segments[e], violating[e], exposed_rays[e], bundle_rays);
+  }
+
+  /// Appends one edge's label (edges must be appended in order).
+  void append(const MotionTally& tally, std::span<const RegionSeen> regions);
+
+  friend bool operator==(const EdgeLabels&, const EdgeLabels&) = default;
+};
+
+}  // namespace privmap::batch

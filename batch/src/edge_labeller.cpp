@@ -1,0 +1,158 @@
+#include "privmap/batch/edge_labeller.hpp"
+
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <stdexcept>
+
+#include "privmap/kernels/embree_device.hpp"
+#include "privmap/kernels/kinematic_tree.hpp"
+#include "privmap/roadmap/motion_validation.hpp"
+#include "privmap/roadmap/state_space.hpp"
+
+namespace privmap::batch {
+
+void EdgeLabels::append(const MotionTally& tally, std::span<const RegionSeen> regions) {
+  segments.push_back(tally.segments);
+  violating.push_back(tally.violating);
+  exposed_rays.push_back(tally.exposed_rays);
+  region_seen.insert(region_seen.end(), regions.begin(), regions.end());
+  region_offsets.push_back(region_seen.size());
+}
+
+EdgeLabeller::EdgeLabeller(const roadmap::ConfigurationChecker& checker,
+                           const kernels::VisibilityKernel& kernel, double resolution)
+    : checker_(checker), kernel_(kernel), resolution_(resolution) {
+  if (!(resolution > 0.0)) throw std::invalid_argument("EdgeLabeller: resolution must be > 0");
+}
+
+std::uint64_t EdgeLabeller::bundleRays() const noexcept {
+  return kernel_.settings().model == kernels::VisibilityModel::Rays ? kernel_.bundle().size() : 0;
+}
+
+EdgeLabeller::Workspace EdgeLabeller::makeWorkspace() const {
+  return Workspace{checker_.makeWorkspace(),
+                   kernel_.makeWorkspace(),
+                   kernel_.makeResult(),
+                   std::vector<double>(checker_.group().dimension()),
+                   std::vector<std::uint32_t>(kernel_.regions().size(), 0),
+                   {}};
+}
+
+MotionTally EdgeLabeller::label(std::span<const double> a, std::span<const double> b,
+                                double length, Workspace& ws,
+                                std::vector<RegionSeen>& seen) const {
+  const roadmap::PlanningGroup& group = checker_.group();
+  const kernels::KinematicTree& tree = checker_.robot().tree();
+  MotionTally tally;
+  tally.segments = static_cast<std::uint32_t>(roadmap::motionSegments(length, resolution_));
+  const double inv = 1.0 / static_cast<double>(tally.segments);
+  for (std::uint32_t i = 0; i < tally.segments; ++i) {
+    roadmap::interpolate(a, b, (static_cast<double>(i) + 0.5) * inv, ws.q);
+    checker_.toFull(ws.q, ws.fk.full);
+    kernels::forwardKinematics(tree, ws.fk.full.data(), ws.fk.link_poses.data());
+    const roadmap::CameraPose camera = roadmap::cameraPose(group.camera, ws.fk.link_poses.data());
+    kernel_.evaluate(camera.position, camera.frame, ws.visibility, ws.pose);
+
+    tally.rays_traced += ws.pose.rays_traced;
+    tally.segments_traced += ws.pose.rays_traced > 0;
+    if (ws.pose.seen.empty()) continue;
+    ++tally.violating;
+    tally.exposed_rays += ws.pose.rays_exposed;
+    for (const std::uint32_t r : ws.pose.seen)
+      if (ws.region_segments[r]++ == 0) ws.touched.push_back(r);
+  }
+  std::sort(ws.touched.begin(), ws.touched.end());
+  for (const std::uint32_t r : ws.touched) {
+    seen.push_back({r, ws.region_segments[r]});
+    ws.region_segments[r] = 0;
+  }
+  ws.touched.clear();
+  return tally;
+}
+
+namespace {
+
+/// Edges per task: large enough to amortise the task, small enough to balance edges that see
+/// people (slow) against edges that see nobody (fast).
+constexpr std::size_t kChunkEdges = 64;
+
+struct Chunk {
+  std::vector<RegionSeen> seen;
+  std::uint64_t segments_traced = 0, rays_traced = 0;
+};
+
+}  // namespace
+
+EdgeLabels labelRoadmap(const roadmap::RoadmapGraph& graph, const EdgeLabeller& labeller,
+                        std::size_t threads, ProgressBar* progress, LabelStats* stats) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::size_t threads_used =
+      threads ? threads : static_cast<std::size_t>(tbb::info::default_concurrency());
+  const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads_used);
+
+  const std::size_t edges = graph.edgeCount();
+  EdgeLabels labels;
+  labels.segments.resize(edges);
+  labels.violating.resize(edges);
+  labels.exposed_rays.resize(edges);
+  labels.region_offsets.assign(edges + 1, 0);
+  std::vector<std::uint64_t> region_counts(edges, 0);
+
+  const std::size_t chunks = (edges + kChunkEdges - 1) / kChunkEdges;
+  std::vector<Chunk> per_chunk(chunks);
+  tbb::enumerable_thread_specific<EdgeLabeller::Workspace> workspaces(
+      [&] { return labeller.makeWorkspace(); });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+    EdgeLabeller::Workspace& ws = workspaces.local();
+    for (std::size_t c = range.begin(); c != range.end(); ++c) {
+      Chunk& chunk = per_chunk[c];
+      const std::size_t end = std::min(edges, (c + 1) * kChunkEdges);
+      for (std::size_t e = c * kChunkEdges; e < end; ++e) {
+        const std::size_t before = chunk.seen.size();
+        const MotionTally t = labeller.label(graph.state(graph.source(e)),
+                                             graph.state(graph.target(e)), graph.length(e), ws,
+                                             chunk.seen);
+        labels.segments[e] = t.segments;
+        labels.violating[e] = t.violating;
+        labels.exposed_rays[e] = t.exposed_rays;
+        region_counts[e] = chunk.seen.size() - before;
+        chunk.segments_traced += t.segments_traced;
+        chunk.rays_traced += t.rays_traced;
+      }
+      if (progress) progress->tick(end - c * kChunkEdges);
+    }
+  });
+  if (const auto* occluders = labeller.kernel().occluders()) occluders->device().throwIfError();
+
+  LabelStats s;
+  for (std::size_t e = 0; e < edges; ++e)
+    labels.region_offsets[e + 1] = labels.region_offsets[e] + region_counts[e];
+  labels.region_seen.reserve(labels.region_offsets.back());
+  for (Chunk& chunk : per_chunk) {
+    labels.region_seen.insert(labels.region_seen.end(), chunk.seen.begin(), chunk.seen.end());
+    s.segments_traced += chunk.segments_traced;
+    s.rays_traced += chunk.rays_traced;
+  }
+  if (stats) {
+    const std::uint64_t bundle = labeller.bundleRays();
+    s.threads = threads_used;
+    s.edges = edges;
+    for (std::size_t e = 0; e < edges; ++e) {
+      s.segments += labels.segments[e];
+      const MotionMeasures m = labels.measuresOf(e, graph.length(e), bundle);
+      s.total_length += m.length;
+      s.violating_length += m.violation;
+    }
+    s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    *stats = s;
+  }
+  return labels;
+}
+
+}  // namespace privmap::batch
