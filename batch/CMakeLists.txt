@@ -16,6 +16,7 @@ privmap_add_library(batch
   src/edge_labeller.cpp
   src/label_file.cpp
   src/label_command.cpp
+  src/bench_label.cpp
 )
 target_link_libraries(privmap_batch
   PUBLIC privmap::scenes privmap::roadmap privmap::kernels

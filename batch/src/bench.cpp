@@ -9,6 +9,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "privmap/batch/bench_label.hpp"
 #include "privmap/batch/bench_roadmap.hpp"
 #include "privmap/batch/bench_visibility.hpp"
 #include "privmap/batch/loaded_scene.hpp"
@@ -131,11 +132,15 @@ json benchVisibilityEntry(const BenchOptions& options) { return benchVisibility(
 json benchRoadmapEntry(const BenchOptions& options) {
   return benchRoadmap(options.quick, options.threads);
 }
+json benchLabelEntry(const BenchOptions& options) {
+  return benchLabel(options.quick, options.threads);
+}
 
 constexpr Benchmark kBenchmarks[] = {{"fk", benchFk},
                                      {"collision", benchCollision},
                                      {"visibility", benchVisibilityEntry},
-                                     {"roadmap", benchRoadmapEntry}};
+                                     {"roadmap", benchRoadmapEntry},
+                                     {"label", benchLabelEntry}};
 
 }  // namespace
 

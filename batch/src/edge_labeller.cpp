@@ -11,8 +11,6 @@
 
 #include "privmap/kernels/embree_device.hpp"
 #include "privmap/kernels/kinematic_tree.hpp"
-#include "privmap/roadmap/motion_validation.hpp"
-#include "privmap/roadmap/state_space.hpp"
 
 namespace privmap::batch {
 
@@ -43,29 +41,26 @@ EdgeLabeller::Workspace EdgeLabeller::makeWorkspace() const {
                    {}};
 }
 
+roadmap::CameraPose EdgeLabeller::cameraAt(Workspace& ws) const noexcept {
+  checker_.toFull(ws.q, ws.fk.full);
+  kernels::forwardKinematics(checker_.robot().tree(), ws.fk.full.data(), ws.fk.link_poses.data());
+  return roadmap::cameraPose(checker_.group().camera, ws.fk.link_poses.data());
+}
+
 MotionTally EdgeLabeller::label(std::span<const double> a, std::span<const double> b,
                                 double length, Workspace& ws,
                                 std::vector<RegionSeen>& seen) const {
-  const roadmap::PlanningGroup& group = checker_.group();
-  const kernels::KinematicTree& tree = checker_.robot().tree();
   MotionTally tally;
-  tally.segments = static_cast<std::uint32_t>(roadmap::motionSegments(length, resolution_));
-  const double inv = 1.0 / static_cast<double>(tally.segments);
-  for (std::uint32_t i = 0; i < tally.segments; ++i) {
-    roadmap::interpolate(a, b, (static_cast<double>(i) + 0.5) * inv, ws.q);
-    checker_.toFull(ws.q, ws.fk.full);
-    kernels::forwardKinematics(tree, ws.fk.full.data(), ws.fk.link_poses.data());
-    const roadmap::CameraPose camera = roadmap::cameraPose(group.camera, ws.fk.link_poses.data());
-    kernel_.evaluate(camera.position, camera.frame, ws.visibility, ws.pose);
-
-    tally.rays_traced += ws.pose.rays_traced;
-    tally.segments_traced += ws.pose.rays_traced > 0;
-    if (ws.pose.seen.empty()) continue;
+  tally.segments = visitMidpoints(a, b, length, ws, [&](std::uint32_t, const roadmap::CameraPose&,
+                                                        const kernels::PoseVisibility& pose) {
+    tally.rays_traced += pose.rays_traced;
+    tally.segments_traced += pose.rays_traced > 0;
+    if (pose.seen.empty()) return;
     ++tally.violating;
-    tally.exposed_rays += ws.pose.rays_exposed;
-    for (const std::uint32_t r : ws.pose.seen)
+    tally.exposed_rays += pose.rays_exposed;
+    for (const std::uint32_t r : pose.seen)
       if (ws.region_segments[r]++ == 0) ws.touched.push_back(r);
-  }
+  });
   std::sort(ws.touched.begin(), ws.touched.end());
   for (const std::uint32_t r : ws.touched) {
     seen.push_back({r, ws.region_segments[r]});

@@ -129,6 +129,37 @@ TEST(Cli, QuickBenchReportsFkAndCollisionRates) {
     EXPECT_GT(valid, 0.0);
     EXPECT_LT(valid, 1.0);
   }
+  for (const char* file : {"manipulation_1.yaml", "manipulation_3.yaml", "navigation_9.yaml"}) {
+    const json& l = report["label"][file];
+    EXPECT_TRUE(l["identical_labels_threads_vs_1"].get<bool>()) << file;
+    EXPECT_GT(l["rays"]["segments_per_second"].get<double>(), 0.0) << file;
+    EXPECT_GT(l["sample"]["segment_agreement_with_reference"].get<double>(), 0.99) << file;
+    EXPECT_GT(l["sample"]["speedup_over_all_rays_bound"].get<double>(), 1.0) << file;
+  }
+}
+
+TEST(Cli, LabelRefusesARoadmapOfAnotherSceneAndWritesNothing) {
+  test::TempDir dir;
+  const auto r = dir / "m3.roadmap";
+  const CommandRun built = privmap("roadmap --scene " + scene("manipulation_3.yaml") +
+                                   " --group arm_torso --vertices 60 --quiet -o " + r.string());
+  ASSERT_EQ(built.status, 0) << built.err;
+  const auto labels = dir / "m.labels";
+  expectCleanFailure(privmap("label --scene " + scene("manipulation_1.yaml") + " --roadmap " +
+                             r.string() + " --quiet -o " + labels.string()),
+                     "scene hash");
+  EXPECT_FALSE(std::filesystem::exists(labels));
+  expectCleanFailure(privmap("label --scene " + scene("manipulation_3.yaml") + " --roadmap " +
+                             r.string() + " --rays 0 --quiet -o " + labels.string()),
+                     "--rays");
+  EXPECT_FALSE(std::filesystem::exists(labels));
+
+  const CommandRun ok = privmap("label --scene " + scene("manipulation_3.yaml") + " --roadmap " +
+                                r.string() + " -o " + labels.string());
+  ASSERT_EQ(ok.status, 0) << ok.err;
+  EXPECT_NE(ok.out.find("labels: "), std::string::npos) << ok.out;
+  EXPECT_NE(ok.err.find("label arm_torso"), std::string::npos) << ok.err;  // progress lines
+  EXPECT_TRUE(std::filesystem::exists(labels));
 }
 
 }  // namespace

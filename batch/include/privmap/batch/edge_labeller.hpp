@@ -15,7 +15,9 @@
 #include "privmap/batch/progress.hpp"
 #include "privmap/kernels/visibility.hpp"
 #include "privmap/roadmap/configuration_checker.hpp"
+#include "privmap/roadmap/motion_validation.hpp"
 #include "privmap/roadmap/roadmap_graph.hpp"
+#include "privmap/roadmap/state_space.hpp"
 
 namespace privmap::batch {
 
@@ -42,6 +44,23 @@ class EdgeLabeller {
   MotionTally label(std::span<const double> a, std::span<const double> b, double length,
                     Workspace& ws, std::vector<RegionSeen>& seen) const;
 
+  /// The loop label() runs: for each of the motion's segments i (in order), FK to the camera
+  /// at its midpoint and the kernel's answer there, handed to visit(i, camera, ws.pose).
+  /// Returns the segment count. For benchmarks and references that need per-segment answers.
+  template <class Visit>
+  std::uint32_t visitMidpoints(std::span<const double> a, std::span<const double> b,
+                               double length, Workspace& ws, Visit&& visit) const {
+    const auto n = static_cast<std::uint32_t>(roadmap::motionSegments(length, resolution_));
+    const double inv = 1.0 / static_cast<double>(n);
+    for (std::uint32_t i = 0; i < n; ++i) {
+      roadmap::interpolate(a, b, (static_cast<double>(i) + 0.5) * inv, ws.q);
+      const roadmap::CameraPose camera = cameraAt(ws);
+      kernel_.evaluate(camera.position, camera.frame, ws.visibility, ws.pose);
+      visit(i, camera, ws.pose);
+    }
+    return n;
+  }
+
   const roadmap::ConfigurationChecker& checker() const noexcept { return checker_; }
   const kernels::VisibilityKernel& kernel() const noexcept { return kernel_; }
   double resolution() const noexcept { return resolution_; }
@@ -49,6 +68,9 @@ class EdgeLabeller {
   std::uint64_t bundleRays() const noexcept;
 
  private:
+  /// FK of the group configuration ws.q; the camera pose it gives.
+  roadmap::CameraPose cameraAt(Workspace& ws) const noexcept;
+
   const roadmap::ConfigurationChecker& checker_;
   const kernels::VisibilityKernel& kernel_;
   double resolution_;
