@@ -17,7 +17,25 @@ privmap_add_library(batch
   src/label_file.cpp
   src/label_command.cpp
   src/bench_label.cpp
+  src/sweep_queries.cpp
+  src/sweep.cpp
+  src/sweep_outputs.cpp
+  src/sweep_command.cpp
+  src/statistics.cpp
+  src/output_folder.cpp
+  src/run_manifest.cpp
 )
+# The git revision, for the manifests outputs carry: regenerated on every build (the file only
+# changes, and recompiles, when the revision does).
+set(PRIVMAP_REVISION_SOURCE "${CMAKE_CURRENT_BINARY_DIR}/generated/git_revision.cpp")
+add_custom_target(privmap_git_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUTPUT=${PRIVMAP_REVISION_SOURCE}
+          -P ${CMAKE_SOURCE_DIR}/cmake/git_revision.cmake
+  BYPRODUCTS ${PRIVMAP_REVISION_SOURCE}
+  COMMENT "Recording the git revision")
+target_sources(privmap_batch PRIVATE ${PRIVMAP_REVISION_SOURCE})
+add_dependencies(privmap_batch privmap_git_revision)
+
 target_link_libraries(privmap_batch
   PUBLIC privmap::scenes privmap::roadmap privmap::kernels
   PUBLIC nlohmann_json::nlohmann_json

@@ -1,10 +1,10 @@
 #include "privmap/batch/label_command.hpp"
 
-#include <cstdio>
 #include <sstream>
 
 #include "privmap/batch/loaded_scene.hpp"
 #include "privmap/batch/roadmap_io.hpp"
+#include "privmap/batch/text_format.hpp"
 #include "privmap/roadmap/input_error.hpp"
 #include "privmap/scenes/occluders.hpp"
 #include "privmap/scenes/scene_hash.hpp"
@@ -12,12 +12,6 @@
 namespace privmap::batch {
 
 namespace {
-
-std::string fixed(double v, int digits) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", digits, v);
-  return text;
-}
 
 double percent(double part, double whole) { return whole > 0.0 ? 100.0 * part / whole : 0.0; }
 

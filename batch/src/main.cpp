@@ -11,6 +11,8 @@
 #include "privmap/batch/inspect_visibility.hpp"
 #include "privmap/batch/label_command.hpp"
 #include "privmap/batch/roadmap_command.hpp"
+#include "privmap/batch/sweep_command.hpp"
+#include "privmap/roadmap/privacy_cost.hpp"
 #include "privmap/kernels/embree_device.hpp"
 #include "privmap/roadmap/input_error.hpp"
 
@@ -148,6 +150,32 @@ void addLabel(CLI::App& app) {
   });
 }
 
+void addSweep(CLI::App& app, const std::string& command_line) {
+  auto* cmd = app.add_subcommand("sweep", "Answer random queries for every privacy weight on cached labels");
+  struct Args {
+    batch::SweepOptions options;
+    std::string weights = batch::kPaperWeights;
+  };
+  auto args = std::make_shared<Args>();
+  args->options.command = command_line;
+  cmd->add_option("--scene", args->options.scene, "Scene YAML")->required();
+  cmd->add_option("--roadmap", args->options.roadmap, "Roadmap file")->required();
+  cmd->add_option("--labels", args->options.labels, "Label file of the roadmap")->required();
+  cmd->add_option("--weights", args->weights, "Privacy weights, |w| >= 1, comma-separated")
+      ->capture_default_str();
+  cmd->add_option("--queries", args->options.queries, "Random start/goal pairs")->capture_default_str();
+  cmd->add_option("--seed", args->options.seed, "Seed of the queries")->capture_default_str();
+  cmd->add_flag("--query-vertices", args->options.query_vertices,
+                "Start and goal among roadmap vertices (no connection edges)");
+  cmd->add_flag("--save-paths", args->options.save_paths, "Also write paths.jsonl");
+  cmd->add_option("--threads", args->options.threads, "Threads (0: all cores)")->capture_default_str();
+  cmd->add_option("-o,--output", args->options.output, "Output folder")->required();
+  cmd->callback([args] {
+    args->options.weights = roadmap::parsePrivacyWeights(args->weights, "--weights");
+    batch::sweepCommand(args->options, std::cout);
+  });
+}
+
 void addBench(CLI::App& app) {
   auto* bench = app.add_subcommand("bench", "Measure the real code paths; JSON report on stdout");
   auto name = std::make_shared<std::string>();
@@ -170,6 +198,9 @@ int main(int argc, char** argv) {
   addRoadmap(app);
   addLabel(app);
   addExport(app);
+  std::string command_line = "privmap";
+  for (int i = 1; i < argc; ++i) command_line += std::string(" ") + argv[i];
+  addSweep(app, command_line);
   addRobot(app);
   addBench(app);
   try {

@@ -1,33 +1,19 @@
 #include "privmap/batch/roadmap_command.hpp"
 
-#include <charconv>
 #include <chrono>
-#include <cstdio>
 #include <sstream>
 
 #include "privmap/batch/atomic_file.hpp"
 #include "privmap/batch/loaded_scene.hpp"
 #include "privmap/batch/progress.hpp"
 #include "privmap/batch/roadmap_io.hpp"
+#include "privmap/batch/text_format.hpp"
 #include "privmap/roadmap/input_error.hpp"
 #include "privmap/scenes/scene_hash.hpp"
 
 namespace privmap::batch {
 
 namespace {
-
-/// Shortest text that reads back as the same double.
-void putNumber(std::ostream& out, double v) {
-  char text[32];
-  const auto r = std::to_chars(text, text + sizeof text, v);
-  out.write(text, r.ptr - text);
-}
-
-std::string fixed(double v, int digits) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", digits, v);
-  return text;
-}
 
 void xmlEscape(std::ostream& out, const std::string& s) {
   for (const char c : s) {

@@ -3,7 +3,6 @@
 #include <tbb/parallel_for.h>
 
 #include "privmap/roadmap/connection_strategy.hpp"
-#include "privmap/roadmap/sampling.hpp"
 #include "privmap/roadmap/state_space.hpp"
 
 namespace privmap::roadmap {
@@ -21,6 +20,19 @@ std::vector<QueryLink> connectToRoadmap(const RoadmapGraph& graph, const Nearest
   return links;
 }
 
+std::vector<std::vector<double>> sampleValidStates(const ConfigurationChecker& checker,
+                                                   const IndexedSampler& sampler,
+                                                   std::size_t count, std::uint64_t max_samples) {
+  std::vector<std::vector<double>> out;
+  auto ws = checker.makeWorkspace();
+  std::vector<double> q(checker.group().dimension());
+  for (std::uint64_t i = 0; out.size() < count && i < max_samples; ++i) {
+    sampler.sample(i, q);
+    if (checker.isValid(q, ws)) out.push_back(q);
+  }
+  return out;
+}
+
 ConnectivityReport measureQueryConnectivity(const RoadmapGraph& graph,
                                             const ConfigurationChecker& checker, double resolution,
                                             std::size_t queries, std::uint64_t seed) {
@@ -28,15 +40,8 @@ ConnectivityReport measureQueryConnectivity(const RoadmapGraph& graph,
   const std::size_t d = space.dimension();
   const IndexedSampler sampler(space, seed, /*stream=*/0x9e57);
   // Valid query states: the first 2·queries valid samples of the stream, in order.
-  std::vector<std::vector<double>> ends;
-  {
-    auto ws = checker.makeWorkspace();
-    std::vector<double> q(d);
-    for (std::uint64_t i = 0; ends.size() < 2 * queries && i < 1'000'000 + 1000 * queries; ++i) {
-      sampler.sample(i, q);
-      if (checker.isValid(q, ws)) ends.push_back(q);
-    }
-  }
+  const std::vector<std::vector<double>> ends =
+      sampleValidStates(checker, sampler, 2 * queries, 1'000'000 + 1000 * queries);
   const Components components = connectedComponents(graph);
   const NearestNeighbors nn(graph.states(), d);
   // A pair connects when some link of the start and some link of the goal share a component.

@@ -3,6 +3,7 @@
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/version.h>
 
 #include <map>
 #include <mutex>
@@ -70,6 +71,11 @@ kernels::TriangleMesh transformed(const kernels::TriangleMesh& mesh, double scal
 kernels::TriangleMesh loadMesh(const std::filesystem::path& file, double scale,
                                const Eigen::Isometry3d& pose) {
   return transformed(loadMeshCached(file), scale, pose);
+}
+
+std::string assimpVersion() {
+  return std::to_string(aiGetVersionMajor()) + "." + std::to_string(aiGetVersionMinor()) + "." +
+         std::to_string(aiGetVersionPatch());
 }
 
 }  // namespace privmap::scenes

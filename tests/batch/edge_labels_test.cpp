@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "../test_support.hpp"
+#include "labelled_tiny.hpp"
 #include "privmap/batch/edge_labeller.hpp"
 #include "privmap/batch/inspect_visibility.hpp"
 #include "privmap/batch/label_command.hpp"
@@ -27,11 +28,6 @@ namespace privmap::batch {
 namespace {
 
 using nlohmann::json;
-
-std::string readAll(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
 
 kernels::VisibilitySettings analytic() {
   kernels::VisibilitySettings s;
@@ -270,40 +266,8 @@ TEST(LabelFile, RoundTripsAndRefusesEveryCorruption) {
   test::expectInputError([&] { parseLabels(future, "t.labels"); }, {"version", "format 9"});
 }
 
-/// Labels of the tiny scene's arm roadmap, written through `privmap label` (as a function).
-struct LabelledTiny {
-  test::TempDir dir;
-  std::filesystem::path scene, roadmap, labels;
-  LabelSummary summary;
-  std::string line;
-
-  explicit LabelledTiny(kernels::VisibilitySettings settings = {}) {
-    scene = dir.write("tiny.yaml", readAll(test::testData() / "tiny_scene.yaml"));
-    // The scene names its robot relative to itself.
-    std::filesystem::copy(test::testData() / "two_link.yaml", dir / "two_link.yaml");
-    std::filesystem::copy(test::testData() / "two_link.urdf", dir / "two_link.urdf");
-    RoadmapCommandOptions r;
-    r.scene = scene;
-    r.group = "arm";
-    r.vertices = 50;
-    r.quiet = true;
-    r.output = roadmap = dir / "arm.roadmap";
-    std::ostringstream ignored;
-    buildRoadmapCommand(r, ignored);
-    LabelCommandOptions o;
-    o.scene = scene;
-    o.roadmap = roadmap;
-    o.output = labels = dir / "arm.labels";
-    o.visibility = settings;
-    o.quiet = true;
-    std::ostringstream out;
-    summary = labelCommand(o, out);
-    line = out.str();
-  }
-};
-
 TEST(LabelCommand, WritesTheFileAndOneSummaryLine) {
-  const LabelledTiny t;
+  const test::LabelledTiny t;
   EXPECT_EQ(std::count(t.line.begin(), t.line.end(), '\n'), 1) << t.line;
   for (const char* f : {"labels: ", " edges, ", " segments, ", " M rays traced, ",
                         "% of segments needed rays, ", "% of roadmap length violating, ",
@@ -324,7 +288,7 @@ TEST(LabelCommand, WritesTheFileAndOneSummaryLine) {
 }
 
 TEST(LabelCommand, LabelsOfAnotherRoadmapOrSceneAreRefused) {
-  const LabelledTiny t;
+  const test::LabelledTiny t;
   const LabelFile l = loadLabels(t.labels);
   const LoadedScene scene = LoadedScene::load(t.scene);
 
@@ -344,7 +308,7 @@ TEST(LabelCommand, LabelsOfAnotherRoadmapOrSceneAreRefused) {
       {t.labels.string(), "roadmap checksum", r.output.string(), "privmap label"});
 
   // The same scene with alice's privacy region larger: what the camera sees changed.
-  std::string text = readAll(t.scene);
+  std::string text = test::readAll(t.scene);
   text += "  - {name: extra, center: [0.0, 1.5, 1.0], radius: 0.3}\n";
   const auto moved = t.dir.write("moved.yaml", text);
   const LoadedScene moved_scene = LoadedScene::load(moved);
@@ -365,7 +329,7 @@ TEST(LabelCommand, LabelsOfAnotherRoadmapOrSceneAreRefused) {
   o.roadmap = t.dir / "other.roadmap";
   o.output = t.dir / "never.labels";
   o.quiet = true;
-  std::string shifted = readAll(t.scene);
+  std::string shifted = test::readAll(t.scene);
   shifted.replace(shifted.find("[0.0, 0.8, 0.5]"), 15, "[0.0, 0.9, 0.5]");
   o.scene = t.dir.write("shifted.yaml", shifted);
   std::ostringstream out;
@@ -375,13 +339,13 @@ TEST(LabelCommand, LabelsOfAnotherRoadmapOrSceneAreRefused) {
 }
 
 TEST(Export, LabelsAddViolationExposureAndSeenLengthsPerEdge) {
-  const LabelledTiny t;
+  const test::LabelledTiny t;
   const roadmap::Roadmap r = loadRoadmap(t.roadmap);
   const LabelFile l = loadLabels(t.labels);
 
   ExportOptions o{t.roadmap, "json", t.dir / "r.json", t.labels};
   exportCommand(o);
-  const json j = json::parse(readAll(t.dir / "r.json"));
+  const json j = json::parse(test::readAll(t.dir / "r.json"));
   EXPECT_EQ(j["labels"]["regions"], (std::vector<std::string>{"alice", "desk"}));
   EXPECT_EQ(j["labels"]["model"], "rays");
   ASSERT_EQ(j["edge_labels"].size(), r.graph.edgeCount());
@@ -401,7 +365,7 @@ TEST(Export, LabelsAddViolationExposureAndSeenLengthsPerEdge) {
   o.format = "graphml";
   o.output = t.dir / "r.graphml";
   exportCommand(o);
-  const std::string g = readAll(o.output);
+  const std::string g = test::readAll(o.output);
   for (const char* f : {"attr.name=\"violation\"", "attr.name=\"exposure\"",
                         "attr.name=\"seen:alice\"", "attr.name=\"seen:desk\""})
     EXPECT_NE(g.find(f), std::string::npos) << f;

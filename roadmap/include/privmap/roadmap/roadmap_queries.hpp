@@ -12,6 +12,7 @@
 #include "privmap/roadmap/motion_validation.hpp"
 #include "privmap/roadmap/nearest_neighbors.hpp"
 #include "privmap/roadmap/roadmap_graph.hpp"
+#include "privmap/roadmap/sampling.hpp"
 
 namespace privmap::roadmap {
 
@@ -25,6 +26,12 @@ struct QueryLink {
 std::vector<QueryLink> connectToRoadmap(const RoadmapGraph& graph, const NearestNeighbors& nn,
                                         const ConfigurationChecker& checker, MotionWorkspace& ws,
                                         std::span<const double> q, double resolution);
+
+/// The first `count` valid samples of the sampler's stream, in index order (so the same for
+/// every run and thread count); fewer when `max_samples` draws do not find them.
+std::vector<std::vector<double>> sampleValidStates(const ConfigurationChecker& checker,
+                                                   const IndexedSampler& sampler,
+                                                   std::size_t count, std::uint64_t max_samples);
 
 struct ConnectivityReport {
   std::size_t queries = 0;

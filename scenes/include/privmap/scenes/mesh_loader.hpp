@@ -3,6 +3,7 @@
 
 #include <Eigen/Geometry>
 #include <filesystem>
+#include <string>
 
 #include "privmap/kernels/triangle_scene.hpp"
 
@@ -19,5 +20,8 @@ const kernels::TriangleMesh& loadMeshCached(const std::filesystem::path& file);
 /// Applies scale then pose to every vertex.
 kernels::TriangleMesh transformed(const kernels::TriangleMesh& mesh, double scale,
                                   const Eigen::Isometry3d& pose);
+
+/// The assimp library's version, "major.minor.patch" (for manifests).
+std::string assimpVersion();
 
 }  // namespace privmap::scenes

@@ -1,0 +1,49 @@
+#pragma once
+// The queries of a weight sweep (DESIGN.md, "Query"): start/goal pairs drawn once by seed and
+// answered for every weight, so comparisons between weights are paired.
+//
+// Each end is a random valid configuration joined to the roadmap by the PRM* neighbour rule
+// (roadmap::connectToRoadmap); every connection is labelled once, by the labeller that made the
+// roadmap's labels, and its label is reused for every weight. With `query_vertices` the ends
+// are roadmap vertices instead (no connection edges), for checks against other graph tools.
+
+#include <cstdint>
+#include <vector>
+
+#include "privmap/batch/edge_labeller.hpp"
+#include "privmap/roadmap/roadmap_graph.hpp"
+
+namespace privmap::batch {
+
+/// A labelled connection from a query end to a roadmap vertex.
+struct QueryConnection {
+  std::uint32_t vertex = 0;
+  MotionMeasures measures;                ///< length, violation, exposure
+  std::vector<RegionSeen> regions_seen;   ///< segment counts per region seen
+  std::uint32_t segments = 0;
+};
+
+struct QueryEnd {
+  std::vector<double> q;                     ///< the configuration
+  std::vector<QueryConnection> connections;  ///< nearest first; empty: not attached
+};
+
+struct SweepQuery {
+  QueryEnd start, goal;
+};
+
+struct QueryOptions {
+  std::size_t count = 100;
+  std::uint64_t seed = 1;
+  bool vertices = false;   ///< ends are roadmap vertices (each with one zero-length connection)
+  std::size_t threads = 0; ///< 0: all cores
+};
+
+/// Draws and connects the queries. `resolution` is the roadmap's motion-check resolution.
+/// Throws InputError when not enough valid configurations can be drawn (or the roadmap has
+/// fewer than 2 vertices with `vertices`).
+std::vector<SweepQuery> makeQueries(const roadmap::RoadmapGraph& graph,
+                                    const EdgeLabeller& labeller, double resolution,
+                                    const QueryOptions& options);
+
+}  // namespace privmap::batch
