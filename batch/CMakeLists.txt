@@ -16,7 +16,9 @@ privmap_add_library(batch
   src/edge_labeller.cpp
   src/label_file.cpp
   src/label_command.cpp
+  src/ompl_privacy_baseline.cpp
   src/bench_label.cpp
+  src/bench_sweep.cpp
   src/sweep_queries.cpp
   src/sweep.cpp
   src/sweep_outputs.cpp

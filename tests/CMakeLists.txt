@@ -55,6 +55,7 @@ privmap_test_suite(batch_tests
   batch/shipped_roadmap_test.cpp
   batch/edge_labels_test.cpp
   batch/sweep_test.cpp
+  batch/ompl_privacy_baseline_test.cpp
 )
 target_link_libraries(batch_tests PRIVATE privmap::batch TBB::tbb)
 target_compile_definitions(batch_tests PRIVATE PRIVMAP_EXE="$<TARGET_FILE:privmap>")

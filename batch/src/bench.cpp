@@ -11,6 +11,7 @@
 
 #include "privmap/batch/bench_label.hpp"
 #include "privmap/batch/bench_roadmap.hpp"
+#include "privmap/batch/bench_sweep.hpp"
 #include "privmap/batch/bench_visibility.hpp"
 #include "privmap/batch/loaded_scene.hpp"
 #include "privmap/kernels/kinematic_tree.hpp"
@@ -135,12 +136,16 @@ json benchRoadmapEntry(const BenchOptions& options) {
 json benchLabelEntry(const BenchOptions& options) {
   return benchLabel(options.quick, options.threads);
 }
+json benchSweepEntry(const BenchOptions& options) {
+  return benchSweep(options.quick, options.threads);
+}
 
 constexpr Benchmark kBenchmarks[] = {{"fk", benchFk},
                                      {"collision", benchCollision},
                                      {"visibility", benchVisibilityEntry},
                                      {"roadmap", benchRoadmapEntry},
-                                     {"label", benchLabelEntry}};
+                                     {"label", benchLabelEntry},
+                                     {"sweep", benchSweepEntry}};
 
 }  // namespace
 

@@ -136,6 +136,10 @@ TEST(Cli, QuickBenchReportsFkAndCollisionRates) {
     EXPECT_GT(l["sample"]["segment_agreement_with_reference"].get<double>(), 0.99) << file;
     EXPECT_GT(l["sample"]["speedup_over_all_rays_bound"].get<double>(), 1.0) << file;
   }
+  const json& sweep = report["sweep"];
+  EXPECT_TRUE(sweep["costs_equal"].get<bool>());
+  EXPECT_GT(sweep["marginal_cost_ratio"].get<double>(), 1.0);
+  EXPECT_TRUE(sweep["sweep"]["identical_results_threads_vs_1"].get<bool>());
 }
 
 TEST(Cli, LabelRefusesARoadmapOfAnotherSceneAndWritesNothing) {
