@@ -26,6 +26,10 @@ privmap_add_library(batch
   src/statistics.cpp
   src/output_folder.cpp
   src/run_manifest.cpp
+  src/experiment.cpp
+  src/python_scripts.cpp
+  src/run_report.cpp
+  src/run_command.cpp
 )
 # The git revision, for the manifests outputs carry: regenerated on every build (the file only
 # changes, and recompiles, when the revision does).
@@ -36,6 +40,9 @@ add_custom_target(privmap_git_revision
   BYPRODUCTS ${PRIVMAP_REVISION_SOURCE}
   COMMENT "Recording the git revision")
 target_sources(privmap_batch PRIVATE ${PRIVMAP_REVISION_SOURCE})
+# Where `privmap run` finds the plot scripts (PRIVMAP_SCRIPTS_DIR overrides it at run time).
+set_property(SOURCE src/python_scripts.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             PRIVMAP_SCRIPTS_DIR="${CMAKE_SOURCE_DIR}/scripts")
 add_dependencies(privmap_batch privmap_git_revision)
 
 target_link_libraries(privmap_batch

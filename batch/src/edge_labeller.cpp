@@ -47,6 +47,13 @@ roadmap::CameraPose EdgeLabeller::cameraAt(Workspace& ws) const noexcept {
   return roadmap::cameraPose(checker_.group().camera, ws.fk.link_poses.data());
 }
 
+bool EdgeLabeller::seesAt(std::span<const double> q, Workspace& ws) const {
+  std::copy(q.begin(), q.end(), ws.q.begin());
+  const roadmap::CameraPose camera = cameraAt(ws);
+  kernel_.evaluate(camera.position, camera.frame, ws.visibility, ws.pose);
+  return !ws.pose.seen.empty();
+}
+
 MotionTally EdgeLabeller::label(std::span<const double> a, std::span<const double> b,
                                 double length, Workspace& ws,
                                 std::vector<RegionSeen>& seen) const {

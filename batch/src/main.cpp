@@ -11,6 +11,7 @@
 #include "privmap/batch/inspect_visibility.hpp"
 #include "privmap/batch/label_command.hpp"
 #include "privmap/batch/roadmap_command.hpp"
+#include "privmap/batch/run_command.hpp"
 #include "privmap/batch/sweep_command.hpp"
 #include "privmap/roadmap/privacy_cost.hpp"
 #include "privmap/kernels/embree_device.hpp"
@@ -176,6 +177,17 @@ void addSweep(CLI::App& app, const std::string& command_line) {
   });
 }
 
+void addRun(CLI::App& app, const std::string& command_line) {
+  auto* cmd = app.add_subcommand("run", "Run every stage of an experiment, cached by the hashes of their inputs");
+  auto options = std::make_shared<batch::RunOptions>();
+  options->command = command_line;
+  cmd->add_option("experiment", options->experiment, "Experiment YAML")->required();
+  cmd->add_option("-o,--output", options->output, "Output folder (default: out/<experiment name>)");
+  cmd->add_option("--threads", options->threads, "Threads (0: all cores)")->capture_default_str();
+  cmd->add_flag("!--no-plots", options->plots, "Do not draw figures");
+  cmd->callback([options] { batch::runExperiment(*options, std::cout, std::cerr); });
+}
+
 void addBench(CLI::App& app) {
   auto* bench = app.add_subcommand("bench", "Measure the real code paths; JSON report on stdout");
   auto name = std::make_shared<std::string>();
@@ -201,6 +213,7 @@ int main(int argc, char** argv) {
   std::string command_line = "privmap";
   for (int i = 1; i < argc; ++i) command_line += std::string(" ") + argv[i];
   addSweep(app, command_line);
+  addRun(app, command_line);
   addRobot(app);
   addBench(app);
   try {

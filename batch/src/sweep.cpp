@@ -125,6 +125,8 @@ SweepResult runSweep(const roadmap::RoadmapGraph& graph, const EdgeMeasures& edg
   result.records.reserve(queries.size() * weights.size());
   result.agnostic.reserve(queries.size());
   for (std::size_t q = 0; q < queries.size(); ++q) {
+    result.ends_in_view.push_back(
+        static_cast<std::uint8_t>(queries[q].start.in_view + queries[q].goal.in_view));
     for (std::size_t w = 0; w < weights.size(); ++w)
       result.records.push_back(all[q * passes.size() + w]);
     result.agnostic.push_back(all[q * passes.size() + agnostic]);

@@ -26,17 +26,16 @@ double since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-/// What the folder is computed from: equal hashes, equal runs.csv and summary.json.
-ContentHash inputsHash(const ContentHash& scene_file, const roadmap::Roadmap& r,
-                       const LabelFile& l, const SweepOptions& o) {
+}  // namespace
+
+ContentHash sweepInputsHash(const ContentHash& scene_file, const ContentHash& roadmap_checksum,
+                            const ContentHash& labels_checksum, const SweepOptions& o) {
   Hasher h;
-  h.string("privmap sweep v1");
-  h.hash(scene_file).hash(r.checksum).hash(l.checksum);
+  h.string("privmap sweep v2");  // bump when runs.csv or summary.json change
+  h.hash(scene_file).hash(roadmap_checksum).hash(labels_checksum);
   h.f64s(o.weights).u64(o.queries).u64(o.seed).u64(o.query_vertices).u64(o.save_paths);
   return h.digest();
 }
-
-}  // namespace
 
 std::string SweepSummaryLine::line() const {
   std::ostringstream s;
@@ -66,7 +65,7 @@ SweepSummaryLine sweepCommand(const SweepOptions& options, std::ostream& out) {
 
   Hasher scene_file;
   scene_file.fileBytes(options.scene);
-  const ContentHash inputs = inputsHash(scene_file.digest(), r, labels, options);
+  const ContentHash inputs = sweepInputsHash(scene_file.digest(), r.checksum, labels.checksum, options);
   OutputFolder folder(options.output, inputs);  // refuses a folder of other results up front
 
   // The queries, connected and labelled once with the labels' own settings.

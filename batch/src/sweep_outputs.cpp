@@ -34,7 +34,7 @@ std::string runsCsv(const SweepResult& result, const std::vector<std::string>& r
                     bool has_exposure) {
   std::string out =
       "query,weight,solved,violation_fraction,length,violation,exposure,length_ratio,"
-      "path_vertices,cost";
+      "path_vertices,cost,ends_in_view";
   for (const auto& r : regions) out += "," + csvName("seen:" + r);
   out += '\n';
   for (std::size_t q = 0; q < result.queries; ++q) {
@@ -53,6 +53,7 @@ std::string runsCsv(const SweepResult& result, const std::vector<std::string>& r
       out += ',';
       if (r.solved) out += std::to_string(r.vertices.size());
       field(out, value(r.cost));
+      out += ',' + std::to_string(result.ends_in_view[q]);
       for (std::size_t i = 0; i < regions.size(); ++i) field(out, value(r.seen[i]));
       out += '\n';
     }
@@ -77,7 +78,7 @@ json sweepSummary(const SweepResult& result, const std::vector<std::string>& reg
                   bool has_exposure) {
   json weights = json::array();
   for (std::size_t w = 0; w < result.weights.size(); ++w) {
-    std::vector<double> fraction, length, ratio, exposure;
+    std::vector<double> fraction, length, ratio, exposure, fraction_clear;
     std::vector<std::vector<double>> seen(regions.size());
     std::size_t solved = 0;
     for (std::size_t q = 0; q < result.queries; ++q) {
@@ -85,6 +86,7 @@ json sweepSummary(const SweepResult& result, const std::vector<std::string>& reg
       if (!r.solved) continue;
       ++solved;
       fraction.push_back(r.violationFraction());
+      if (result.ends_in_view[q] == 0) fraction_clear.push_back(r.violationFraction());
       length.push_back(r.length);
       ratio.push_back(result.lengthRatio(q, w));
       exposure.push_back(r.exposure);
@@ -105,6 +107,7 @@ json sweepSummary(const SweepResult& result, const std::vector<std::string>& reg
          {"queries", result.queries},
          {"solved", solved},
          {"violation_fraction", toJson(describe(fraction))},
+         {"violation_fraction_ends_out_of_view", toJson(describe(fraction_clear))},
          {"length", toJson(describe(length))},
          {"length_ratio_mean", ratio_d.count ? json(ratio_d.mean) : json(nullptr)},
          {"exposure_mean", has_exposure && exposure_d.count ? json(exposure_d.mean) : json(nullptr)},

@@ -19,7 +19,7 @@ constexpr std::uint64_t kQueryStateStream = 0x5eed5;
 constexpr std::uint64_t kQueryVertexStream = 0x5eed7;
 
 std::vector<SweepQuery> vertexQueries(const roadmap::RoadmapGraph& graph,
-                                      const QueryOptions& options) {
+                                      const EdgeLabeller& labeller, const QueryOptions& options) {
   const std::size_t n = graph.vertexCount();
   if (n < 2)
     throw InputError("--query-vertices: the roadmap has " + std::to_string(n) +
@@ -28,6 +28,7 @@ std::vector<SweepQuery> vertexQueries(const roadmap::RoadmapGraph& graph,
   const std::uint64_t key = roadmap::splitmix64(options.seed ^ kQueryVertexStream);
   std::uint64_t draw = 0;
   auto next = [&] { return static_cast<std::uint32_t>(roadmap::splitmix64(key + draw++) % n); };
+  EdgeLabeller::Workspace ws = labeller.makeWorkspace();
   for (SweepQuery& query : queries) {
     const std::uint32_t s = next();
     std::uint32_t g = next();
@@ -36,6 +37,7 @@ std::vector<SweepQuery> vertexQueries(const roadmap::RoadmapGraph& graph,
       const auto state = graph.state(v);
       end->q.assign(state.begin(), state.end());
       end->connections.push_back({v, {}, {}, 0});
+      end->in_view = labeller.seesAt(end->q, ws);
     }
   }
   return queries;
@@ -46,7 +48,7 @@ std::vector<SweepQuery> vertexQueries(const roadmap::RoadmapGraph& graph,
 std::vector<SweepQuery> makeQueries(const roadmap::RoadmapGraph& graph,
                                     const EdgeLabeller& labeller, double resolution,
                                     const QueryOptions& options) {
-  if (options.vertices) return vertexQueries(graph, options);
+  if (options.vertices) return vertexQueries(graph, labeller, options);
 
   const roadmap::ConfigurationChecker& checker = labeller.checker();
   const auto space = roadmap::GroupStateSpace::fromGroup(checker.robot(), checker.group());
@@ -70,6 +72,7 @@ std::vector<SweepQuery> makeQueries(const roadmap::RoadmapGraph& graph,
     EdgeLabeller::Workspace ws = labeller.makeWorkspace();
     QueryEnd& end = ends[i];
     end.q = states[i];
+    end.in_view = labeller.seesAt(end.q, ws);
     for (const roadmap::QueryLink& link :
          roadmap::connectToRoadmap(graph, nn, checker, motion, end.q, resolution)) {
       QueryConnection c;

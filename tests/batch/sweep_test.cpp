@@ -191,7 +191,7 @@ TEST(Sweep, SameBytesForOneAndTwoThreadsAndTheFolderHasEveryFile) {
   EXPECT_EQ(runs.header,
             (std::vector<std::string>{"query", "weight", "solved", "violation_fraction", "length",
                                       "violation", "exposure", "length_ratio", "path_vertices",
-                                      "cost", "seen:alice", "seen:desk"}));
+                                      "cost", "ends_in_view", "seen:alice", "seen:desk"}));
   EXPECT_EQ(runs.rows.size(), 30u * 7u);
 
   const json manifest = json::parse(test::readAll(one.output / "manifest.json"));
@@ -232,6 +232,7 @@ TEST(Sweep, AQueryThatCannotConnectIsReportedUnsolved) {
   queries[0].start.connections.push_back({0, {}, {}, 1});
   queries[0].goal.connections.push_back({1, {}, {}, 1});
   queries[1].start.connections.push_back({0, {}, {}, 1});  // its goal has no connection
+  queries[1].start.in_view = true;
   const std::vector<double> weights{1, 5};
   const SweepResult result = runSweep(r.graph, edges, 2, queries, weights, 2);
   ASSERT_EQ(result.records.size(), 4u);
@@ -242,6 +243,8 @@ TEST(Sweep, AQueryThatCannotConnectIsReportedUnsolved) {
   EXPECT_EQ(runs.rows[2].at("solved"), "0");
   EXPECT_EQ(runs.rows[2].at("length"), "");
   EXPECT_EQ(runs.rows[2].at("length_ratio"), "");
+  EXPECT_EQ(runs.rows[2].at("ends_in_view"), "1");
+  EXPECT_EQ(runs.rows[0].at("ends_in_view"), "0");
   const json summary = sweepSummary(result, {"alice", "desk"}, true);
   EXPECT_EQ(summary["weights"][0]["queries"], 2);
 }

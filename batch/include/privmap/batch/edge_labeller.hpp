@@ -44,6 +44,10 @@ class EdgeLabeller {
   MotionTally label(std::span<const double> a, std::span<const double> b, double length,
                     Workspace& ws, std::vector<RegionSeen>& seen) const;
 
+  /// Whether the camera at configuration q sees some region (a query end in view makes every
+  /// path of its query violate, whatever the weight).
+  bool seesAt(std::span<const double> q, Workspace& ws) const;
+
   /// The loop label() runs: for each of the motion's segments i (in order), FK to the camera
   /// at its midpoint and the kernel's answer there, handed to visit(i, camera, ws.pose).
   /// Returns the segment count. For benchmarks and references that need per-segment answers.

@@ -44,6 +44,7 @@ struct SweepResult {
   std::size_t queries = 0;
   std::vector<PathRecord> records;  ///< query-major: records[q · weights + w]
   std::vector<PathRecord> agnostic; ///< per query, w = 1: the reference of the paired ratio
+  std::vector<std::uint8_t> ends_in_view;  ///< per query: how many of its ends are in view
   double seconds = 0.0;
 
   const PathRecord& at(std::size_t query, std::size_t weight) const noexcept {

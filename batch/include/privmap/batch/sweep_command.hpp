@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "privmap/batch/sweep.hpp"
+#include "privmap/roadmap/content_hash.hpp"
 
 namespace privmap::batch {
 
@@ -34,6 +35,11 @@ struct SweepSummaryLine {
   ///  (connected and labelled once), searches 0.3 s -> DIR"
   std::string line() const;
 };
+
+/// The "inputs_hash" a sweep folder records: the scene file's bytes, the roadmap and label
+/// checksums and every setting that changes runs.csv or summary.json (not the thread count).
+ContentHash sweepInputsHash(const ContentHash& scene_file, const ContentHash& roadmap_checksum,
+                            const ContentHash& labels_checksum, const SweepOptions& options);
 
 /// Runs the sweep and writes the folder (InputError for mismatched inputs, bad weights, or an
 /// output folder holding other results). Prints the summary line and, per weight, one table

@@ -3,8 +3,9 @@
 //  - runs.csv: tidy, one row per query × weight (query-major, weights in the given order);
 //  - timings.csv: the search time of each row (kept apart so runs.csv is the same bytes on
 //    every run and thread count);
-//  - summary.json: per weight, distributions of violation fraction and length, the mean
-//    paired length ratio, exposure, solved counts;
+//  - summary.json: per weight, distributions of violation fraction (of all solved queries, and
+//    of those whose start and goal are out of view) and length, the mean paired length ratio,
+//    exposure, solved counts;
 //  - paths.jsonl (optional): each solved path's roadmap vertices and configurations.
 
 #include <nlohmann/json.hpp>

@@ -26,6 +26,7 @@ struct QueryConnection {
 struct QueryEnd {
   std::vector<double> q;                     ///< the configuration
   std::vector<QueryConnection> connections;  ///< nearest first; empty: not attached
+  bool in_view = false;  ///< the camera at q itself sees a region: no path avoids violating
 };
 
 struct SweepQuery {

@@ -1,0 +1,86 @@
+#pragma once
+// The experiment file of `privmap run`: one YAML file describes a whole experiment (experiments/
+// paper.yaml is the paper's), a list of studies. Each study is one scene and planning group: its
+// roadmap, its edge labels and a sweep over privacy weights and queries.
+//
+//   name: paper                        # required, [A-Za-z0-9_-]+; the default output folder
+//   defaults:                          # optional; every study starts from these
+//     weights: [1, 2, 5, 10, -2, -5, -10]   # |w| >= 1, no repeats (default: these seven)
+//     queries: 100                     # >= 1 (default 100)
+//     seed: 1                          # the queries' seed (default 1)
+//     roadmap: {vertices: 4000, seed: 1}    # vertices >= 2 (default: the group's), seed 1
+//     labels: {model: rays, occlusion: true, rays: 1024, resolution: 0.05}
+//                                      # model rays|analytic (rays), occlusion true/false or
+//                                      # on/off (true), rays >= 1 (1024), resolution > 0
+//                                      # (default: the roadmap's motion resolution)
+//   studies:                           # required, a non-empty list
+//     - name: manipulation_1_cone      # required, unique, [A-Za-z0-9_-]+ (the study's folder)
+//       scene: ../scenes/manipulation_1.yaml  # required, relative to this file; must exist
+//       group: arm_torso               # required; one of the groups the scene sets up
+//       title: "arm + torso, ..."      # optional free text for the report
+//       weights: [...]                 # optional: replaces the default list
+//       queries: 50                    # optional
+//       seed: 2                        # optional
+//       roadmap: {vertices: 1000}      # optional: merges field by field over defaults.roadmap
+//       labels: {model: analytic}      # optional: merges field by field over defaults.labels
+//
+// Unknown fields are errors anywhere. Every error is one InputError line naming the file, the
+// line and the field: "paper.yaml:14: studies[2].labels.rays: must be at least 1, found 0".
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "privmap/kernels/visibility.hpp"
+
+namespace privmap::batch {
+
+/// How a study's roadmap is built.
+struct StudyRoadmap {
+  std::optional<std::size_t> vertices;  ///< unset: roadmap::defaultVertexCount(group)
+  std::uint64_t seed = 1;
+};
+
+/// How a study's roadmap edges are labelled.
+struct StudyLabels {
+  kernels::VisibilitySettings visibility;  ///< model, occlusion, rays (tracing: the default)
+  std::optional<double> resolution;        ///< unset: the roadmap's motion-check resolution
+};
+
+/// One study: a scene, a planning group, and the sweep run on its labelled roadmap, with the
+/// file's defaults applied (the two optionals stay unset when the file leaves them out).
+struct Study {
+  std::string name;             ///< unique within the experiment, [A-Za-z0-9_-]+
+  std::string title;            ///< free text for the report; empty when not given
+  std::filesystem::path scene;  ///< resolved against the experiment file's folder; exists
+  std::string group;
+  StudyRoadmap roadmap;
+  StudyLabels labels;
+  std::vector<double> weights{1, 2, 5, 10, -2, -5, -10};  ///< in file order, valid, distinct
+  std::size_t queries = 100;
+  std::uint64_t seed = 1;  ///< the queries' seed
+  std::size_t line = 0;    ///< 1-based line of the study in the file, for messages
+};
+
+struct Experiment {
+  std::filesystem::path file;  ///< as passed to loadExperiment
+  std::string name;            ///< [A-Za-z0-9_-]+
+  std::vector<Study> studies;  ///< in file order, at least one
+};
+
+/// Reads and validates an experiment file (format above). Throws privmap::InputError, one
+/// line "<file>:<line>: <field>: <problem>", for an unreadable or malformed file, an unknown
+/// field, a missing or invalid value, a repeated study name, a scene file that cannot be read,
+/// or a group the scene does not list in its `groups`. Scenes are not loaded beyond that.
+Experiment loadExperiment(const std::filesystem::path& file);
+
+/// One line for logs and the report, e.g.
+/// "manipulation_1_cone: manipulation_1.yaml arm_torso, analytic, 7 weights x 100 queries" or
+/// "navigation_9_rays: navigation_9.yaml base_head, rays 1024, occlusion on, 7 weights x 100
+/// queries".
+std::string describeStudy(const Study& study);
+
+}  // namespace privmap::batch
