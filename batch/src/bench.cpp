@@ -16,6 +16,7 @@
 #include "privmap/batch/loaded_scene.hpp"
 #include "privmap/kernels/kinematic_tree.hpp"
 #include "privmap/scenes/data_dir.hpp"
+#include "bench_cases.hpp"
 
 namespace privmap::batch {
 
@@ -24,12 +25,6 @@ namespace {
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
-struct GroupCase {
-  const char* scene;
-  const char* group;
-};
-constexpr GroupCase kCases[] = {{"manipulation_3.yaml", "arm_torso"},
-                                {"navigation_9.yaml", "base_head"}};
 
 std::vector<std::vector<double>> randomConfigurations(const roadmap::PlanningGroup& g,
                                                       std::size_t n, std::uint64_t seed) {
@@ -60,7 +55,7 @@ double passesPerSecond(double min_seconds, Pass&& pass) {
 json benchFk(const BenchOptions& options) {
   json result = json::object();
   const double seconds = options.quick ? 0.05 : 1.0;
-  for (const auto& c : kCases) {
+  for (const auto& c : kGroupCases) {
     const LoadedScene s = LoadedScene::load(scenes::dataDirectory() / c.scene);
     const auto checker = s.checker(c.group);
     const auto configs = randomConfigurations(checker.group(), 4096, 7);
@@ -84,7 +79,7 @@ json benchFk(const BenchOptions& options) {
 json benchCollision(const BenchOptions& options) {
   json result = json::object();
   const double seconds = options.quick ? 0.05 : 1.0;
-  for (const auto& c : kCases) {
+  for (const auto& c : kGroupCases) {
     const LoadedScene s = LoadedScene::load(scenes::dataDirectory() / c.scene);
     const auto checker = s.checker(c.group);
     const auto configs = randomConfigurations(checker.group(), 4096, 11);

@@ -10,6 +10,7 @@
 #include "privmap/scenes/data_dir.hpp"
 #include "privmap/scenes/occluders.hpp"
 #include "privmap/scenes/scene_hash.hpp"
+#include "bench_cases.hpp"
 
 namespace privmap::batch {
 
@@ -17,13 +18,6 @@ namespace {
 
 using nlohmann::json;
 
-struct Case {
-  const char* scene;
-  const char* group;
-};
-constexpr Case kCases[] = {{"manipulation_1.yaml", "arm_torso"},
-                           {"manipulation_3.yaml", "arm_torso"},
-                           {"navigation_9.yaml", "base_head"}};
 
 constexpr std::size_t kReferenceRays = 4096;
 
@@ -145,7 +139,7 @@ json sampleJson(const roadmap::RoadmapGraph& g, const LoadedScene& scene,
 
 json benchLabel(bool quick, std::size_t threads) {
   json out = json::object();
-  for (const Case& c : kCases) {
+  for (const BenchCase& c : kPaperCases) {
     const LoadedScene scene = LoadedScene::load(scenes::dataDirectory() / c.scene);
     const auto checker = scene.checker(c.group);
     roadmap::RoadmapSettings settings;

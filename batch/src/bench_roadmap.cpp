@@ -10,6 +10,7 @@
 #include "privmap/roadmap/roadmap_queries.hpp"
 #include "privmap/scenes/data_dir.hpp"
 #include "privmap/scenes/scene_hash.hpp"
+#include "bench_cases.hpp"
 
 namespace privmap::batch {
 
@@ -17,12 +18,6 @@ namespace {
 
 using nlohmann::json;
 
-struct Case {
-  const char* scene;
-  const char* group;
-};
-constexpr Case kCases[] = {{"manipulation_3.yaml", "arm_torso"},
-                           {"navigation_9.yaml", "base_head"}};
 
 /// This process's CPU time (all threads), seconds.
 double cpuSeconds() {
@@ -58,7 +53,7 @@ json buildJson(const roadmap::BuildResult& r, double cpu) {
 
 json benchRoadmap(bool quick, std::size_t threads) {
   json out = json::object();
-  for (const Case& c : kCases) {
+  for (const BenchCase& c : kGroupCases) {
     const std::size_t n = quick ? 300 : roadmap::defaultVertexCount(c.group);
     const LoadedScene scene = LoadedScene::load(scenes::dataDirectory() / c.scene);
     const auto checker = scene.checker(c.group);

@@ -16,6 +16,7 @@
 #include "privmap/roadmap/state_space.hpp"
 #include "privmap/scenes/data_dir.hpp"
 #include "privmap/scenes/occluders.hpp"
+#include "bench_cases.hpp"
 
 namespace privmap::batch {
 
@@ -28,12 +29,6 @@ using kernels::VisibilityKernel;
 using kernels::VisibilityModel;
 using kernels::VisibilitySettings;
 
-struct Case {
-  const char* scene;
-  const char* group;
-};
-constexpr Case kCases[] = {{"navigation_9.yaml", "base_head"},
-                           {"manipulation_3.yaml", "arm_torso"}};
 constexpr std::uint64_t kSeed = 2024;
 constexpr std::uint64_t kStream = 0x5649;  // "VI": keeps these poses apart from other samplers
 
@@ -274,7 +269,7 @@ json benchVisibility(bool quick) {
                  {"default_rays", kernels::kDefaultRayCount},
                  {"agreement_goal", 0.995},
                  {"goals", {{"a", ">= 0.8"}, {"b", ">= 2"}}}};
-  for (const Case& c : kCases) {
+  for (const BenchCase& c : kGroupCases) {
     const LoadedScene s = LoadedScene::load(scenes::dataDirectory() / c.scene);
     const CameraPoses poses = randomCameraPoses(s, c.group, agreement_poses);
 
