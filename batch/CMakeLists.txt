@@ -30,6 +30,9 @@ privmap_add_library(batch
   src/python_scripts.cpp
   src/run_report.cpp
   src/run_command.cpp
+  src/crowd_instance.cpp
+  src/crowd_study.cpp
+  src/bench_crowds.cpp
 )
 # The git revision, for the manifests outputs carry: regenerated on every build (the file only
 # changes, and recompiles, when the revision does).

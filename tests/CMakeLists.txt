@@ -58,6 +58,7 @@ privmap_test_suite(batch_tests
   batch/ompl_privacy_baseline_test.cpp
   batch/experiment_test.cpp
   batch/run_command_test.cpp
+  batch/crowd_test.cpp
 )
 target_link_libraries(batch_tests PRIVATE privmap::batch TBB::tbb)
 target_compile_definitions(batch_tests PRIVATE PRIVMAP_EXE="$<TARGET_FILE:privmap>")

@@ -9,6 +9,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "privmap/batch/bench_crowds.hpp"
 #include "privmap/batch/bench_label.hpp"
 #include "privmap/batch/bench_roadmap.hpp"
 #include "privmap/batch/bench_sweep.hpp"
@@ -134,13 +135,17 @@ json benchLabelEntry(const BenchOptions& options) {
 json benchSweepEntry(const BenchOptions& options) {
   return benchSweep(options.quick, options.threads);
 }
+json benchCrowdsEntry(const BenchOptions& options) {
+  return benchCrowds(options.quick, options.threads);
+}
 
 constexpr Benchmark kBenchmarks[] = {{"fk", benchFk},
                                      {"collision", benchCollision},
                                      {"visibility", benchVisibilityEntry},
                                      {"roadmap", benchRoadmapEntry},
                                      {"label", benchLabelEntry},
-                                     {"sweep", benchSweepEntry}};
+                                     {"sweep", benchSweepEntry},
+                                     {"crowds", benchCrowdsEntry}};
 
 }  // namespace
 

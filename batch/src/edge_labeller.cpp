@@ -41,40 +41,98 @@ EdgeLabeller::Workspace EdgeLabeller::makeWorkspace() const {
                    {}};
 }
 
-roadmap::CameraPose EdgeLabeller::cameraAt(Workspace& ws) const noexcept {
-  checker_.toFull(ws.q, ws.fk.full);
-  kernels::forwardKinematics(checker_.robot().tree(), ws.fk.full.data(), ws.fk.link_poses.data());
-  return roadmap::cameraPose(checker_.group().camera, ws.fk.link_poses.data());
+roadmap::CameraPose EdgeLabeller::cameraAt(const roadmap::ConfigurationChecker& checker,
+                                           std::span<const double> q,
+                                           roadmap::ConfigurationChecker::Workspace& ws) noexcept {
+  checker.toFull(q, ws.full);
+  kernels::forwardKinematics(checker.robot().tree(), ws.full.data(), ws.link_poses.data());
+  return roadmap::cameraPose(checker.group().camera, ws.link_poses.data());
 }
 
 bool EdgeLabeller::seesAt(std::span<const double> q, Workspace& ws) const {
-  std::copy(q.begin(), q.end(), ws.q.begin());
-  const roadmap::CameraPose camera = cameraAt(ws);
+  const roadmap::CameraPose camera = cameraAt(checker_, q, ws.fk);
   kernel_.evaluate(camera.position, camera.frame, ws.visibility, ws.pose);
   return !ws.pose.seen.empty();
 }
 
-MotionTally EdgeLabeller::label(std::span<const double> a, std::span<const double> b,
-                                double length, Workspace& ws,
-                                std::vector<RegionSeen>& seen) const {
-  MotionTally tally;
-  tally.segments = visitMidpoints(a, b, length, ws, [&](std::uint32_t, const roadmap::CameraPose&,
-                                                        const kernels::PoseVisibility& pose) {
-    tally.rays_traced += pose.rays_traced;
-    tally.segments_traced += pose.rays_traced > 0;
-    if (pose.seen.empty()) return;
-    ++tally.violating;
-    tally.exposed_rays += pose.rays_exposed;
-    for (const std::uint32_t r : pose.seen)
-      if (ws.region_segments[r]++ == 0) ws.touched.push_back(r);
-  });
+void EdgeLabeller::count(const kernels::PoseVisibility& pose, Workspace& ws,
+                         MotionTally& tally) const {
+  tally.rays_traced += pose.rays_traced;
+  tally.segments_traced += pose.rays_traced > 0;
+  if (pose.seen.empty()) return;
+  ++tally.violating;
+  tally.exposed_rays += pose.rays_exposed;
+  for (const std::uint32_t r : pose.seen)
+    if (ws.region_segments[r]++ == 0) ws.touched.push_back(r);
+}
+
+void EdgeLabeller::flush(Workspace& ws, std::vector<RegionSeen>& seen) const {
   std::sort(ws.touched.begin(), ws.touched.end());
   for (const std::uint32_t r : ws.touched) {
     seen.push_back({r, ws.region_segments[r]});
     ws.region_segments[r] = 0;
   }
   ws.touched.clear();
+}
+
+MotionTally EdgeLabeller::label(std::span<const double> a, std::span<const double> b,
+                                double length, Workspace& ws,
+                                std::vector<RegionSeen>& seen) const {
+  MotionTally tally;
+  tally.segments = visitMidpoints(
+      a, b, length, ws,
+      [&](std::uint32_t, const roadmap::CameraPose&, const kernels::PoseVisibility& pose) {
+        count(pose, ws, tally);
+      });
+  flush(ws, seen);
   return tally;
+}
+
+MotionTally EdgeLabeller::labelPoses(std::span<const Eigen::Vector3d> apex,
+                                     std::span<const Eigen::Matrix3d> frame, Workspace& ws,
+                                     std::vector<RegionSeen>& seen) const {
+  MotionTally tally;
+  tally.segments = static_cast<std::uint32_t>(apex.size());
+  for (std::size_t i = 0; i < apex.size(); ++i) {
+    kernel_.evaluate(apex[i], frame[i], ws.visibility, ws.pose);
+    count(ws.pose, ws, tally);
+  }
+  flush(ws, seen);
+  return tally;
+}
+
+MidpointPoses midpointPoses(const roadmap::RoadmapGraph& graph,
+                            const roadmap::ConfigurationChecker& checker, double resolution,
+                            std::size_t threads) {
+  const std::size_t used =
+      threads ? threads : static_cast<std::size_t>(tbb::info::default_concurrency());
+  const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, used);
+  MidpointPoses poses;
+  poses.offsets.assign(graph.edgeCount() + 1, 0);
+  for (std::size_t e = 0; e < graph.edgeCount(); ++e)
+    poses.offsets[e + 1] = poses.offsets[e] + roadmap::motionSegments(graph.length(e), resolution);
+  poses.apex.resize(poses.offsets.back());
+  poses.frame.resize(poses.offsets.back());
+  struct Scratch {
+    roadmap::ConfigurationChecker::Workspace fk;
+    std::vector<double> q;
+  };
+  tbb::enumerable_thread_specific<Scratch> scratch(
+      [&] { return Scratch{checker.makeWorkspace(), std::vector<double>(graph.dimension())}; });
+  tbb::parallel_for(std::size_t{0}, graph.edgeCount(), [&](std::size_t e) {
+    Scratch& s = scratch.local();
+    const auto a = graph.state(graph.source(e)), b = graph.state(graph.target(e));
+    const std::uint64_t first = poses.offsets[e], n = poses.offsets[e + 1] - first;
+    const double inv = 1.0 / static_cast<double>(n);
+    for (std::uint64_t i = 0; i < n; ++i) {
+      // The same midpoints, in the same arithmetic, as EdgeLabeller::visitMidpoints.
+      roadmap::interpolate(a, b, (static_cast<double>(i) + 0.5) * inv, s.q);
+      const roadmap::CameraPose c = EdgeLabeller::cameraAt(checker, s.q, s.fk);
+      poses.apex[first + i] = c.position;
+      poses.frame[first + i] = c.frame;
+    }
+  });
+  return poses;
 }
 
 namespace {
@@ -91,7 +149,8 @@ struct Chunk {
 }  // namespace
 
 EdgeLabels labelRoadmap(const roadmap::RoadmapGraph& graph, const EdgeLabeller& labeller,
-                        std::size_t threads, ProgressBar* progress, LabelStats* stats) {
+                        std::size_t threads, ProgressBar* progress, LabelStats* stats,
+                        std::span<const std::uint8_t> active, const MidpointPoses* poses) {
   const auto start = std::chrono::steady_clock::now();
   const std::size_t threads_used =
       threads ? threads : static_cast<std::size_t>(tbb::info::default_concurrency());
@@ -117,9 +176,18 @@ EdgeLabels labelRoadmap(const roadmap::RoadmapGraph& graph, const EdgeLabeller& 
       const std::size_t end = std::min(edges, (c + 1) * kChunkEdges);
       for (std::size_t e = c * kChunkEdges; e < end; ++e) {
         const std::size_t before = chunk.seen.size();
-        const MotionTally t = labeller.label(graph.state(graph.source(e)),
-                                             graph.state(graph.target(e)), graph.length(e), ws,
-                                             chunk.seen);
+        MotionTally t;
+        if ((active.empty() || active[e]) && poses) {
+          const std::size_t first = poses->offsets[e], n = poses->offsets[e + 1] - first;
+          t = labeller.labelPoses({poses->apex.data() + first, n},
+                                  {poses->frame.data() + first, n}, ws, chunk.seen);
+        } else if (active.empty() || active[e]) {
+          t = labeller.label(graph.state(graph.source(e)), graph.state(graph.target(e)),
+                             graph.length(e), ws, chunk.seen);
+        } else {
+          t.segments = static_cast<std::uint32_t>(
+              roadmap::motionSegments(graph.length(e), labeller.resolution()));
+        }
         labels.segments[e] = t.segments;
         labels.violating[e] = t.violating;
         labels.exposed_rays[e] = t.exposed_rays;

@@ -6,12 +6,16 @@
 #include <charconv>
 #include <map>
 #include <optional>
+#include <string>
 #include <system_error>
+#include <utility>
+#include <vector>
 
 #include "privmap/batch/label_command.hpp"
 #include "privmap/roadmap/input_error.hpp"
 #include "privmap/roadmap/privacy_cost.hpp"
 #include "privmap/roadmap/yaml_input.hpp"
+#include "privmap/scenes/crowd.hpp"
 
 namespace privmap::batch {
 
@@ -121,14 +125,23 @@ void readSettings(const YamlNode& node, Study& study) {
   if (const auto labels = node.optional("labels")) readLabels(*labels, study.labels);
 }
 
-/// Fails when the scene's `groups` list lacks the study's group. Only that list is read: the
-/// scene itself is loaded (and any other fault in it reported) by the stage that uses it.
-void checkGroup(const YamlNode& node, const Study& study) {
+/// The scene file's top level, for the few fields checked here; nullopt when it does not parse
+/// (the scene itself is loaded, and any fault in it reported, by the stage that uses it).
+std::optional<YamlNode> sceneTopLevel(const std::filesystem::path& scene) {
+  try {
+    YamlNode root = YamlNode::loadFile(scene);
+    if (root.isMap()) return root;
+  } catch (const InputError&) {
+  }
+  return std::nullopt;
+}
+
+/// Fails when the scene's `groups` list lacks the study's group.
+void checkGroup(const YamlNode& node, const Study& study, const std::optional<YamlNode>& scene) {
   std::vector<std::string> groups;
   try {
-    const YamlNode scene = YamlNode::loadFile(study.scene);
-    if (!scene.isMap() || !scene.has("groups")) return;
-    groups = scene["groups"].asStrings();
+    if (!scene || !scene->has("groups")) return;
+    groups = (*scene)["groups"].asStrings();
   } catch (const InputError&) {
     return;
   }
@@ -139,9 +152,80 @@ void checkGroup(const YamlNode& node, const Study& study) {
             " does not set up group '" + study.group + "' (it has: " + known + ")");
 }
 
+/// A crowd study's `crowd:` block: the scene's crowd fields (less count and seed) plus sizes
+/// and seeds. Every crowd is generated once, in the region alone, to check that it fits.
+StudyCrowd readStudyCrowd(const YamlNode& node) {
+  StudyCrowd crowd;
+  crowd.spec = scenes::readCrowdSpec(node, {"sizes", "seeds"}, /*count_and_seed=*/false);
+
+  const YamlNode sizes = node["sizes"];
+  const std::vector<YamlNode> size_items = sizes.items();
+  if (size_items.empty()) sizes.fail("list at least one crowd size, e.g. [1, 2, 4, 8]");
+  for (const YamlNode& item : size_items) {
+    const std::size_t n = readCount(item, 1);
+    if (std::find(crowd.sizes.begin(), crowd.sizes.end(), n) != crowd.sizes.end())
+      item.fail("crowd size " + std::to_string(n) + " is listed twice");
+    crowd.sizes.push_back(n);
+  }
+
+  if (const auto seeds = node.optional("seeds")) {
+    if (seeds->isSequence()) {
+      const std::vector<YamlNode> items = seeds->items();
+      if (items.empty()) seeds->fail("list at least one seed, or give a count n for seeds 1..n");
+      for (const YamlNode& item : items) {
+        const std::uint64_t seed = readSeed(item);
+        if (std::find(crowd.seeds.begin(), crowd.seeds.end(), seed) != crowd.seeds.end())
+          item.fail("seed " + std::to_string(seed) + " is listed twice");
+        crowd.seeds.push_back(seed);
+      }
+    } else {
+      const long long n = seeds->asInteger();
+      if (n < 1)
+        seeds->fail("must be at least 1, found " + std::to_string(n) +
+                    " (a number n means seeds 1..n; a list such as [0] names the seeds)");
+      for (long long seed = 1; seed <= n; ++seed)
+        crowd.seeds.push_back(static_cast<std::uint64_t>(seed));
+    }
+  } else {
+    crowd.seeds = {1};
+  }
+
+  for (std::size_t i = 0; i < size_items.size(); ++i) {
+    scenes::CrowdSpec spec = crowd.spec;
+    spec.count = crowd.sizes[i];
+    for (const std::uint64_t seed : crowd.seeds) {
+      spec.seed = seed;
+      try {
+        scenes::generateCrowd(spec, {}, "seed " + std::to_string(seed));
+      } catch (const InputError& e) {
+        size_items[i].fail(e.what());
+      }
+    }
+  }
+  std::sort(crowd.sizes.begin(), crowd.sizes.end());
+  return crowd;
+}
+
+/// A crowd study labels every crowd with occlusion on and off, so with the rays model and
+/// without an `occlusion` of its own (the defaults' does not apply to it).
+void checkCrowdLabels(const YamlNode& node, Study& study) {
+  const std::optional<YamlNode> labels = node.optional("labels");
+  if (study.labels.visibility.model != kernels::VisibilityModel::Rays) {
+    const std::string message =
+        "a crowd study labels with occlusion on and off, so with the rays model, not ";
+    if (labels && labels->has("model")) (*labels)["model"].fail(message + "analytic");
+    node["crowd"].fail(message +
+                       "the analytic of defaults.labels.model (give the study "
+                       "labels: {model: rays})");
+  }
+  if (labels && labels->has("occlusion"))
+    (*labels)["occlusion"].fail("a crowd study labels with occlusion on and off: leave it out");
+  study.labels.visibility.occlusion = true;
+}
+
 Study readStudy(const YamlNode& node, const Study& defaults, std::size_t line) {
-  node.allowOnly(
-      {"name", "title", "scene", "group", "weights", "queries", "seed", "roadmap", "labels"});
+  node.allowOnly({"name", "title", "scene", "group", "weights", "queries", "seed", "roadmap",
+                  "labels", "crowd"});
   Study study = defaults;
   study.line = line;
   study.name = readName(node["name"]);
@@ -153,11 +237,20 @@ Study readStudy(const YamlNode& node, const Study& defaults, std::size_t line) {
   if (!std::filesystem::is_regular_file(study.scene, ec))
     scene.fail("study '" + study.name + "': cannot read the scene file '" + study.scene.string() +
                "'");
+  const std::optional<YamlNode> scene_root = sceneTopLevel(study.scene);
   const YamlNode group = node["group"];
   study.group = group.asString();
-  checkGroup(group, study);
+  checkGroup(group, study, scene_root);
 
   readSettings(node, study);
+  if (const auto crowd = node.optional("crowd")) {
+    if (scene_root && scene_root->has("crowd"))
+      crowd->fail("study '" + study.name + "': the scene " + study.scene.filename().string() +
+                  " has a crowd of its own; a crowd study's scene is the environment its crowds "
+                  "join, so give it none");
+    study.crowd = readStudyCrowd(*crowd);
+    checkCrowdLabels(node, study);
+  }
   return study;
 }
 
@@ -212,10 +305,22 @@ Experiment loadExperiment(const std::filesystem::path& file) {
 
 std::string describeStudy(const Study& study) {
   const std::size_t w = study.weights.size(), q = study.queries;
-  return study.name + ": " + study.scene.filename().string() + " " + study.group + ", " +
-         describeVisibility(study.labels.visibility) + ", " + std::to_string(w) +
-         (w == 1 ? " weight" : " weights") + " x " + std::to_string(q) +
-         (q == 1 ? " query" : " queries");
+  std::string labels = describeVisibility(study.labels.visibility);
+  std::string crowd;
+  if (study.crowd) {
+    const std::vector<std::size_t>& sizes = study.crowd->sizes;
+    const std::size_t s = study.crowd->seeds.size();
+    if (sizes.size() == 1)
+      crowd = std::to_string(sizes[0]) + (sizes[0] == 1 ? " person" : " people");
+    else
+      crowd = std::to_string(sizes.front()) + "-" + std::to_string(sizes.back()) + " people (" +
+              std::to_string(sizes.size()) + " sizes)";
+    crowd = "crowd of " + crowd + " x " + std::to_string(s) + (s == 1 ? " seed, " : " seeds, ");
+    labels = "rays " + std::to_string(study.labels.visibility.rays) + ", occlusion on and off";
+  }
+  return study.name + ": " + study.scene.filename().string() + " " + study.group + ", " + crowd +
+         labels + ", " + std::to_string(w) + (w == 1 ? " weight" : " weights") + " x " +
+         std::to_string(q) + (q == 1 ? " query" : " queries");
 }
 
 }  // namespace privmap::batch

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "privmap/batch/atomic_file.hpp"
+#include "privmap/batch/crowd_study.hpp"
 #include "privmap/batch/edge_labeller.hpp"
 #include "privmap/batch/experiment.hpp"
 #include "privmap/batch/label_command.hpp"
@@ -96,8 +97,19 @@ struct SweepJob {
   std::string line;
 };
 
+struct CrowdJob {
+  const Study* study = nullptr;
+  const RoadmapJob* roadmap = nullptr;
+  CrowdStudySettings settings;
+  ContentHash key;
+  fs::path folder;
+  bool cached = false;
+  double seconds = 0.0;
+};
+
 struct FigureJob {
   std::string name;  ///< figures/<name>.png|pdf
+  std::string script;
   std::vector<std::string> args;
   ContentHash key;
   bool cached = false, drawn = false;
@@ -144,7 +156,8 @@ RunSummary runExperiment(const RunOptions& options, std::ostream& out, std::ostr
   const Experiment experiment = loadExperiment(options.experiment);
   const fs::path root = options.output.empty() ? fs::path("out") / experiment.name : options.output;
   claimOutputFolder(root, experiment.name);
-  for (const char* sub : {"cache/roadmaps", "cache/labels", "cache/sweeps", "studies", "figures"})
+  for (const char* sub :
+       {"cache/roadmaps", "cache/labels", "cache/sweeps", "cache/crowds", "studies", "figures"})
     fs::create_directories(root / sub);
   StageLog log(log_stream);
   std::optional<tbb::global_control> limit;
@@ -231,6 +244,10 @@ RunSummary runExperiment(const RunOptions& options, std::ostream& out, std::ostr
   std::vector<LabelJob*> study_labels;
   for (std::size_t i = 0; i < experiment.studies.size(); ++i) {
     const Study& s = experiment.studies[i];
+    if (s.crowd) {  // labelled per crowd instance, in the crowd stage
+      study_labels.push_back(nullptr);
+      continue;
+    }
     const RoadmapJob& r = *study_roadmap[i];
     const double resolution = s.labels.resolution.value_or(r.settings.resolution);
     Hasher h;
@@ -294,12 +311,32 @@ RunSummary runExperiment(const RunOptions& options, std::ostream& out, std::ostr
   }
   stage_seconds.push_back({"labels", since(stage_start)});
 
-  // Stage 3: sweeps, one per study.
+  // Stage 3: sweeps, one per study, and the crowd studies.
   stage_start = Clock::now();
-  std::vector<SweepJob> sweeps(experiment.studies.size());
+  std::vector<SweepJob> sweeps;
+  std::vector<CrowdJob> crowds;
   for (std::size_t i = 0; i < experiment.studies.size(); ++i) {
     const Study& s = experiment.studies[i];
-    SweepJob& job = sweeps[i];
+    if (s.crowd) {
+      CrowdJob& job = crowds.emplace_back();
+      job.study = &s;
+      job.roadmap = study_roadmap[i];
+      job.settings.spec = s.crowd->spec;
+      job.settings.sizes = s.crowd->sizes;
+      job.settings.seeds = s.crowd->seeds;
+      CrowdInstanceSettings& c = job.settings.instance;
+      c.rays = s.labels.visibility.rays;
+      c.label_resolution = s.labels.resolution.value_or(job.roadmap->settings.resolution);
+      c.weights = s.weights;
+      c.queries = s.queries;
+      c.query_seed = s.seed;
+      c.threads = options.threads;
+      job.key = crowdStudyInputsHash(scenes.at(s.scene).file_hash, job.roadmap->checksum,
+                                     job.settings);
+      job.folder = root / "cache/crowds" / (s.name + "_" + key16(job.key));
+      continue;
+    }
+    SweepJob& job = sweeps.emplace_back();
     job.study = &s;
     job.labels = study_labels[i];
     SweepOptions& o = job.options;
@@ -331,10 +368,33 @@ RunSummary runExperiment(const RunOptions& options, std::ostream& out, std::ostr
         std::string first = text.str().substr(0, text.str().find('\n'));
         log.line("[sweep] " + job.study->name + ": " + first.substr(first.find(':') + 2));
       });
+    for (CrowdJob& job : crowds)
+      tasks.run([&job, &log, &scenes, &options] {
+        const auto t0 = Clock::now();
+        const std::string name = job.study->name;
+        if (recordedInputsHash(job.folder) == job.key.hex()) {
+          job.cached = true;
+          log.line("[crowd] " + name + ": cached");
+          return;
+        }
+        const roadmap::Roadmap r = loadRoadmap(job.roadmap->file);
+        const json manifest = {{"study", name},
+                               {"title", job.study->title},
+                               {"scene", scenes.at(job.study->scene).stem},
+                               {"command", options.command + "  # study " + name}};
+        const CrowdStudySummary summary = runCrowdStudy(
+            scenes.at(job.study->scene).loaded, job.study->group, r, job.settings, job.folder,
+            manifest, [&](const std::string& line) { log.line("[crowd] " + name + ": " + line); });
+        job.seconds = since(t0);
+        log.line("[crowd] " + name + ": " + std::to_string(summary.instances) + " crowds, " +
+                 std::to_string(summary.solved) + "/" + std::to_string(summary.runs) +
+                 " solved in " + fixed(job.seconds, 1) + " s");
+      });
     tasks.wait();
   }
   for (const SweepJob& job : sweeps) linkStudy(root, job.study->name, job.options.output);
-  stage_seconds.push_back({"sweeps", since(stage_start)});
+  for (const CrowdJob& job : crowds) linkStudy(root, job.study->name, job.folder);
+  stage_seconds.push_back({crowds.empty() ? "sweeps" : "sweeps and crowds", since(stage_start)});
 
   // Stage 4: figures, when Python can draw them.
   stage_start = Clock::now();
@@ -343,14 +403,15 @@ RunSummary runExperiment(const RunOptions& options, std::ostream& out, std::ostr
   if (plotting) {
     Hasher overview;
     overview.string("privmap run overview v1");
-    FigureJob all{"overview", {}, {}, false, false, 0.0};
+    FigureJob all{"overview", "plot_sweep.py", {}, {}, false, false, 0.0};
     std::vector<std::string> labels;
     for (const SweepJob& job : sweeps) {
       const std::string folder = (root / "studies" / job.study->name).string();
       const std::string title = job.study->title.empty() ? job.study->name : job.study->title;
       Hasher h;
       h.string("privmap run figure v1").hash(job.key).string(title);
-      figures.push_back({job.study->name, {folder, "--labels", title}, h.digest(), false, false, 0.0});
+      figures.push_back({job.study->name, "plot_sweep.py", {folder, "--labels", title}, h.digest(),
+                         false, false, 0.0});
       all.args.push_back(folder);
       labels.push_back(job.study->name);
       overview.hash(job.key).string(job.study->name);
@@ -358,7 +419,15 @@ RunSummary runExperiment(const RunOptions& options, std::ostream& out, std::ostr
     all.args.push_back("--labels");
     all.args.insert(all.args.end(), labels.begin(), labels.end());
     all.key = overview.digest();
-    figures.push_back(std::move(all));
+    if (!sweeps.empty()) figures.push_back(std::move(all));
+    for (const CrowdJob& job : crowds) {
+      const std::string folder = (root / "studies" / job.study->name).string();
+      const std::string title = job.study->title.empty() ? job.study->name : job.study->title;
+      Hasher h;
+      h.string("privmap run crowd figure v1").hash(job.key).string(title);
+      figures.push_back({job.study->name, "plot_crowds.py", {folder, "--title", title}, h.digest(),
+                         false, false, 0.0});
+    }
     tbb::task_group tasks;
     for (FigureJob& f : figures)
       tasks.run([&f, &root, &log] {
@@ -373,11 +442,11 @@ RunSummary runExperiment(const RunOptions& options, std::ostream& out, std::ostr
         std::vector<std::string> args = f.args;
         args.push_back("-o");
         args.push_back(prefix.string());
-        f.drawn = runPythonScript("plot_sweep.py", args, /*quiet_stdout=*/true) == 0;
+        f.drawn = runPythonScript(f.script, args, /*quiet_stdout=*/true) == 0;
         f.seconds = since(t0);
         if (f.drawn) writeFileAtomically(stamp, f.key.hex());
         log.line("[figure] " + f.name + (f.drawn ? ": drawn in " + fixed(f.seconds, 1) + " s"
-                                                 : ": plot_sweep.py failed (see above)"));
+                                                 : ": " + f.script + " failed (see above)"));
       });
     tasks.wait();
     std::size_t cached = 0;
@@ -391,6 +460,11 @@ RunSummary runExperiment(const RunOptions& options, std::ostream& out, std::ostr
   stage_seconds.push_back({"figures", since(stage_start)});
 
   // The report and run.json, rewritten every time (cheap, and they describe this run).
+  std::map<std::string, bool> drawn;
+  for (const FigureJob& f : figures) drawn[f.name] = f.drawn;
+  const auto figureOf = [&](const std::string& name) {
+    return plotting && drawn[name] ? "figures/" + name + ".png" : std::string();
+  };
   std::vector<StudyOutcome> outcomes;
   for (std::size_t i = 0; i < sweeps.size(); ++i) {
     const SweepJob& job = sweeps[i];
@@ -404,7 +478,21 @@ RunSummary runExperiment(const RunOptions& options, std::ostream& out, std::ostr
     o.regions = scenes.at(s.scene).loaded.scene.regions.size();
     o.summary = json::parse(readFileOr(job.options.output / "summary.json", "{}"));
     o.sweep_folder = "studies/" + s.name;
-    if (plotting && figures[i].drawn) o.figure = "figures/" + s.name + ".png";
+    o.figure = figureOf(s.name);
+    outcomes.push_back(std::move(o));
+  }
+  for (const CrowdJob& job : crowds) {
+    const Study& s = *job.study;
+    StudyOutcome o;
+    o.name = s.name;
+    o.title = s.title;
+    o.scene = scenes.at(s.scene).stem;
+    o.group = s.group;
+    o.model = "rays " + std::to_string(s.labels.visibility.rays) + ", occlusion on and off";
+    o.crowd = true;
+    o.summary = json::parse(readFileOr(job.folder / "summary.json", "{}"));
+    o.sweep_folder = "studies/" + s.name;
+    o.figure = figureOf(s.name);
     outcomes.push_back(std::move(o));
   }
   Hasher experiment_hash;
@@ -419,7 +507,7 @@ RunSummary runExperiment(const RunOptions& options, std::ostream& out, std::ostr
   facts.created = utcNow();
   facts.wall_seconds = since(run_start);
   facts.stage_seconds = stage_seconds;
-  if (plotting && figures.back().drawn) facts.overview_figure = "figures/overview.png";
+  facts.overview_figure = sweeps.empty() ? std::string() : figureOf("overview");
   writeFileAtomically(root / "report.md", runReport(facts, outcomes));
 
   json studies = json::array();
@@ -442,6 +530,20 @@ RunSummary runExperiment(const RunOptions& options, std::ostream& out, std::ostr
                                   {"inputs_hash", job.key.hex()},
                                   {"cached", job.cached},
                                   {"seconds", job.seconds}}}});
+  }
+  for (const CrowdJob& job : crowds) {
+    summary.stages_run += !job.cached;
+    summary.stages_cached += job.cached;
+    studies.push_back({{"name", job.study->name},
+                       {"description", describeStudy(*job.study)},
+                       {"roadmap", {{"file", fs::relative(job.roadmap->file, root).string()},
+                                    {"checksum", job.roadmap->checksum.hex()},
+                                    {"cached", job.roadmap->cached},
+                                    {"seconds", job.roadmap->seconds}}},
+                       {"crowds", {{"folder", fs::relative(job.folder, root).string()},
+                                   {"inputs_hash", job.key.hex()},
+                                   {"cached", job.cached},
+                                   {"seconds", job.seconds}}}});
   }
   // Shared roadmaps and labels count once.
   for (const auto& [hex, job] : roadmaps) (job.cached ? summary.stages_cached : summary.stages_run)++;

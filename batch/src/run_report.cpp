@@ -135,7 +135,95 @@ ClaimCheck agnosticQuarter(const StudyOutcome& s) {
 
 }  // namespace
 
-std::vector<Claim> checkPaperClaims(const std::vector<StudyOutcome>& studies) {
+/// The crowd study's cell of (size, weight), paths planned with occlusion; null when absent.
+const json* crowdCell(const json& summary, std::size_t size, double weight) {
+  if (!summary.contains("cells")) return nullptr;
+  for (const json& c : summary["cells"])
+    if (c["crowd_size"].get<std::size_t>() == size && c["weight"].get<double>() == weight &&
+        c["planner"] == "occlusion")
+      return &c;
+  return nullptr;
+}
+
+double stat(const json* cell, const char* metric, const char* which) {
+  if (!cell) return std::nan("");
+  const json& v = (*cell)[metric][which];
+  return v.is_null() ? std::nan("") : v.get<double>();
+}
+
+/// Mean over a size's instances of a per-instance field of the summary.
+double instanceMean(const json& summary, std::size_t size, const char* field) {
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (const json& i : summary["instances"])
+    if (i["crowd_size"].get<std::size_t>() == size) {
+      sum += i[field].get<double>();
+      ++n;
+    }
+  return n ? sum / static_cast<double>(n) : std::nan("");
+}
+
+void crowdSection(std::ostream& md, const StudyOutcome& s) {
+  const json& sum = s.summary;
+  if (!sum.contains("sizes") || sum["sizes"].empty()) {
+    md << "(no crowd results)\n";
+    return;
+  }
+  const auto sizes = sum["sizes"].get<std::vector<std::size_t>>();
+  const auto weights = sum["weights"].get<std::vector<double>>();
+  md << "Environment `" << s.scene << "`, group `" << s.group << "`, crowds of "
+     << sizes.front() << "–" << sizes.back() << " people × " << sum["seeds"].size()
+     << " seeds, visibility " << s.model << ". Runs: [`" << s.sweep_folder << "/runs.csv`]("
+     << s.sweep_folder << "/runs.csv), crowds: [`" << s.sweep_folder << "/instances.csv`]("
+     << s.sweep_folder << "/instances.csv).\n\n";
+  if (!s.figure.empty()) md << "![" << s.name << "](" << s.figure << ")\n\n";
+
+  // The trend, in numbers.
+  const std::size_t first = sizes.front(), last = sizes.back();
+  for (const double w : weights) {
+    const json* a = crowdCell(sum, first, w);
+    const json* b = crowdCell(sum, last, w);
+    md << "- w = " << num(w) << ": median violation fraction (occlusion-aware) "
+       << num(stat(a, "violation_fraction", "median")) << " with " << first << " → "
+       << num(stat(b, "violation_fraction", "median")) << " with " << last
+       << " people (means " << num(stat(a, "violation_fraction", "mean")) << " → "
+       << num(stat(b, "violation_fraction", "mean")) << "); the occlusion-free model "
+       << "overestimates it by " << num(stat(a, "overestimate", "mean")) << " → "
+       << num(stat(b, "overestimate", "mean")) << " on average.\n";
+  }
+  md << "- Share of the open roadmap length in view: " << percent(instanceMean(sum, first, "violating_length_fraction"))
+     << " → " << percent(instanceMean(sum, last, "violating_length_fraction"))
+     << " with occlusion, " << percent(instanceMean(sum, first, "violating_length_fraction_unoccluded"))
+     << " → " << percent(instanceMean(sum, last, "violating_length_fraction_unoccluded"))
+     << " without.\n\n";
+
+  md << "| people |";
+  for (const double w : weights) md << " w = " << num(w) << ": violation | overestimate | solved |";
+  md << "\n| ---: |";
+  for (std::size_t i = 0; i < weights.size(); ++i) md << " ---: | ---: | ---: |";
+  md << "\n";
+  for (const std::size_t n : sizes) {
+    md << "| " << n << " |";
+    for (const double w : weights) {
+      const json* c = crowdCell(sum, n, w);
+      md << " " << num(stat(c, "violation_fraction", "median")) << " | "
+         << num(stat(c, "overestimate", "median")) << " | "
+         << (c ? std::to_string((*c)["solved"].get<std::size_t>()) + "/" +
+                     std::to_string((*c)["runs"].get<std::size_t>())
+               : std::string("–"))
+         << " |";
+    }
+    md << "\n";
+  }
+  md << "\n(medians over seeds and queries, paths planned with occlusion; overestimate = the "
+        "occlusion-free model's violation fraction of the same path minus the occlusion-aware "
+        "one)\n";
+}
+
+std::vector<Claim> checkPaperClaims(const std::vector<StudyOutcome>& all) {
+  std::vector<StudyOutcome> studies;
+  for (const StudyOutcome& s : all)
+    if (!s.crowd) studies.push_back(s);
   struct Rule {
     const char* text;
     ClaimCheck (*check)(const StudyOutcome&);
@@ -179,22 +267,32 @@ std::string runReport(const RunFacts& facts, const std::vector<StudyOutcome>& st
   md << ".\n\n";
   if (!facts.overview_figure.empty()) md << "![all studies](" << facts.overview_figure << ")\n\n";
 
-  md << "## The paper's claims\n\n| claim |";
-  for (const auto& s : studies) md << " " << s.name << " |";
-  md << "\n| --- |";
-  for (std::size_t i = 0; i < studies.size(); ++i) md << " --- |";
-  md << "\n";
-  for (const Claim& claim : checkPaperClaims(studies)) {
-    md << "| " << claim.text << " |";
-    for (const ClaimCheck& c : claim.checks)
-      md << " " << (!c.applies ? std::string("n/a")
-                               : (c.holds ? "✅ holds" : "❌ does not hold") + (" (" + c.value + ")"))
-         << " |";
+  std::vector<const StudyOutcome*> sweeps;
+  for (const StudyOutcome& s : studies)
+    if (!s.crowd) sweeps.push_back(&s);
+  if (!sweeps.empty()) {
+    md << "## The paper's claims\n\n| claim |";
+    for (const StudyOutcome* s : sweeps) md << " " << s->name << " |";
+    md << "\n| --- |";
+    for (std::size_t i = 0; i < sweeps.size(); ++i) md << " --- |";
     md << "\n";
+    for (const Claim& claim : checkPaperClaims(studies)) {
+      md << "| " << claim.text << " |";
+      for (const ClaimCheck& c : claim.checks)
+        md << " "
+           << (!c.applies ? std::string("n/a")
+                          : (c.holds ? "✅ holds" : "❌ does not hold") + (" (" + c.value + ")"))
+           << " |";
+      md << "\n";
+    }
   }
 
   for (const StudyOutcome& s : studies) {
     md << "\n## " << s.name << (s.title.empty() ? "" : ": " + s.title) << "\n\n";
+    if (s.crowd) {
+      crowdSection(md, s);
+      continue;
+    }
     md << "Scene `" << s.scene << "`, group `" << s.group << "`, " << s.regions
        << (s.regions == 1 ? " privacy region" : " privacy regions") << ", visibility " << s.model
        << ". Runs: [`" << s.sweep_folder << "/runs.csv`](" << s.sweep_folder << "/runs.csv).\n\n";

@@ -70,6 +70,9 @@ PathRecord answer(roadmap::ShortestPathSearch& search, const roadmap::RoadmapGra
   r.solved = true;
   r.cost = path.cost;
   r.vertices = path.vertices;
+  r.edges = path.edges;
+  r.start_link = path.start_link;
+  r.goal_link = path.goal_link;
   addConnection(r, query.start.connections[path.start_link]);
   for (const std::uint32_t e : path.edges) {
     r.length += edges.length[e];
@@ -85,9 +88,28 @@ PathRecord answer(roadmap::ShortestPathSearch& search, const roadmap::RoadmapGra
 
 }  // namespace
 
+PathMeasure measurePath(const PathRecord& path, const EdgeMeasures& edges,
+                        const SweepQuery& query) {
+  PathMeasure m;
+  if (!path.solved) return m;
+  for (const QueryConnection* c : {&query.start.connections[path.start_link],
+                                   &query.goal.connections[path.goal_link]}) {
+    m.length += c->measures.length;
+    m.violation += c->measures.violation;
+    m.exposure += c->measures.exposure;
+  }
+  for (const std::uint32_t e : path.edges) {
+    m.length += edges.length[e];
+    m.violation += edges.violation[e];
+    m.exposure += edges.exposure[e];
+  }
+  return m;
+}
+
 SweepResult runSweep(const roadmap::RoadmapGraph& graph, const EdgeMeasures& edges,
                      std::size_t regions, std::span<const SweepQuery> queries,
-                     std::span<const double> weights, std::size_t threads) {
+                     std::span<const double> weights, std::size_t threads,
+                     std::span<const std::uint8_t> blocked) {
   const auto start_time = Clock::now();
   SweepResult result;
   result.weights.assign(weights.begin(), weights.end());
@@ -102,8 +124,12 @@ SweepResult runSweep(const roadmap::RoadmapGraph& graph, const EdgeMeasures& edg
   if (agnostic == passes.size()) passes.push_back(1.0);
 
   std::vector<std::vector<double>> costs(passes.size(), std::vector<double>(graph.edgeCount()));
-  for (std::size_t w = 0; w < passes.size(); ++w)
+  for (std::size_t w = 0; w < passes.size(); ++w) {
     roadmap::privacyCosts(passes[w], edges.length, edges.violation, costs[w]);
+    // The search never takes an edge of infinite cost.
+    for (std::size_t e = 0; e < blocked.size(); ++e)
+      if (blocked[e]) costs[w][e] = std::numeric_limits<double>::infinity();
+  }
 
   const std::size_t used =
       threads ? threads : static_cast<std::size_t>(tbb::info::default_concurrency());

@@ -35,7 +35,10 @@ std::string runsCsv(const SweepResult& result, const std::vector<std::string>& r
   std::string out =
       "query,weight,solved,violation_fraction,length,violation,exposure,length_ratio,"
       "path_vertices,cost,ends_in_view";
-  for (const auto& r : regions) out += "," + csvName("seen:" + r);
+  for (const auto& r : regions) {
+    out += ',';
+    out += csvName("seen:" + r);
+  }
   out += '\n';
   for (std::size_t q = 0; q < result.queries; ++q) {
     for (std::size_t w = 0; w < result.weights.size(); ++w) {

@@ -75,6 +75,7 @@ std::vector<SweepQuery> makeQueries(const roadmap::RoadmapGraph& graph,
     end.in_view = labeller.seesAt(end.q, ws);
     for (const roadmap::QueryLink& link :
          roadmap::connectToRoadmap(graph, nn, checker, motion, end.q, resolution)) {
+      if (!options.blocked_vertices.empty() && options.blocked_vertices[link.vertex]) continue;
       QueryConnection c;
       c.vertex = link.vertex;
       // The roadmap metric exactly as the labeller and the roadmap compute it.

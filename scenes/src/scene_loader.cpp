@@ -1,8 +1,11 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <initializer_list>
 #include <numbers>
 #include <set>
+#include <string>
+#include <vector>
 
 #include "privmap/roadmap/input_error.hpp"
 #include "privmap/roadmap/yaml_input.hpp"
@@ -111,16 +114,47 @@ Human readHuman(const YamlNode& node, std::size_t index) {
   return h;
 }
 
-CrowdSpec readCrowd(const YamlNode& node) {
-  node.allowOnly({"count", "region", "min_spacing", "seed", "height", "facing", "privacy_radius",
-                  "mesh"});
+/// The fields of a `crowd:` block, in the order an unknown field's message lists them.
+constexpr std::initializer_list<const char*> kCrowdFields = {
+    "count", "region", "min_spacing", "seed", "height", "facing", "privacy_radius", "mesh"};
+
+/// YamlNode::allowOnly over kCrowdFields (without count and seed unless `count_and_seed`) and
+/// the caller's extra fields. allowOnly takes a list fixed in the source, so a list built here
+/// is checked entry by entry; its message then names the line of the entry's value, which is
+/// the key's unless the value starts on a line below it.
+void allowCrowdFields(const YamlNode& node, std::initializer_list<const char*> extra_keys,
+                      bool count_and_seed) {
+  if (count_and_seed && extra_keys.size() == 0) {
+    node.allowOnly(kCrowdFields);
+    return;
+  }
+  std::vector<std::string> allowed;
+  for (const char* k : kCrowdFields)
+    if (count_and_seed || (std::string(k) != "count" && std::string(k) != "seed"))
+      allowed.emplace_back(k);
+  allowed.insert(allowed.end(), extra_keys.begin(), extra_keys.end());
+  for (const auto& [key, value] : node.entries()) {
+    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+    std::string list;
+    for (const auto& k : allowed) list += (list.empty() ? "" : ", ") + k;
+    value.fail("unknown field (expected one of: " + list + ")");
+  }
+}
+
+}  // namespace
+
+CrowdSpec readCrowdSpec(const YamlNode& node, std::initializer_list<const char*> extra_keys,
+                        bool count_and_seed) {
+  allowCrowdFields(node, extra_keys, count_and_seed);
   CrowdSpec c;
-  const long long count = node["count"].asInteger();
-  if (count < 0) node["count"].fail("must not be negative");
-  c.count = static_cast<std::size_t>(count);
+  if (count_and_seed) {
+    const long long count = node["count"].asInteger();
+    if (count < 0) node["count"].fail("must not be negative");
+    c.count = static_cast<std::size_t>(count);
+  }
   c.region = readRectangle(node["region"]);
   if (const auto s = node.optional("min_spacing")) c.min_spacing = positive(*s);
-  if (const auto seed = node.optional("seed")) {
+  if (const auto seed = node.optional("seed")) {  // allowed only with count_and_seed
     const long long v = seed->asInteger();
     if (v < 0) seed->fail("must not be negative");
     c.seed = static_cast<std::uint64_t>(v);
@@ -146,8 +180,6 @@ CrowdSpec readCrowd(const YamlNode& node) {
   c.mesh = node.has("mesh") ? readMeshPath(node["mesh"]) : shippedHumanMesh();
   return c;
 }
-
-}  // namespace
 
 double CameraSpec::halfAngle() const noexcept { return 0.5 * fov_deg * std::numbers::pi / 180.0; }
 
@@ -249,7 +281,7 @@ Scene loadScene(const std::filesystem::path& file) {
     for (std::size_t i = 0; i < items.size(); ++i) scene.humans.push_back(readHuman(items[i], i));
   }
   if (const auto crowd = root.optional("crowd")) {
-    scene.crowd = readCrowd(*crowd);
+    scene.crowd = readCrowdSpec(*crowd);
     for (Human& h : generateCrowd(*scene.crowd, scene.humans, file.string() + ": crowd"))
       scene.humans.push_back(std::move(h));
   }

@@ -1,5 +1,6 @@
-// The experiment file of `privmap run`: the shipped paper.yaml, defaults and per-field merging,
-// and a one-line error naming file, line and field for every bad input.
+// The experiment file of `privmap run`: the shipped paper.yaml and crowds.yaml, defaults and
+// per-field merging, crowd studies, and a one-line error naming file, line and field for every
+// bad input.
 
 #include "privmap/batch/experiment.hpp"
 
@@ -12,6 +13,9 @@
 #include <vector>
 
 #include "../test_support.hpp"
+#include "privmap/scenes/crowd.hpp"
+#include "privmap/scenes/data_dir.hpp"
+#include "privmap/scenes/scene.hpp"
 
 namespace privmap::batch {
 namespace {
@@ -29,6 +33,17 @@ std::string oneStudy(const std::string& extra = "") {
   return "name: t\nstudies:\n  - name: a\n    scene: " + scene1() + "\n    group: arm_torso\n" +
          extra;
 }
+
+/// An experiment "t" with one crowd study "a" on the work floor / base_head: `crowd` is the
+/// crowd block's body (fields indented by 6 spaces), `extra` more study lines. The study starts
+/// on line 3, `crowd:` is on line 6, its first field on line 7.
+std::string crowdStudy(const std::string& crowd, const std::string& extra = "") {
+  return "name: t\nstudies:\n  - name: a\n    scene: " +
+         test::shippedScene("workfloor.yaml").string() + "\n    group: base_head\n    crowd:\n" +
+         crowd + extra;
+}
+
+const std::string kRegion = "      region: {x: [-3, 3], y: [-2, 2]}\n";
 
 /// Loads `text` from a fresh file and expects one InputError line that starts with
 /// "<file>:<line>: " and contains every fragment.
@@ -297,6 +312,286 @@ TEST(Experiment, ScenesMustExistAndSetUpTheGroup) {
   expectError(dir, oneStudy().replace(oneStudy().find("arm_torso"), 9, "base_head"), 5,
               {"studies[0].group: study 'a': the scene manipulation_1.yaml does not set up group "
                "'base_head' (it has: arm_torso)"});
+}
+
+TEST(Experiment, CrowdsFileHasOneCrowdStudyOnTheEmptyWorkFloor) {
+  const auto file = test::sourceDir() / "experiments" / "crowds.yaml";
+  const Experiment e = loadExperiment(file);
+  EXPECT_EQ(e.name, "crowds");
+  ASSERT_EQ(e.studies.size(), 1u);
+  const Study& s = e.studies[0];
+  EXPECT_EQ(s.name, "workfloor_crowds");
+  EXPECT_FALSE(s.title.empty());
+  EXPECT_EQ(s.scene, (test::sourceDir() / "scenes" / "workfloor.yaml").lexically_normal());
+  EXPECT_EQ(s.group, "base_head");
+  EXPECT_EQ(s.weights, (std::vector<double>{1, 10, -10}));
+  EXPECT_EQ(s.queries, 30u);
+  EXPECT_EQ(s.seed, 1u);
+  EXPECT_FALSE(s.roadmap.vertices.has_value());
+  EXPECT_EQ(s.labels.visibility.model, VisibilityModel::Rays);
+  EXPECT_TRUE(s.labels.visibility.occlusion);
+  EXPECT_EQ(s.labels.visibility.rays, 1024u);
+  ASSERT_TRUE(s.crowd.has_value());
+  const StudyCrowd& c = *s.crowd;
+  EXPECT_EQ(c.sizes, (std::vector<std::size_t>{1, 2, 4, 8, 16, 32}));
+  EXPECT_EQ(c.seeds, (std::vector<std::uint64_t>{1, 2, 3}));
+  EXPECT_DOUBLE_EQ(c.spec.region.x_min, -3.6);
+  EXPECT_DOUBLE_EQ(c.spec.region.x_max, 3.6);
+  EXPECT_DOUBLE_EQ(c.spec.region.y_min, -2.6);
+  EXPECT_DOUBLE_EQ(c.spec.region.y_max, 2.6);
+  EXPECT_DOUBLE_EQ(c.spec.min_spacing, 0.9);
+  EXPECT_DOUBLE_EQ(c.spec.height_min, 1.6);
+  EXPECT_DOUBLE_EQ(c.spec.height_max, 1.9);
+  EXPECT_FALSE(c.spec.face_point.has_value());
+  EXPECT_DOUBLE_EQ(c.spec.privacy_radius, 0.4);
+  EXPECT_EQ(c.spec.mesh, scenes::shippedHumanMesh());
+  EXPECT_EQ(describeStudy(s),
+            "workfloor_crowds: workfloor.yaml base_head, crowd of 1-32 people (6 sizes) x 3 seeds, "
+            "rays 1024, occlusion on and off, 3 weights x 30 queries");
+
+  // The environment: the work floor of navigation_9 with nobody on it.
+  const scenes::Scene scene = scenes::loadScene(s.scene);
+  EXPECT_TRUE(scene.humans.empty());
+  EXPECT_TRUE(scene.regions.empty());
+  EXPECT_FALSE(scene.crowd.has_value());
+  EXPECT_EQ(scene.obstacles.size(), 3u);
+  EXPECT_EQ(scene.groups, (std::vector<std::string>{"base_head"}));
+  ASSERT_TRUE(scene.workspace.has_value());
+  EXPECT_DOUBLE_EQ(scene.workspace->x_min, -4.0);
+  EXPECT_DOUBLE_EQ(scene.workspace->y_max, 3.0);
+  const scenes::Scene nine = scenes::loadScene(test::shippedScene("navigation_9.yaml"));
+  EXPECT_EQ(scene.fixed_configuration, nine.fixed_configuration);
+  EXPECT_EQ(scene.camera.fov_deg, nine.camera.fov_deg);
+  EXPECT_EQ(scene.camera.range, nine.camera.range);
+  ASSERT_EQ(nine.obstacles.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(scene.obstacles[i].name, nine.obstacles[i].name);
+    EXPECT_EQ(scene.obstacles[i].pose.matrix(), nine.obstacles[i].pose.matrix());
+  }
+
+  // Every crowd of the study fits its region, inside the workspace, with its spacing.
+  for (const std::size_t n : c.sizes)
+    for (const std::uint64_t seed : c.seeds) {
+      scenes::CrowdSpec spec = c.spec;
+      spec.count = n;
+      spec.seed = seed;
+      const auto crowd = scenes::generateCrowd(spec, {}, "test");
+      ASSERT_EQ(crowd.size(), n);
+      for (const auto& h : crowd) {  // 0.4 m from the walls: room for the robot to pass
+        const Eigen::Vector3d p = h.pose.translation();
+        EXPECT_GE(p.x(), scene.workspace->x_min + 0.4);
+        EXPECT_LE(p.x(), scene.workspace->x_max - 0.4);
+        EXPECT_GE(p.y(), scene.workspace->y_min + 0.4);
+        EXPECT_LE(p.y(), scene.workspace->y_max - 0.4);
+      }
+    }
+}
+
+TEST(Experiment, CrowdBlockTakesTheScenesDefaults) {
+  TempDir dir;
+  const Experiment e =
+      loadExperiment(dir.write("e.yaml", crowdStudy("      sizes: [8, 1, 4]\n" + kRegion)));
+  const Study& s = e.studies[0];
+  ASSERT_TRUE(s.crowd.has_value());
+  const StudyCrowd& c = *s.crowd;
+  EXPECT_EQ(c.sizes, (std::vector<std::size_t>{1, 4, 8}));  // sorted
+  EXPECT_EQ(c.seeds, (std::vector<std::uint64_t>{1}));
+  const scenes::CrowdSpec defaults;
+  EXPECT_EQ(c.spec.count, 0u);  // unused: the sizes say
+  EXPECT_EQ(c.spec.seed, 1u);   // unused: the seeds say
+  EXPECT_DOUBLE_EQ(c.spec.region.x_min, -3.0);
+  EXPECT_DOUBLE_EQ(c.spec.region.y_max, 2.0);
+  EXPECT_DOUBLE_EQ(c.spec.min_spacing, defaults.min_spacing);
+  EXPECT_DOUBLE_EQ(c.spec.height_min, scenes::kShippedHumanHeight);
+  EXPECT_DOUBLE_EQ(c.spec.height_max, scenes::kShippedHumanHeight);
+  EXPECT_FALSE(c.spec.face_point.has_value());
+  EXPECT_DOUBLE_EQ(c.spec.privacy_radius, 0.4);
+  EXPECT_EQ(c.spec.mesh, scenes::shippedHumanMesh());
+  EXPECT_EQ(s.labels.visibility.model, VisibilityModel::Rays);
+  EXPECT_TRUE(s.labels.visibility.occlusion);
+  EXPECT_EQ(describeStudy(s),
+            "a: workfloor.yaml base_head, crowd of 1-8 people (3 sizes) x 1 seed, rays 1024, "
+            "occlusion on and off, 7 weights x 100 queries");
+
+  // A study without a crowd block has none.
+  EXPECT_FALSE(loadExperiment(dir.write("plain.yaml", oneStudy())).studies[0].crowd.has_value());
+}
+
+TEST(Experiment, CrowdBlockOverridesEveryField) {
+  TempDir dir;
+  dir.write("people/person.obj", "# any mesh; the scene stage reads it\n");
+  const std::string floor = test::shippedScene("workfloor.yaml").string();
+  const Experiment e = loadExperiment(dir.write("e.yaml", R"(name: t
+defaults:
+  labels: {occlusion: off, rays: 256}
+studies:
+  - name: a
+    scene: )" + floor + R"(
+    group: base_head
+    weights: [2]
+    queries: 5
+    crowd:
+      sizes: [3]
+      seeds: [7, 0, 4]
+      region: {x: [-3.5, 3.0], y: [-2.0, 2.5]}
+      min_spacing: 1.1
+      height: 1.8
+      facing: [0.5, -1]
+      privacy_radius: 0.3
+      mesh: people/person.obj
+)"));
+  const Study& s = e.studies[0];
+  ASSERT_TRUE(s.crowd.has_value());
+  const StudyCrowd& c = *s.crowd;
+  EXPECT_EQ(c.sizes, (std::vector<std::size_t>{3}));
+  EXPECT_EQ(c.seeds, (std::vector<std::uint64_t>{7, 0, 4}));  // in file order
+  EXPECT_DOUBLE_EQ(c.spec.region.x_min, -3.5);
+  EXPECT_DOUBLE_EQ(c.spec.region.x_max, 3.0);
+  EXPECT_DOUBLE_EQ(c.spec.region.y_min, -2.0);
+  EXPECT_DOUBLE_EQ(c.spec.region.y_max, 2.5);
+  EXPECT_DOUBLE_EQ(c.spec.min_spacing, 1.1);
+  EXPECT_DOUBLE_EQ(c.spec.height_min, 1.8);
+  EXPECT_DOUBLE_EQ(c.spec.height_max, 1.8);
+  ASSERT_TRUE(c.spec.face_point.has_value());
+  EXPECT_EQ(*c.spec.face_point, Eigen::Vector2d(0.5, -1.0));
+  EXPECT_DOUBLE_EQ(c.spec.privacy_radius, 0.3);
+  EXPECT_EQ(c.spec.mesh, (dir.path() / "people" / "person.obj").lexically_normal());
+  // The defaults' occlusion does not apply: a crowd study labels with occlusion on and off.
+  EXPECT_TRUE(s.labels.visibility.occlusion);
+  EXPECT_EQ(s.labels.visibility.rays, 256u);
+  EXPECT_EQ(describeStudy(s),
+            "a: workfloor.yaml base_head, crowd of 3 people x 3 seeds, rays 256, occlusion on and "
+            "off, 1 weight x 5 queries");
+}
+
+TEST(Experiment, CrowdSeedsAreACountOrAList) {
+  TempDir dir;
+  const std::pair<const char*, std::vector<std::uint64_t>> cases[] = {
+      {"1", {1}}, {"3", {1, 2, 3}}, {"[4, 7]", {4, 7}}, {"[0]", {0}}, {"[9, 2, 5]", {9, 2, 5}}};
+  for (const auto& [seeds, expected] : cases) {
+    SCOPED_TRACE(seeds);
+    const auto file = dir.write(
+        "e.yaml",
+        crowdStudy("      sizes: [1, 2]\n      seeds: " + std::string(seeds) + "\n" + kRegion));
+    EXPECT_EQ(loadExperiment(file).studies[0].crowd->seeds, expected);
+  }
+  const Study one =
+      loadExperiment(dir.write("one.yaml", crowdStudy("      sizes: [1]\n" + kRegion))).studies[0];
+  EXPECT_EQ(describeStudy(one),
+            "a: workfloor.yaml base_head, crowd of 1 person x 1 seed, rays 1024, occlusion on and "
+            "off, 7 weights x 100 queries");
+}
+
+TEST(Experiment, BadCrowdBlocksNameFileLineAndField) {
+  TempDir dir;
+  const std::string sizes = "      sizes: [1, 2]\n";
+  expectError(dir, crowdStudy(kRegion), 7, {"studies[0].crowd: missing required field 'sizes'"});
+  expectError(dir, crowdStudy(sizes), 7, {"studies[0].crowd: missing required field 'region'"});
+  expectError(dir, crowdStudy("      sizes: []\n" + kRegion), 7,
+              {"studies[0].crowd.sizes: list at least one crowd size"});
+  expectError(dir, crowdStudy("      sizes: 4\n" + kRegion), 7,
+              {"studies[0].crowd.sizes: expected a list"});
+  expectError(dir, crowdStudy("      sizes: [1, 0]\n" + kRegion), 7,
+              {"studies[0].crowd.sizes[1]: must be at least 1, found 0"});
+  expectError(dir, crowdStudy("      sizes: [1, -4]\n" + kRegion), 7,
+              {"studies[0].crowd.sizes[1]: must be at least 1, found -4"});
+  expectError(dir, crowdStudy("      sizes: [1, 2.5]\n" + kRegion), 7,
+              {"studies[0].crowd.sizes[1]: expected a whole number"});
+  expectError(dir, crowdStudy("      sizes:\n        - 4\n        - 2\n        - 4\n" + kRegion),
+              10, {"studies[0].crowd.sizes[2]: crowd size 4 is listed twice"});
+  expectError(dir, crowdStudy(sizes + "      seeds: [3, 5, 3]\n" + kRegion), 8,
+              {"studies[0].crowd.seeds[2]: seed 3 is listed twice"});
+  expectError(dir, crowdStudy(sizes + "      seeds: 0\n" + kRegion), 8,
+              {"studies[0].crowd.seeds: must be at least 1, found 0", "seeds 1..n"});
+  expectError(dir, crowdStudy(sizes + "      seeds: -2\n" + kRegion), 8,
+              {"studies[0].crowd.seeds: must be at least 1, found -2"});
+  expectError(dir, crowdStudy(sizes + "      seeds: []\n" + kRegion), 8,
+              {"studies[0].crowd.seeds: list at least one seed"});
+  expectError(dir, crowdStudy(sizes + "      seeds: [1, -1]\n" + kRegion), 8,
+              {"studies[0].crowd.seeds[1]: must not be negative"});
+  expectError(dir, crowdStudy(sizes + "      seeds: three\n" + kRegion), 8,
+              {"studies[0].crowd.seeds: expected a whole number"});
+  expectError(dir, crowdStudy(sizes + kRegion + "      sizez: [4]\n"), 9,
+              {"studies[0].crowd.sizez: unknown field (expected one of: region, min_spacing, "
+               "height, facing, privacy_radius, mesh, sizes, seeds)"});
+  // count and seed are a scene crowd's; a crowd study has sizes and seeds instead.
+  expectError(dir, crowdStudy(sizes + kRegion + "      count: 4\n"), 9,
+              {"studies[0].crowd.count: unknown field"});
+  expectError(dir, crowdStudy(sizes + kRegion + "      seed: 2\n"), 9,
+              {"studies[0].crowd.seed: unknown field"});
+  expectError(dir,
+              "name: t\nstudies:\n  - name: a\n    scene: " +
+                  test::shippedScene("workfloor.yaml").string() +
+                  "\n    group: base_head\n    crowd: 8\n",
+              6, {"studies[0].crowd: expected a map"});
+  // The scene's crowd fields, with the scene loader's wording.
+  expectError(dir, crowdStudy(sizes + "      region: {x: [3, -3], y: [-2, 2]}\n"), 8,
+              {"studies[0].crowd.region.x: expected min < max"});
+  expectError(dir, crowdStudy(sizes + "      region: {x: [-3, 3]}\n"), 8,
+              {"studies[0].crowd.region: missing required field 'y'"});
+  expectError(dir, crowdStudy(sizes + kRegion + "      min_spacing: 0\n"), 9,
+              {"studies[0].crowd.min_spacing: must be greater than 0"});
+  expectError(dir, crowdStudy(sizes + kRegion + "      height: [1.9, 1.6]\n"), 9,
+              {"studies[0].crowd.height: expected min < max"});
+  expectError(dir, crowdStudy(sizes + kRegion + "      facing: north\n"), 9,
+              {"studies[0].crowd.facing: expected 'random' or a point [x, y] to face"});
+  expectError(dir, crowdStudy(sizes + kRegion + "      privacy_radius: -1\n"), 9,
+              {"studies[0].crowd.privacy_radius: must be greater than 0"});
+  expectError(dir, crowdStudy(sizes + kRegion + "      mesh: gone.obj\n"), 9,
+              {"studies[0].crowd.mesh: cannot read mesh file", "gone.obj"});
+  // A crowd the region cannot hold fails at its size, naming the seed.
+  expectError(dir,
+              crowdStudy("      sizes: [2, 50]\n      seeds: 2\n" +
+                         std::string("      region: {x: [0, 2], y: [0, 2]}\n")),
+              7, {"studies[0].crowd.sizes[1]: seed 1: cannot place 50 people", "placed"});
+  // Crowds are not defaults.
+  expectError(dir, "name: t\ndefaults:\n  crowd: {sizes: [1]}\n" + oneStudy().substr(8), 3,
+              {"defaults.crowd: unknown field"});
+}
+
+TEST(Experiment, CrowdStudiesLabelWithRaysAndBothOcclusions) {
+  TempDir dir;
+  const std::string crowd = "      sizes: [1, 2]\n" + kRegion;
+  expectError(dir, crowdStudy(crowd, "    labels: {model: analytic}\n"), 9,
+              {"studies[0].labels.model: a crowd study labels with occlusion on and off",
+               "rays model, not analytic"});
+  // The analytic model from the defaults: named at the study's crowd.
+  std::string from_defaults = crowdStudy(crowd);
+  from_defaults.insert(from_defaults.find("studies:"), "defaults:\n  labels: {model: analytic}\n");
+  expectError(dir, from_defaults, 9,
+              {"studies[0].crowd: a crowd study labels with occlusion on and off, so with the "
+               "rays model, not the analytic of defaults.labels.model"});
+  // ... which the study may override.
+  EXPECT_EQ(loadExperiment(dir.write("ok.yaml", from_defaults + "    labels: {model: rays}\n"))
+                .studies[0]
+                .labels.visibility.model,
+            VisibilityModel::Rays);
+  for (const char* occlusion : {"on", "off", "true"}) {
+    SCOPED_TRACE(occlusion);
+    expectError(
+        dir,
+        crowdStudy(crowd, "    labels: {rays: 64, occlusion: " + std::string(occlusion) + "}\n"), 9,
+        {"studies[0].labels.occlusion: a crowd study labels with occlusion on and off"});
+  }
+}
+
+TEST(Experiment, CrowdStudysSceneHasNoCrowdOfItsOwn) {
+  TempDir dir;
+  dir.write("scenes/busy.yaml",
+            "groups: [base_head]\ncrowd: {count: 3, region: {x: [-1, 1], y: [-1, 1]}}\n");
+  expectError(dir, R"(name: t
+studies:
+  - name: a
+    scene: scenes/busy.yaml
+    group: base_head
+    crowd: {sizes: [1], region: {x: [-1, 1], y: [-1, 1]}}
+)",
+              6, {"studies[0].crowd: study 'a': the scene busy.yaml has a crowd of its own"});
+  // Without a crowd study the same scene is fine.
+  EXPECT_NO_THROW(loadExperiment(dir.write("plain.yaml", R"(name: t
+studies:
+  - {name: a, scene: scenes/busy.yaml, group: base_head}
+)")));
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "../test_support.hpp"
+#include "privmap/scenes/data_dir.hpp"
 #include "privmap/scenes/mesh_loader.hpp"
 #include "privmap/scenes/scene.hpp"
 #include "privmap/scenes/world_builder.hpp"
@@ -85,6 +86,89 @@ TEST(SceneLoader, BadInputNamesFileLineAndField) {
   const auto head = scene("head.yaml", "groups: [arm]\nhumans:\n  - {mesh: " +
                                            (test::sourceDir() / "scenes/assets/human.obj").string() + "}\n");
   expectInputError([&] { loadScene(head); }, {"head.yaml:4", "head"});
+}
+
+TEST(SceneLoader, CrowdBlockAddsGeneratedPeopleAfterTheListedOnes) {
+  TempDir dir;
+  const std::string robot = "robot: " + (test::testData() / "two_link.yaml").string() + "\n";
+  dir.write("c.yaml", robot + R"(groups: [arm]
+humans:
+  - {name: listed, pose: {xyz: [0, 0, 0]}}
+crowd:
+  count: 5
+  region: {x: [-3, 3], y: [-2, 2]}
+  min_spacing: 1.0
+  seed: 4
+  height: [1.6, 1.9]
+  facing: [0, 0]
+  privacy_radius: 0.3
+)");
+  const Scene s = loadScene(dir / "c.yaml");
+  ASSERT_TRUE(s.crowd.has_value());
+  EXPECT_EQ(s.crowd->count, 5u);
+  EXPECT_DOUBLE_EQ(s.crowd->region.x_min, -3.0);
+  EXPECT_DOUBLE_EQ(s.crowd->region.y_max, 2.0);
+  EXPECT_DOUBLE_EQ(s.crowd->min_spacing, 1.0);
+  EXPECT_EQ(s.crowd->seed, 4u);
+  EXPECT_DOUBLE_EQ(s.crowd->height_min, 1.6);
+  EXPECT_DOUBLE_EQ(s.crowd->height_max, 1.9);
+  ASSERT_TRUE(s.crowd->face_point.has_value());
+  EXPECT_DOUBLE_EQ(s.crowd->privacy_radius, 0.3);
+  EXPECT_EQ(s.crowd->mesh, shippedHumanMesh());
+  ASSERT_EQ(s.humans.size(), 6u);
+  EXPECT_EQ(s.humans[0].name, "listed");
+  EXPECT_EQ(s.humans[1].name, "crowd_0");
+  ASSERT_EQ(s.regions.size(), 6u);
+  EXPECT_DOUBLE_EQ(s.regions[5].radius, 0.3);
+  for (std::size_t i = 1; i < 6; ++i)
+    EXPECT_GE(s.humans[i].pose.translation().head<2>().norm(), 1.0) << "too close to 'listed'";
+
+  // The defaults: seed 1, spacing 0.8, 1.75 m tall, random facing.
+  dir.write("d.yaml",
+            robot + "groups: [arm]\ncrowd: {count: 2, region: {x: [-3, 3], y: [-2, 2]}}\n");
+  const Scene d = loadScene(dir / "d.yaml");
+  ASSERT_TRUE(d.crowd.has_value());
+  EXPECT_EQ(d.crowd->seed, 1u);
+  EXPECT_DOUBLE_EQ(d.crowd->min_spacing, 0.8);
+  EXPECT_DOUBLE_EQ(d.crowd->height_min, 1.75);
+  EXPECT_DOUBLE_EQ(d.crowd->height_max, 1.75);
+  EXPECT_FALSE(d.crowd->face_point.has_value());
+  EXPECT_DOUBLE_EQ(d.crowd->privacy_radius, 0.4);
+  EXPECT_EQ(d.humans.size(), 2u);
+}
+
+TEST(SceneLoader, BadCrowdBlockNamesFileLineAndField) {
+  TempDir dir;
+  const std::string robot = "robot: " + (test::testData() / "two_link.yaml").string() + "\n";
+  const std::string region = "region: {x: [-3, 3], y: [-2, 2]}";
+  auto expectCrowdError = [&](const std::string& block,
+                              std::initializer_list<std::string> fragments) {
+    static int count = 0;
+    const std::string name = "crowd_" + std::to_string(++count) + ".yaml";
+    dir.write(name, robot + "groups: [arm]\ncrowd:\n" + block);
+    SCOPED_TRACE(block);
+    expectInputError([&] { loadScene(dir / name); }, fragments);
+  };
+  expectCrowdError("  " + region + "\n", {":4: crowd: missing required field 'count'"});
+  expectCrowdError("  count: 2\n", {":4: crowd: missing required field 'region'"});
+  expectCrowdError("  count: -1\n  " + region + "\n", {":4: crowd.count: must not be negative"});
+  expectCrowdError("  count: 2\n  " + region + "\n  seed: -2\n",
+                   {":6: crowd.seed: must not be negative"});
+  expectCrowdError("  count: 2\n  " + region + "\n  spacing: 1\n",
+                   {":6: crowd.spacing: unknown field (expected one of: count, region, "
+                    "min_spacing, seed, height, facing, privacy_radius, mesh)"});
+  expectCrowdError("  count: 2\n  " + region + "\n  people:\n    - 1\n",
+                   {":6: crowd.people: unknown field"});
+  expectCrowdError("  count: 2\n  " + region + "\n  facing: north\n",
+                   {":6: crowd.facing: expected 'random' or a point [x, y] to face"});
+  expectCrowdError("  count: 2\n  " + region + "\n  height: [1.9, 1.6]\n",
+                   {":6: crowd.height: expected min < max"});
+  expectCrowdError("  count: 2\n  region: {x: [3, -3], y: [-2, 2]}\n",
+                   {":5: crowd.region.x: expected min < max"});
+  expectCrowdError("  count: 2\n  " + region + "\n  mesh: gone.obj\n",
+                   {":6: crowd.mesh: cannot read mesh file", "gone.obj"});
+  expectCrowdError("  count: 200\n  " + region + "\n  min_spacing: 1.0\n",
+                   {"crowd_", ".yaml: crowd: cannot place 200 people"});
 }
 
 TEST(SceneLoader, MeshAssimpCannotReadIsRefusedWhenTheWorldIsBuilt) {

@@ -21,6 +21,15 @@
 
 namespace privmap::batch {
 
+/// The camera pose at every label midpoint of every edge of a roadmap (FK done once), for
+/// labelling the same roadmap again among other people (crowd instances): edge e's poses are
+/// [offsets[e], offsets[e + 1]).
+struct MidpointPoses {
+  std::vector<std::uint64_t> offsets{0};
+  std::vector<Eigen::Vector3d> apex;
+  std::vector<Eigen::Matrix3d> frame;
+};
+
 class EdgeLabeller {
  public:
   /// `checker` supplies the group (its variables, its camera) and the fixed configuration;
@@ -44,6 +53,16 @@ class EdgeLabeller {
   MotionTally label(std::span<const double> a, std::span<const double> b, double length,
                     Workspace& ws, std::vector<RegionSeen>& seen) const;
 
+  /// label() from the camera poses of the motion's midpoints (as MidpointPoses holds them).
+  MotionTally labelPoses(std::span<const Eigen::Vector3d> apex,
+                         std::span<const Eigen::Matrix3d> frame, Workspace& ws,
+                         std::vector<RegionSeen>& seen) const;
+
+  /// The camera pose of group configuration q (FK into ws): what every labelling uses.
+  static roadmap::CameraPose cameraAt(const roadmap::ConfigurationChecker& checker,
+                                      std::span<const double> q,
+                                      roadmap::ConfigurationChecker::Workspace& ws) noexcept;
+
   /// Whether the camera at configuration q sees some region (a query end in view makes every
   /// path of its query violate, whatever the weight).
   bool seesAt(std::span<const double> q, Workspace& ws) const;
@@ -58,7 +77,7 @@ class EdgeLabeller {
     const double inv = 1.0 / static_cast<double>(n);
     for (std::uint32_t i = 0; i < n; ++i) {
       roadmap::interpolate(a, b, (static_cast<double>(i) + 0.5) * inv, ws.q);
-      const roadmap::CameraPose camera = cameraAt(ws);
+      const roadmap::CameraPose camera = cameraAt(checker_, ws.q, ws.fk);
       kernel_.evaluate(camera.position, camera.frame, ws.visibility, ws.pose);
       visit(i, camera, ws.pose);
     }
@@ -72,8 +91,10 @@ class EdgeLabeller {
   std::uint64_t bundleRays() const noexcept;
 
  private:
-  /// FK of the group configuration ws.q; the camera pose it gives.
-  roadmap::CameraPose cameraAt(Workspace& ws) const noexcept;
+  /// Adds one segment's answer to the tally and the per-region counts.
+  void count(const kernels::PoseVisibility& pose, Workspace& ws, MotionTally& tally) const;
+  /// Moves the per-region counts into `seen` (ascending) and clears them.
+  void flush(Workspace& ws, std::vector<RegionSeen>& seen) const;
 
   const roadmap::ConfigurationChecker& checker_;
   const kernels::VisibilityKernel& kernel_;
@@ -88,9 +109,20 @@ struct LabelStats {
   double seconds = 0.0;
 };
 
+/// The midpoint camera poses of every edge at the labeller's resolution (parallel).
+MidpointPoses midpointPoses(const roadmap::RoadmapGraph& graph,
+                            const roadmap::ConfigurationChecker& checker, double resolution,
+                            std::size_t threads);
+
 /// Labels every edge of `graph`. threads = 0: all cores. `progress` (may be null) is ticked
-/// once per edge. Throws kernels::EmbreeError if Embree reported an error.
+/// once per edge. `active` (empty: every edge) names the edges to label; the others get the
+/// label of a motion that sees nobody (their segment count, nothing seen) without FK or rays:
+/// for edges a caller knows to be out of every region's reach. `poses` (may be null): the
+/// roadmap's midpoint poses at the labeller's resolution, used instead of FK (same answers).
+/// Throws kernels::EmbreeError if Embree reported an error.
 EdgeLabels labelRoadmap(const roadmap::RoadmapGraph& graph, const EdgeLabeller& labeller,
-                        std::size_t threads, ProgressBar* progress, LabelStats* stats = nullptr);
+                        std::size_t threads, ProgressBar* progress, LabelStats* stats = nullptr,
+                        std::span<const std::uint8_t> active = {},
+                        const MidpointPoses* poses = nullptr);
 
 }  // namespace privmap::batch

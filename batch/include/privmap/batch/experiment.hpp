@@ -1,7 +1,8 @@
 #pragma once
 // The experiment file of `privmap run`: one YAML file describes a whole experiment (experiments/
-// paper.yaml is the paper's), a list of studies. Each study is one scene and planning group: its
-// roadmap, its edge labels and a sweep over privacy weights and queries.
+// paper.yaml is the paper's, experiments/crowds.yaml the crowd studies), a list of studies. Each
+// study is one scene and planning group: its roadmap, its edge labels and a sweep over privacy
+// weights and queries. A crowd study adds generated crowds of several sizes to its scene.
 //
 //   name: paper                        # required, [A-Za-z0-9_-]+; the default output folder
 //   defaults:                          # optional; every study starts from these
@@ -23,6 +24,24 @@
 //       seed: 2                        # optional
 //       roadmap: {vertices: 1000}      # optional: merges field by field over defaults.roadmap
 //       labels: {model: analytic}      # optional: merges field by field over defaults.labels
+//       crowd:                         # optional: makes this a crowd study (below)
+//         sizes: [1, 2, 4, 8, 16, 32]  # required: people per crowd, each >= 1, no repeats
+//         seeds: 3                     # n >= 1: seeds 1..n; or a list [4, 7], each >= 0, no
+//                                      # repeats (default 1)
+//         region: {x: [-3.6, 3.6], y: [-2.6, 2.6]}  # required: where people stand
+//         min_spacing: 0.9             # > 0, between people (default 0.8)
+//         height: [1.6, 1.9]           # one height or [min, max], drawn uniformly (1.75)
+//         facing: random               # random, or a point [x, y] everyone faces (random)
+//         privacy_radius: 0.4          # > 0 (0.4)
+//         mesh: ../scenes/assets/human.obj  # relative to this file (default: the shipped human)
+//
+// A crowd study: its scene is the environment (a scene without a `crowd:` block of its own);
+// for every size and seed, scenes::generateCrowd places that many people in the region (the
+// fields after `seeds` are a scene's `crowd:` fields, read by scenes::readCrowdSpec) and adds
+// them to the scene's own. Every crowd is labelled twice, with occlusion on and off, so the
+// study's labels use the rays model (defaults.labels.model analytic is an error too) and do
+// not give `occlusion` (defaults.labels.occlusion does not apply). Each crowd is generated once
+// while loading, in the region alone, so a crowd the region cannot hold fails here.
 //
 // Unknown fields are errors anywhere. Every error is one InputError line naming the file, the
 // line and the field: "paper.yaml:14: studies[2].labels.rays: must be at least 1, found 0".
@@ -35,6 +54,7 @@
 #include <vector>
 
 #include "privmap/kernels/visibility.hpp"
+#include "privmap/scenes/scene.hpp"
 
 namespace privmap::batch {
 
@@ -50,8 +70,17 @@ struct StudyLabels {
   std::optional<double> resolution;        ///< unset: the roadmap's motion-check resolution
 };
 
+/// A crowd study's crowds: one for every size and seed, scenes::generateCrowd(spec with count
+/// = size and seed = seed, the scene's humans, ...) added to the scene's humans.
+struct StudyCrowd {
+  scenes::CrowdSpec spec;            ///< region, spacing, heights, facing, privacy radius and
+                                     ///< mesh; count (0) and seed (1) unused
+  std::vector<std::size_t> sizes;    ///< people per crowd: ascending, distinct, each >= 1
+  std::vector<std::uint64_t> seeds;  ///< in file order, distinct; default {1}
+};
+
 /// One study: a scene, a planning group, and the sweep run on its labelled roadmap, with the
-/// file's defaults applied (the two optionals stay unset when the file leaves them out).
+/// file's defaults applied (the optionals stay unset when the file leaves them out).
 struct Study {
   std::string name;             ///< unique within the experiment, [A-Za-z0-9_-]+
   std::string title;            ///< free text for the report; empty when not given
@@ -62,7 +91,10 @@ struct Study {
   std::vector<double> weights{1, 2, 5, 10, -2, -5, -10};  ///< in file order, valid, distinct
   std::size_t queries = 100;
   std::uint64_t seed = 1;  ///< the queries' seed
-  std::size_t line = 0;    ///< 1-based line of the study in the file, for messages
+  /// Set for a crowd study. Its labels' model is then rays and labels.visibility.occlusion is
+  /// held true: every crowd is labelled with occlusion on and off.
+  std::optional<StudyCrowd> crowd;
+  std::size_t line = 0;  ///< 1-based line of the study in the file, for messages
 };
 
 struct Experiment {
@@ -74,13 +106,15 @@ struct Experiment {
 /// Reads and validates an experiment file (format above). Throws privmap::InputError, one
 /// line "<file>:<line>: <field>: <problem>", for an unreadable or malformed file, an unknown
 /// field, a missing or invalid value, a repeated study name, a scene file that cannot be read,
-/// or a group the scene does not list in its `groups`. Scenes are not loaded beyond that.
+/// a group the scene does not list in its `groups`, a crowd study whose scene has a crowd of
+/// its own, or a crowd its region cannot hold. Scenes are not loaded beyond that.
 Experiment loadExperiment(const std::filesystem::path& file);
 
 /// One line for logs and the report, e.g.
-/// "manipulation_1_cone: manipulation_1.yaml arm_torso, analytic, 7 weights x 100 queries" or
+/// "manipulation_1_cone: manipulation_1.yaml arm_torso, analytic, 7 weights x 100 queries",
 /// "navigation_9_rays: navigation_9.yaml base_head, rays 1024, occlusion on, 7 weights x 100
-/// queries".
+/// queries" or "workfloor_crowds: workfloor.yaml base_head, crowd of 1-32 people (6 sizes) x
+/// 3 seeds, rays 1024, occlusion on and off, 3 weights x 30 queries".
 std::string describeStudy(const Study& study);
 
 }  // namespace privmap::batch

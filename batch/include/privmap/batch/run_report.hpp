@@ -18,6 +18,7 @@ struct StudyOutcome {
   nlohmann::json summary;    ///< the sweep's summary.json
   std::string sweep_folder;  ///< relative to the report
   std::string figure;        ///< relative to the report; empty when no figure was drawn
+  bool crowd = false;        ///< a crowd study: `summary` is its summary.json (crowd format)
 };
 
 /// One claim of the paper checked on one study.
@@ -32,7 +33,7 @@ struct Claim {
   std::vector<ClaimCheck> checks;  ///< per study, in study order
 };
 
-/// The paper's claims, checked on each study:
+/// The paper's claims, checked on each study (crowd studies are left out):
 ///  1. privacy-preserving weights (w > 1) keep the mean violation fraction below 0.25%, over all
 ///     queries and over those whose start and goal are out of view;
 ///  2. at w = −2 the mean violation fraction exceeds 0.58;

@@ -33,6 +33,8 @@ struct PathRecord {
   double exposure = 0.0;   ///< Σ exposure integral (rays model)
   std::vector<double> seen;               ///< seen length per region (all regions)
   std::vector<std::uint32_t> vertices;    ///< roadmap vertices along the path
+  std::vector<std::uint32_t> edges;       ///< roadmap edges along the path
+  std::uint32_t start_link = 0, goal_link = 0;  ///< the query connections the path uses
   double search_seconds = 0.0;            ///< wall time of this search (not deterministic)
   std::size_t settled = 0;                ///< vertices the search settled
 
@@ -55,9 +57,20 @@ struct SweepResult {
 };
 
 /// Answers every query at every weight (weights must be valid: |w| >= 1). regions: the number
-/// of privacy regions. threads = 0: all cores.
+/// of privacy regions. threads = 0: all cores. `blocked` (empty: none) marks edges no path may
+/// use (a crowd standing on them).
 SweepResult runSweep(const roadmap::RoadmapGraph& graph, const EdgeMeasures& edges,
                      std::size_t regions, std::span<const SweepQuery> queries,
-                     std::span<const double> weights, std::size_t threads);
+                     std::span<const double> weights, std::size_t threads,
+                     std::span<const std::uint8_t> blocked = {});
+
+/// The violating length and exposure of a path found by runSweep, measured with other labels
+/// of the same roadmap (`edges`) and of the same query (`query`: its connections labelled with
+/// those labels): the same path, seen through another camera model.
+struct PathMeasure {
+  double length = 0.0, violation = 0.0, exposure = 0.0;
+};
+PathMeasure measurePath(const PathRecord& path, const EdgeMeasures& edges,
+                        const SweepQuery& query);
 
 }  // namespace privmap::batch

@@ -8,6 +8,7 @@
 // are roadmap vertices instead (no connection edges), for checks against other graph tools.
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "privmap/batch/edge_labeller.hpp"
@@ -38,6 +39,8 @@ struct QueryOptions {
   std::uint64_t seed = 1;
   bool vertices = false;   ///< ends are roadmap vertices (each with one zero-length connection)
   std::size_t threads = 0; ///< 0: all cores
+  /// Vertices no query may connect to (invalid among a crowd); empty: none.
+  std::span<const std::uint8_t> blocked_vertices;
 };
 
 /// Draws and connects the queries. `resolution` is the roadmap's motion-check resolution.

@@ -1,11 +1,30 @@
 #pragma once
-// Crowd generation: humans placed at random with a minimum spacing, reproducible by seed.
+// Crowd generation: humans placed at random with a minimum spacing, reproducible by seed; and
+// the `crowd:` block that describes one (a scene's, and an experiment's crowd studies).
 
+#include <initializer_list>
+#include <string>
 #include <vector>
 
 #include "privmap/scenes/scene.hpp"
 
+namespace privmap::yaml {
+class YamlNode;
+}
+
 namespace privmap::scenes {
+
+/// Reads a `crowd:` block (the scene format's, see README "Scenes"): count (required, >= 0),
+/// region {x: [min, max], y: [min, max]} (required), min_spacing, seed, height (one value or
+/// [min, max]), facing ('random' or a point [x, y]), privacy_radius, mesh (relative to the
+/// block's file; default: the shipped human). `extra_keys` are further fields the caller
+/// allows and reads itself. With `count_and_seed` false the block has neither `count` nor
+/// `seed` (the caller's own fields say how many people and which seeds): both are unknown
+/// fields there, and the spec keeps count 0 and seed 1. Throws InputError "<file>:<line>:
+/// <field>: <problem>" for an unknown field or a bad value.
+CrowdSpec readCrowdSpec(const yaml::YamlNode& node,
+                        std::initializer_list<const char*> extra_keys = {},
+                        bool count_and_seed = true);
 
 /// Places spec.count humans in spec.region, each at least spec.min_spacing from every other
 /// and from the `existing` humans. Deterministic for a seed on every platform.

@@ -1,0 +1,254 @@
+// Crowd instances on a roadmap built without the crowd: the mask, the culled labels against
+// full labelling and against the same people written as a fixed scene, occlusion against the
+// occlusion-free model, and a small crowd study's folder.
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "../test_support.hpp"
+#include "labelled_tiny.hpp"
+#include "privmap/batch/crowd_study.hpp"
+#include "privmap/batch/edge_labeller.hpp"
+#include "privmap/roadmap/roadmap_builder.hpp"
+#include "privmap/roadmap/state_space.hpp"
+#include "privmap/scenes/data_dir.hpp"
+#include "privmap/scenes/occluders.hpp"
+#include "privmap/scenes/scene_hash.hpp"
+#include "privmap/scenes/world_builder.hpp"
+
+namespace privmap::batch {
+namespace {
+
+namespace fs = std::filesystem;
+
+LoadedScene withCrowd(const LoadedScene& environment, const scenes::CrowdSpec& spec) {
+  LoadedScene s;
+  s.scene = sceneWithCrowd(environment.scene, spec);
+  s.device = environment.device;
+  s.world = scenes::buildWorld(s.scene, s.device);
+  return s;
+}
+
+scenes::CrowdSpec crowdIn(double x_min, double x_max, double y_min, double y_max,
+                          std::size_t count, std::uint64_t seed = 1) {
+  scenes::CrowdSpec c;
+  c.region = {x_min, x_max, y_min, y_max};
+  c.count = count;
+  c.seed = seed;
+  c.min_spacing = 0.6;
+  c.mesh = scenes::shippedHumanMesh();
+  return c;
+}
+
+roadmap::Roadmap asRoadmap(const roadmap::BuildResult& built) {
+  return roadmap::parseRoadmap(roadmap::serializeRoadmap(built.info, built.graph), "r");
+}
+
+TEST(CrowdMask, AnEdgeThroughANewPersonIsMaskedAndAnEdgeClearOfEveryoneIsNot) {
+  // The two-link robot's base slides along y at x = -1.5 (through the person) and at x = 1.5
+  // (its arm reaches to x = 2.5, the person stands at x = -1.5: clear).
+  test::TempDir dir;
+  const auto file = dir.write("empty.yaml", "robot: " + (test::testData() / "two_link.yaml").string() +
+                                                "\ngroups: [mobile]\nworkspace: {x: [-2, 2], y: [-2, 2]}\n");
+  const LoadedScene environment = LoadedScene::load(file);
+  const auto checker = environment.checker("mobile");
+  std::vector<double> states{-1.5, -1.5, 0, -1.5, 1.5, 0, 1.5, -1.5, 0, 1.5, 1.5, 0,
+                             -1.5, 0.0,  0.0};  // vertex 4 where the person will stand
+  const auto graph = roadmap::RoadmapGraph::fromEdges(
+      3, states, {{0, 1, 3.0}, {2, 3, 3.0}, {2, 4, roadmap::euclideanDistance(
+                                                      std::vector<double>{1.5, -1.5, 0},
+                                                      std::vector<double>{-1.5, 0, 0})}});
+  const EdgeEnvelopes envelopes = edgeEnvelopes(graph, checker, 0.05, 0.05, 2);
+  EXPECT_TRUE(envelopes.edge_robot[0].contains(Eigen::Vector3d(-1.5, 0.0, 0.4)));
+
+  const LoadedScene crowd = withCrowd(environment, crowdIn(-1.51, -1.49, -0.01, 0.01, 1));
+  ASSERT_EQ(crowd.scene.humans.size(), 1u);
+  const auto crowd_checker = crowd.checker("mobile");
+  const CrowdMask mask =
+      maskCrowd(graph, envelopes, crowd_checker, crowd.scene.humans, 0.05, 2);
+  EXPECT_EQ(mask.edge_blocked[0], 1) << "the edge through the person";
+  EXPECT_EQ(mask.edge_blocked[1], 0) << "the edge clear of everyone";
+  EXPECT_EQ(mask.vertex_blocked[4], 1) << "the robot at the person's place";
+  EXPECT_EQ(mask.edge_blocked[2], 1) << "an edge to a blocked vertex";
+  EXPECT_EQ(mask.vertex_blocked[0], 0);
+  EXPECT_EQ(mask.blocked_edges, 2u);
+  EXPECT_LE(mask.checked_edges, 2u);  // the clear edge's box misses the person: not checked
+}
+
+/// The work floor with a small base_head roadmap and a crowd of `count` people in its middle.
+struct WorkfloorCrowd {
+  LoadedScene environment = LoadedScene::load(scenes::dataDirectory() / "workfloor.yaml");
+  roadmap::ConfigurationChecker checker = environment.checker("base_head");
+  roadmap::Roadmap roadmap;
+  EdgeEnvelopes envelopes;
+
+  explicit WorkfloorCrowd(std::size_t vertices = 120) {
+    roadmap::RoadmapSettings s;
+    s.vertices = vertices;
+    s.seed = 3;
+    roadmap = asRoadmap(roadmap::buildRoadmap(
+        checker, s, scenes::validityHash(environment.scene, "base_head")));
+    envelopes = edgeEnvelopes(roadmap.graph, checker, 0.05, 0.05, 2);
+  }
+};
+
+EdgeLabels labels(const LoadedScene& scene, const roadmap::RoadmapGraph& g, bool occlusion,
+                  std::span<const std::uint8_t> active = {}) {
+  kernels::VisibilitySettings v;
+  v.occlusion = occlusion;
+  const auto kernel = scenes::visibilityKernel(scene.scene, scene.device, v);
+  const auto checker = scene.checker("base_head");
+  return labelRoadmap(g, EdgeLabeller(checker, kernel, 0.05), 2, nullptr, nullptr, active);
+}
+
+void expectEqualOnOpenEdges(const EdgeLabels& a, const EdgeLabels& b, const CrowdMask& mask) {
+  std::size_t compared = 0, seen = 0;
+  for (std::size_t e = 0; e < a.edgeCount(); ++e) {
+    if (mask.edge_blocked[e]) continue;
+    ++compared;
+    seen += a.violating[e] > 0;
+    ASSERT_EQ(a.segments[e], b.segments[e]) << "edge " << e;
+    ASSERT_EQ(a.violating[e], b.violating[e]) << "edge " << e;
+    ASSERT_EQ(a.exposed_rays[e], b.exposed_rays[e]) << "edge " << e;
+    const auto ra = a.regionsSeen(e), rb = b.regionsSeen(e);
+    ASSERT_EQ(std::vector<RegionSeen>(ra.begin(), ra.end()),
+              std::vector<RegionSeen>(rb.begin(), rb.end()))
+        << "edge " << e;
+  }
+  EXPECT_GT(compared, 0u);
+  EXPECT_GT(seen, 0u) << "the crowd should be seen from some edge";
+}
+
+TEST(CrowdLabels, CulledLabelsEqualFullLabellingAndTheSamePeopleAsAFixedScene) {
+  const WorkfloorCrowd w;
+  const LoadedScene crowd = withCrowd(w.environment, crowdIn(-2.0, 2.0, -1.5, 1.5, 6));
+  const auto crowd_checker = crowd.checker("base_head");
+  const auto& g = w.roadmap.graph;
+  const CrowdMask mask = maskCrowd(g, w.envelopes, crowd_checker, crowd.scene.humans, 0.05, 2);
+  const auto active = edgesInReach(w.envelopes, mask, crowd.scene);
+  EXPECT_LT(std::count(active.begin(), active.end(), 1), static_cast<long>(g.edgeCount()));
+
+  // The cull is exact: with occlusion on and off, the instance's labels (culled edges, cached
+  // midpoint poses, occlusion only where the occlusion-free model sees someone) equal
+  // labelling every edge with FK.
+  kernels::VisibilitySettings on, off;
+  off.occlusion = false;
+  const auto k_on = scenes::visibilityKernel(crowd.scene, crowd.device, on);
+  const auto k_off = scenes::visibilityKernel(crowd.scene, crowd.device, off);
+  const CrowdLabels culled =
+      labelCrowd(g, w.envelopes, active, EdgeLabeller(crowd_checker, k_on, 0.05),
+                 EdgeLabeller(crowd_checker, k_off, 0.05), 2);
+  expectEqualOnOpenEdges(culled.with_occlusion, labels(crowd, g, true), mask);
+  expectEqualOnOpenEdges(culled.without_occlusion, labels(crowd, g, false), mask);
+
+  // The same people written into a scene file (occlusion off: only their regions matter).
+  std::string text = test::readAll(scenes::dataDirectory() / "workfloor.yaml");
+  text += "\nhumans:\n";
+  for (const scenes::Human& h : crowd.scene.humans) {
+    const Eigen::Vector3d p = h.pose.translation();
+    const double yaw = std::atan2(h.pose.linear()(1, 0), h.pose.linear()(0, 0));
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "  - {name: %s, pose: {xyz: [%.17g, %.17g, %.17g], yaw: %.17g}, height: %.17g}\n",
+                  h.name.c_str(), p.x(), p.y(), p.z(), yaw, h.scale * scenes::kShippedHumanHeight);
+    text += line;
+  }
+  // The shipped scene names its robot relative to the data folder.
+  const std::string robot = "robot: robots/fetch.yaml";
+  ASSERT_NE(text.find(robot), std::string::npos);
+  text.replace(text.find(robot), robot.size(),
+               "robot: " + (scenes::dataDirectory() / "robots/fetch.yaml").string());
+  test::TempDir dir;
+  const LoadedScene fixed = LoadedScene::load(dir.write("fixed.yaml", text));
+  ASSERT_EQ(fixed.scene.regions.size(), crowd.scene.regions.size());
+  expectEqualOnOpenEdges(labels(crowd, g, false, active), labels(fixed, g, false), mask);
+}
+
+TEST(CrowdLabels, OcclusionNeverSeesWhatTheOcclusionFreeModelDoesNot) {
+  const WorkfloorCrowd w;
+  // Twelve people close together: some hide others.
+  const LoadedScene crowd = withCrowd(w.environment, crowdIn(-2.0, 2.0, -1.5, 1.5, 12));
+  kernels::VisibilitySettings on, off;
+  off.occlusion = false;
+  const auto k_on = scenes::visibilityKernel(crowd.scene, crowd.device, on);
+  const auto k_off = scenes::visibilityKernel(crowd.scene, crowd.device, off);
+  const auto checker = crowd.checker("base_head");
+  const EdgeLabeller l_on(checker, k_on, 0.05), l_off(checker, k_off, 0.05);
+  auto ws_on = l_on.makeWorkspace();
+  auto ws_off = l_off.makeWorkspace();
+  const auto& g = w.roadmap.graph;
+  std::size_t hidden = 0, segments = 0;
+  for (std::size_t e = 0; e < g.edgeCount(); ++e) {
+    std::vector<std::vector<std::uint32_t>> seen_off;
+    const auto a = g.state(g.source(e)), b = g.state(g.target(e));
+    l_off.visitMidpoints(a, b, g.length(e), ws_off,
+                         [&](std::uint32_t, const roadmap::CameraPose&,
+                             const kernels::PoseVisibility& p) { seen_off.push_back(p.seen); });
+    l_on.visitMidpoints(a, b, g.length(e), ws_on,
+                        [&](std::uint32_t i, const roadmap::CameraPose&,
+                            const kernels::PoseVisibility& p) {
+                          ++segments;
+                          for (const std::uint32_t r : p.seen)
+                            ASSERT_TRUE(std::binary_search(seen_off[i].begin(), seen_off[i].end(), r))
+                                << "edge " << e << " segment " << i << " region " << r;
+                          hidden += p.seen.size() < seen_off[i].size();
+                        });
+  }
+  EXPECT_GT(hidden, 0u) << "some segment should have someone hidden behind someone, of "
+                        << segments;
+}
+
+TEST(CrowdStudy, WritesRunsInstancesAndSummaryWithCrowdColumns) {
+  const WorkfloorCrowd w(100);
+  CrowdStudySettings s;
+  s.spec = crowdIn(-3.0, 3.0, -2.0, 2.0, 0);
+  s.sizes = {1, 4};
+  s.seeds = {1, 2};
+  s.instance.weights = {1, 10};
+  s.instance.queries = 3;
+  s.instance.threads = 2;
+  test::TempDir dir;
+  std::vector<std::string> lines;
+  const CrowdStudySummary summary =
+      runCrowdStudy(w.environment, "base_head", w.roadmap, s, dir / "study",
+                    {{"study", "test"}}, [&](const std::string& l) { lines.push_back(l); });
+  EXPECT_EQ(summary.instances, 4u);
+  EXPECT_EQ(lines.size(), 4u);
+  EXPECT_EQ(summary.runs, 4u * 3u * 2u * 2u);
+
+  std::istringstream runs(test::readAll(dir / "study/runs.csv"));
+  std::string header;
+  std::getline(runs, header);
+  EXPECT_EQ(header.rfind("crowd_size,crowd_seed,query,weight,planner,solved,", 0), 0u) << header;
+  std::size_t rows = 0, solved = 0;
+  for (std::string line; std::getline(runs, line); ++rows) {
+    std::vector<std::string> f(1);
+    for (const char c : line) {
+      if (c == ',')
+        f.emplace_back();
+      else
+        f.back().push_back(c);
+    }
+    ASSERT_EQ(f.size(), 14u) << line;
+    if (f[5] != "1") continue;
+    ++solved;
+    EXPECT_GE(std::stod(f[10]), -1e-12) << "occlusion only hides: " << line;  // overestimate
+  }
+  EXPECT_EQ(rows, summary.runs);
+  EXPECT_GT(solved, 0u);
+  const auto summary_json = nlohmann::json::parse(test::readAll(dir / "study/summary.json"));
+  EXPECT_EQ(summary_json["cells"].size(), 2u * 2u * 2u);
+  const auto manifest = nlohmann::json::parse(test::readAll(dir / "study/manifest.json"));
+  EXPECT_EQ(manifest["study"], "test");
+  EXPECT_EQ(manifest["inputs_hash"].get<std::string>().size(), 32u);
+  std::istringstream instances(test::readAll(dir / "study/instances.csv"));
+  std::size_t instance_rows = 0;
+  for (std::string line; std::getline(instances, line);) ++instance_rows;
+  EXPECT_EQ(instance_rows, 1u + 4u);
+}
+
+}  // namespace
+}  // namespace privmap::batch
