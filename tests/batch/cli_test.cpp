@@ -140,6 +140,10 @@ TEST(Cli, QuickBenchReportsFkAndCollisionRates) {
   EXPECT_TRUE(sweep["costs_equal"].get<bool>());
   EXPECT_GT(sweep["marginal_cost_ratio"].get<double>(), 1.0);
   EXPECT_TRUE(sweep["sweep"]["identical_results_threads_vs_1"].get<bool>());
+  for (const json& crowd : report["crowds"]["crowds"]) {
+    EXPECT_GT(crowd["speedup_instance_over_rebuild"].get<double>(), 1.0) << crowd.dump();
+    EXPECT_GT(crowd["labelled_segments"].get<double>(), 0.0);
+  }
 }
 
 TEST(Cli, LabelRefusesARoadmapOfAnotherSceneAndWritesNothing) {

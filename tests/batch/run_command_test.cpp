@@ -11,6 +11,7 @@
 #include "../test_support.hpp"
 #include "labelled_tiny.hpp"
 #include "privmap/batch/python_scripts.hpp"
+#include "privmap/scenes/data_dir.hpp"
 
 namespace privmap::batch {
 namespace {
@@ -141,6 +142,41 @@ TEST(RunCommand, AFailureKeepsEveryFinishedStage) {
   const RunSummary after = m.run();
   EXPECT_EQ(after.stages_run, 0u);  // roadmap, labels and sweeps were all kept
   EXPECT_EQ(after.stages_cached, 5u);
+}
+
+TEST(RunCommand, CrowdStudyEndToEndWithItsCacheAndFigure) {
+  test::TempDir dir;
+  const auto experiment = dir.write(
+      "crowds.yaml", "name: crowds\n"
+                     "studies:\n"
+                     "  - name: floor\n"
+                     "    scene: " + (scenes::dataDirectory() / "workfloor.yaml").string() + "\n"
+                     "    group: base_head\n"
+                     "    weights: [1, 10]\n"
+                     "    queries: 3\n"
+                     "    roadmap: {vertices: 80}\n"
+                     "    crowd: {sizes: [1, 4], seeds: 1, region: {x: [-3, 3], y: [-2, 2]}}\n");
+  RunOptions o;
+  o.experiment = experiment;
+  o.output = dir / "out";
+  std::ostringstream out, log;
+  const RunSummary first = runExperiment(o, out, log);
+  EXPECT_EQ(first.stages_run, 2u) << log.str();  // the roadmap and the crowd study
+  EXPECT_NE(log.str().find("[crowd] floor: 4 people (seed 1)"), std::string::npos) << log.str();
+  for (const char* f : {"runs.csv", "instances.csv", "summary.json", "manifest.json"})
+    EXPECT_TRUE(fs::exists(o.output / "studies/floor" / f)) << f;
+  const std::string report = test::readAll(o.output / "report.md");
+  EXPECT_NE(report.find("## floor"), std::string::npos);
+  EXPECT_NE(report.find("| people | w = 1: violation"), std::string::npos) << report;
+  EXPECT_EQ(report.find("The paper's claims"), std::string::npos);  // no sweep studies
+  if (plottingAvailable()) {
+    EXPECT_TRUE(fs::exists(o.output / "figures/floor.png"));
+  }
+
+  std::ostringstream again_log;
+  const RunSummary again = runExperiment(o, out, again_log);
+  EXPECT_EQ(again.stages_run, 0u) << again_log.str();
+  EXPECT_NE(again_log.str().find("[crowd] floor: cached"), std::string::npos);
 }
 
 TEST(RunCommand, RefusesAFolderThatIsNotItsOwn) {
