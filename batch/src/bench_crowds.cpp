@@ -113,6 +113,8 @@ json benchCrowds(bool quick, std::size_t threads) {
                      {"label_microseconds_per_labelled_segment",
                       labelled_segments ? 1e6 * label_seconds / static_cast<double>(labelled_segments)
                                         : 0.0},
+                     {"label_microseconds_per_roadmap_segment",
+                      1e6 * label_seconds / static_cast<double>(envelopes.midpoints.apex.size())},
                      {"rebuild_roadmap_seconds", build_seconds},
                      {"rebuild_label_seconds", relabel_seconds},
                      {"rebuild_seconds", rebuild},

@@ -7,8 +7,9 @@
 // instance's time (mask the edges people stand on, label the rest with occlusion on and off)
 // against a full rebuild for the same crowd (a roadmap built among the people, labelled with
 // occlusion on and off, no culls), and their ratio (goal >= 5); the labelled segments and the
-// labelling time per segment, to see how labelling grows with N (it should grow far slower
-// than N: the cull skips edges out of everyone's reach and the BVH keeps rays cheap). The
+// labelling time per labelled segment and per roadmap segment, to see how labelling grows with
+// N (it should grow far slower than N: the cull skips edges out of everyone's reach and the BVH
+// keeps rays cheap). The
 // per-roadmap envelopes (computed once for all crowds) are reported apart.
 
 #include <cstddef>
