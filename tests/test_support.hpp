@@ -9,6 +9,7 @@
 #include <initializer_list>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "privmap/roadmap/input_error.hpp"
 
@@ -56,6 +57,18 @@ inline void expectInputError(const std::function<void()>& fn,
     for (const auto& f : fragments)
       EXPECT_NE(message.find(f), std::string::npos) << "'" << f << "' not in: " << message;
   }
+}
+
+/// The fields of one CSV line (no quoting: privmap's numeric tables need none).
+inline std::vector<std::string> splitCsvLine(const std::string& line) {
+  std::vector<std::string> out(1);
+  for (const char c : line) {
+    if (c == ',')
+      out.emplace_back();
+    else
+      out.back().push_back(c);
+  }
+  return out;
 }
 
 inline std::filesystem::path sourceDir() { return PRIVMAP_SOURCE_DIR; }

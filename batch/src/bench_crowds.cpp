@@ -4,6 +4,7 @@
 
 #include "privmap/batch/crowd_instance.hpp"
 #include "privmap/batch/edge_labeller.hpp"
+#include "privmap/batch/stopwatch.hpp"
 #include "privmap/roadmap/roadmap_builder.hpp"
 #include "privmap/scenes/data_dir.hpp"
 #include "privmap/scenes/occluders.hpp"
@@ -15,11 +16,7 @@ namespace privmap::batch {
 namespace {
 
 using nlohmann::json;
-using Clock = std::chrono::steady_clock;
 
-double since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
 
 constexpr const char* kGroup = "base_head";
 
@@ -37,7 +34,7 @@ double labelEverything(const roadmap::RoadmapGraph& g, const LoadedScene& scene,
     labelRoadmap(g, EdgeLabeller(checker, kernel, resolution), threads, nullptr, &stats);
     segments = stats.segments;
   }
-  return since(t0);
+  return secondsSince(t0);
 }
 
 }  // namespace
@@ -54,7 +51,7 @@ json benchCrowds(bool quick, std::size_t threads) {
   auto t0 = Clock::now();
   const EdgeEnvelopes envelopes =
       edgeEnvelopes(g, checker, settings.resolution, settings.resolution, threads);
-  const double envelope_seconds = since(t0);
+  const double envelope_seconds = secondsSince(t0);
 
   scenes::CrowdSpec spec;
   spec.region = {-3.6, 3.6, -2.6, 2.6};
@@ -79,7 +76,7 @@ json benchCrowds(bool quick, std::size_t threads) {
     // The instance: mask, then label what is in someone's reach.
     t0 = Clock::now();
     const CrowdMask mask = maskCrowd(g, envelopes, crowd_checker, people, settings.resolution, threads);
-    const double mask_seconds = since(t0);
+    const double mask_seconds = secondsSince(t0);
     const auto active = edgesInReach(envelopes, mask, crowd.scene);
     kernels::VisibilitySettings with, without;
     without.occlusion = false;
@@ -87,7 +84,7 @@ json benchCrowds(bool quick, std::size_t threads) {
     const auto k_without = scenes::visibilityKernel(crowd.scene, crowd.device, without);
     labelCrowd(g, envelopes, active, EdgeLabeller(crowd_checker, k_with, settings.resolution),
                EdgeLabeller(crowd_checker, k_without, settings.resolution), threads);
-    const double label_seconds = since(t0) - mask_seconds;
+    const double label_seconds = secondsSince(t0) - mask_seconds;
     std::uint64_t labelled_segments = 0;
     for (std::size_t e = 0; e < g.edgeCount(); ++e)
       if (active[e]) labelled_segments += envelopes.midpoints.offsets[e + 1] - envelopes.midpoints.offsets[e];
@@ -97,7 +94,7 @@ json benchCrowds(bool quick, std::size_t threads) {
     t0 = Clock::now();
     const auto rebuilt =
         roadmap::buildRoadmap(crowd_checker, settings, scenes::validityHash(crowd.scene, kGroup));
-    const double build_seconds = since(t0);
+    const double build_seconds = secondsSince(t0);
     std::uint64_t all_segments = 0;
     const double relabel_seconds = labelEverything(rebuilt.graph, crowd, crowd_checker,
                                                    settings.resolution, threads, all_segments);

@@ -6,6 +6,7 @@
 #include "privmap/batch/edge_labeller.hpp"
 #include "privmap/batch/loaded_scene.hpp"
 #include "privmap/batch/ompl_privacy_baseline.hpp"
+#include "privmap/batch/stopwatch.hpp"
 #include "privmap/batch/sweep.hpp"
 #include "privmap/roadmap/roadmap_builder.hpp"
 #include "privmap/roadmap/sampling.hpp"
@@ -18,13 +19,9 @@ namespace privmap::batch {
 namespace {
 
 using nlohmann::json;
-using Clock = std::chrono::steady_clock;
 
 constexpr double kWeights[] = {1, 2, 5, 10, -2, -5, -10};
 
-double since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
 
 /// Vertex-pair queries as both tools take them, drawn by seed.
 std::vector<SweepQuery> vertexQueries(const roadmap::RoadmapGraph& graph, std::size_t count,
@@ -65,7 +62,7 @@ json benchSweep(bool quick, std::size_t threads) {
   for (const double w : kWeights) {
     const auto t0 = Clock::now();
     const SweepResult ours = runSweep(g, edges, kernel.regions().size(), queries, {&w, 1}, 1);
-    const double privmap_seconds = since(t0);
+    const double privmap_seconds = secondsSince(t0);
     const auto baseline = runOmplPrivacyBaseline(g, checker, labeller, {&w, 1}, pairs);
     const OmplBaselineWeight& b = baseline.front();
     std::size_t mismatches = 0;
@@ -104,7 +101,7 @@ json benchSweep(bool quick, std::size_t threads) {
     options.threads = t;
     const auto t0 = Clock::now();
     const auto qs = makeQueries(g, labeller, settings.resolution, options);
-    query_seconds = since(t0);
+    query_seconds = secondsSince(t0);
     SweepResult r = runSweep(g, edges, kernel.regions().size(), qs, kWeights, t);
     search_seconds = r.seconds;
     return r;

@@ -1,4 +1,5 @@
 #include "privmap/batch/crowd_instance.hpp"
+#include "privmap/batch/stopwatch.hpp"
 
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/global_control.h>
@@ -19,12 +20,8 @@ namespace privmap::batch {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
 using Box = Eigen::AlignedBox3d;
 
-double since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
 
 std::size_t threadCount(std::size_t threads) {
   return threads ? threads : static_cast<std::size_t>(tbb::info::default_concurrency());
@@ -214,7 +211,7 @@ std::vector<CrowdRun> runCrowdInstance(const LoadedScene& environment, const std
   auto t = Clock::now();
   const CrowdMask mask =
       maskCrowd(graph, envelopes, checker, people, roadmap.info.resolution, settings.threads);
-  stats.mask_seconds = since(t);
+  stats.mask_seconds = secondsSince(t);
   stats.blocked_edges = mask.blocked_edges;
   stats.checked_edges = mask.checked_edges;
 
@@ -230,7 +227,7 @@ std::vector<CrowdRun> runCrowdInstance(const LoadedScene& environment, const std
   const CrowdLabels labels = labelCrowd(graph, envelopes, active, on, off, settings.threads);
   const EdgeLabels& labels_on = labels.with_occlusion;
   const EdgeLabels& labels_off = labels.without_occlusion;
-  stats.label_seconds = since(t);
+  stats.label_seconds = secondsSince(t);
   for (std::size_t e = 0; e < active.size(); ++e) {
     stats.labelled_edges += active[e];
     if (active[e]) stats.segments += labels_on.segments[e];
@@ -257,7 +254,7 @@ std::vector<CrowdRun> runCrowdInstance(const LoadedScene& environment, const std
   q.blocked_vertices = mask.vertex_blocked;
   const auto queries_on = makeQueries(graph, on, roadmap.info.resolution, q);
   const auto queries_off = makeQueries(graph, off, roadmap.info.resolution, q);
-  stats.query_seconds = since(t);
+  stats.query_seconds = secondsSince(t);
 
   t = Clock::now();
   std::vector<CrowdRun> runs;
@@ -292,7 +289,7 @@ std::vector<CrowdRun> runCrowdInstance(const LoadedScene& environment, const std
         runs.push_back(run);
       }
   }
-  stats.search_seconds = since(t);
+  stats.search_seconds = secondsSince(t);
   return runs;
 }
 

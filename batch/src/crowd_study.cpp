@@ -8,6 +8,7 @@
 #include "privmap/batch/output_folder.hpp"
 #include "privmap/batch/run_manifest.hpp"
 #include "privmap/batch/statistics.hpp"
+#include "privmap/batch/stopwatch.hpp"
 #include "privmap/batch/text_format.hpp"
 
 namespace privmap::batch {
@@ -15,11 +16,7 @@ namespace privmap::batch {
 namespace {
 
 using nlohmann::json;
-using Clock = std::chrono::steady_clock;
 
-double since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
 
 void field(std::string& out, double v) {
   out += ',';
@@ -170,7 +167,7 @@ CrowdStudySummary runCrowdStudy(const LoadedScene& environment, const std::strin
   const EdgeEnvelopes envelopes =
       edgeEnvelopes(roadmap.graph, checker, roadmap.info.resolution,
                     settings.instance.label_resolution, settings.instance.threads);
-  summary.envelope_seconds = since(start);
+  summary.envelope_seconds = secondsSince(start);
 
   std::vector<InstanceRuns> instances;
   for (const std::size_t size : settings.sizes)
@@ -194,7 +191,7 @@ CrowdStudySummary runCrowdStudy(const LoadedScene& environment, const std::strin
       instances.push_back(std::move(i));
     }
   summary.instances = instances.size();
-  summary.seconds = since(start);
+  summary.seconds = secondsSince(start);
 
   json m = manifest;
   m["format"] = "privmap-crowd-study";

@@ -22,6 +22,7 @@
 #include "privmap/batch/roadmap_io.hpp"
 #include "privmap/batch/run_manifest.hpp"
 #include "privmap/batch/run_report.hpp"
+#include "privmap/batch/stopwatch.hpp"
 #include "privmap/batch/sweep_command.hpp"
 #include "privmap/batch/text_format.hpp"
 #include "privmap/roadmap/input_error.hpp"
@@ -35,11 +36,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-using Clock = std::chrono::steady_clock;
 
-double since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
 
 std::string key16(const ContentHash& h) { return h.hex().substr(0, 16); }
 
@@ -230,13 +227,13 @@ RunSummary runExperiment(const RunOptions& options, std::ostream& out, std::ostr
         job.checksum = loadRoadmap(job.file).checksum;
         job.vertices = built.graph.vertexCount();
         job.edges = built.graph.edgeCount();
-        job.seconds = since(t0);
+        job.seconds = secondsSince(t0);
         log.line("[roadmap] " + what + ": built " + std::to_string(job.vertices) + " vertices, " +
                  std::to_string(job.edges) + " edges in " + fixed(job.seconds, 1) + " s");
       });
     tasks.wait();
   }
-  stage_seconds.push_back({"roadmaps", since(stage_start)});
+  stage_seconds.push_back({"roadmaps", secondsSince(stage_start)});
 
   // Stage 2: labels, one per distinct (roadmap, visibility, resolution).
   stage_start = Clock::now();
@@ -302,14 +299,14 @@ RunSummary runExperiment(const RunOptions& options, std::ostream& out, std::ostr
         std::ostringstream line;
         labelCommand(o, line);
         job.checksum = loadLabels(job.file).checksum;
-        job.seconds = since(t0);
+        job.seconds = secondsSince(t0);
         std::string text = line.str();
         if (!text.empty() && text.back() == '\n') text.pop_back();
         log.line("[labels] " + what + ": " + text.substr(text.find(':') + 2));
       });
     tasks.wait();
   }
-  stage_seconds.push_back({"labels", since(stage_start)});
+  stage_seconds.push_back({"labels", secondsSince(stage_start)});
 
   // Stage 3: sweeps, one per study, and the crowd studies.
   stage_start = Clock::now();
@@ -364,7 +361,7 @@ RunSummary runExperiment(const RunOptions& options, std::ostream& out, std::ostr
         }
         std::ostringstream text;
         sweepCommand(job.options, text);
-        job.seconds = since(t0);
+        job.seconds = secondsSince(t0);
         std::string first = text.str().substr(0, text.str().find('\n'));
         log.line("[sweep] " + job.study->name + ": " + first.substr(first.find(':') + 2));
       });
@@ -385,7 +382,7 @@ RunSummary runExperiment(const RunOptions& options, std::ostream& out, std::ostr
         const CrowdStudySummary summary = runCrowdStudy(
             scenes.at(job.study->scene).loaded, job.study->group, r, job.settings, job.folder,
             manifest, [&](const std::string& line) { log.line("[crowd] " + name + ": " + line); });
-        job.seconds = since(t0);
+        job.seconds = secondsSince(t0);
         log.line("[crowd] " + name + ": " + std::to_string(summary.instances) + " crowds, " +
                  std::to_string(summary.solved) + "/" + std::to_string(summary.runs) +
                  " solved in " + fixed(job.seconds, 1) + " s");
@@ -394,7 +391,7 @@ RunSummary runExperiment(const RunOptions& options, std::ostream& out, std::ostr
   }
   for (const SweepJob& job : sweeps) linkStudy(root, job.study->name, job.options.output);
   for (const CrowdJob& job : crowds) linkStudy(root, job.study->name, job.folder);
-  stage_seconds.push_back({crowds.empty() ? "sweeps" : "sweeps and crowds", since(stage_start)});
+  stage_seconds.push_back({crowds.empty() ? "sweeps" : "sweeps and crowds", secondsSince(stage_start)});
 
   // Stage 4: figures, when Python can draw them.
   stage_start = Clock::now();
@@ -443,7 +440,7 @@ RunSummary runExperiment(const RunOptions& options, std::ostream& out, std::ostr
         args.push_back("-o");
         args.push_back(prefix.string());
         f.drawn = runPythonScript(f.script, args, /*quiet_stdout=*/true) == 0;
-        f.seconds = since(t0);
+        f.seconds = secondsSince(t0);
         if (f.drawn) writeFileAtomically(stamp, f.key.hex());
         log.line("[figure] " + f.name + (f.drawn ? ": drawn in " + fixed(f.seconds, 1) + " s"
                                                  : ": " + f.script + " failed (see above)"));
@@ -457,7 +454,7 @@ RunSummary runExperiment(const RunOptions& options, std::ostream& out, std::ostr
                                  " with matplotlib and pandas not found (scripts/setup installs them)"
                            : "[figure] skipped (--no-plots)");
   }
-  stage_seconds.push_back({"figures", since(stage_start)});
+  stage_seconds.push_back({"figures", secondsSince(stage_start)});
 
   // The report and run.json, rewritten every time (cheap, and they describe this run).
   std::map<std::string, bool> drawn;
@@ -466,34 +463,26 @@ RunSummary runExperiment(const RunOptions& options, std::ostream& out, std::ostr
     return plotting && drawn[name] ? "figures/" + name + ".png" : std::string();
   };
   std::vector<StudyOutcome> outcomes;
-  for (std::size_t i = 0; i < sweeps.size(); ++i) {
-    const SweepJob& job = sweeps[i];
-    const Study& s = *job.study;
+  const auto outcome = [&](const Study& s, const fs::path& folder) {
     StudyOutcome o;
     o.name = s.name;
     o.title = s.title;
     o.scene = scenes.at(s.scene).stem;
     o.group = s.group;
-    o.model = describeVisibility(s.labels.visibility);
     o.regions = scenes.at(s.scene).loaded.scene.regions.size();
-    o.summary = json::parse(readFileOr(job.options.output / "summary.json", "{}"));
+    o.summary = json::parse(readFileOr(folder / "summary.json", "{}"));
     o.sweep_folder = "studies/" + s.name;
     o.figure = figureOf(s.name);
-    outcomes.push_back(std::move(o));
+    return o;
+  };
+  for (const SweepJob& job : sweeps) {
+    StudyOutcome& o = outcomes.emplace_back(outcome(*job.study, job.options.output));
+    o.model = describeVisibility(job.study->labels.visibility);
   }
   for (const CrowdJob& job : crowds) {
-    const Study& s = *job.study;
-    StudyOutcome o;
-    o.name = s.name;
-    o.title = s.title;
-    o.scene = scenes.at(s.scene).stem;
-    o.group = s.group;
-    o.model = "rays " + std::to_string(s.labels.visibility.rays) + ", occlusion on and off";
+    StudyOutcome& o = outcomes.emplace_back(outcome(*job.study, job.folder));
+    o.model = "rays " + std::to_string(job.study->labels.visibility.rays) + ", occlusion on and off";
     o.crowd = true;
-    o.summary = json::parse(readFileOr(job.folder / "summary.json", "{}"));
-    o.sweep_folder = "studies/" + s.name;
-    o.figure = figureOf(s.name);
-    outcomes.push_back(std::move(o));
   }
   Hasher experiment_hash;
   experiment_hash.fileBytes(options.experiment);
@@ -505,7 +494,7 @@ RunSummary runExperiment(const RunOptions& options, std::ostream& out, std::ostr
   facts.machine = machine["cpu"].get<std::string>() + ", " +
                   std::to_string(machine["logical_cores"].get<unsigned>()) + " cores";
   facts.created = utcNow();
-  facts.wall_seconds = since(run_start);
+  facts.wall_seconds = secondsSince(run_start);
   facts.stage_seconds = stage_seconds;
   facts.overview_figure = sweeps.empty() ? std::string() : figureOf("overview");
   writeFileAtomically(root / "report.md", runReport(facts, outcomes));
@@ -550,7 +539,7 @@ RunSummary runExperiment(const RunOptions& options, std::ostream& out, std::ostr
   for (const auto& [hex, job] : label_jobs) (job.cached ? summary.stages_cached : summary.stages_run)++;
   json stages = json::object();
   for (const auto& [name, seconds] : stage_seconds) stages[name] = seconds;
-  summary.seconds = since(run_start);
+  summary.seconds = secondsSince(run_start);
   const json manifest = {{"format", "privmap-run"},
                          {"version", 1},
                          {"experiment_name", experiment.name},

@@ -8,6 +8,7 @@
 #include "privmap/batch/output_folder.hpp"
 #include "privmap/batch/roadmap_io.hpp"
 #include "privmap/batch/run_manifest.hpp"
+#include "privmap/batch/stopwatch.hpp"
 #include "privmap/batch/sweep_outputs.hpp"
 #include "privmap/batch/text_format.hpp"
 #include "privmap/roadmap/input_error.hpp"
@@ -20,11 +21,7 @@ namespace privmap::batch {
 namespace {
 
 using nlohmann::json;
-using Clock = std::chrono::steady_clock;
 
-double since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
 
 }  // namespace
 
@@ -80,7 +77,7 @@ SweepSummaryLine sweepCommand(const SweepOptions& options, std::ostream& out) {
   q.vertices = options.query_vertices;
   q.threads = options.threads;
   const std::vector<SweepQuery> queries = makeQueries(r.graph, labeller, r.info.resolution, q);
-  const double query_seconds = since(query_start);
+  const double query_seconds = secondsSince(query_start);
 
   const EdgeMeasures edges(r.graph, labels.labels, labels.info.bundleRays());
   const SweepResult result = runSweep(r.graph, edges, labels.info.regions.size(), queries,

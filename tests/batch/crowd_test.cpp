@@ -225,13 +225,7 @@ TEST(CrowdStudy, WritesRunsInstancesAndSummaryWithCrowdColumns) {
   EXPECT_EQ(header.rfind("crowd_size,crowd_seed,query,weight,planner,solved,", 0), 0u) << header;
   std::size_t rows = 0, solved = 0;
   for (std::string line; std::getline(runs, line); ++rows) {
-    std::vector<std::string> f(1);
-    for (const char c : line) {
-      if (c == ',')
-        f.emplace_back();
-      else
-        f.back().push_back(c);
-    }
+    const std::vector<std::string> f = test::splitCsvLine(line);
     ASSERT_EQ(f.size(), 14u) << line;
     if (f[5] != "1") continue;
     ++solved;

@@ -42,16 +42,7 @@ struct Runs {
       rows.push_back(std::move(row));
     }
   }
-  static std::vector<std::string> split(const std::string& line) {
-    std::vector<std::string> out(1);
-    for (const char c : line) {
-      if (c == ',')
-        out.emplace_back();
-      else
-        out.back().push_back(c);
-    }
-    return out;
-  }
+  static std::vector<std::string> split(const std::string& line) { return test::splitCsvLine(line); }
   static double number(const std::string& s) {
     return s.empty() ? std::numeric_limits<double>::quiet_NaN() : std::stod(s);
   }
