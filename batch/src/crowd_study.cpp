@@ -18,11 +18,6 @@ namespace {
 using nlohmann::json;
 
 
-void field(std::string& out, double v) {
-  out += ',';
-  if (std::isfinite(v)) appendNumber(out, v);
-}
-
 struct InstanceRuns {
   CrowdInstanceStats stats;
   std::vector<CrowdRun> runs;
@@ -41,12 +36,12 @@ std::string runsCsv(const std::vector<InstanceRuns>& instances) {
       out += r.solved ? ",1" : ",0";
       const double missing = std::nan("");
       const auto value = [&](double v) { return r.solved ? v : missing; };
-      field(out, value(r.length));
-      field(out, value(r.length_ratio));
-      field(out, value(r.violation_fraction));
-      field(out, value(r.violation_fraction_unoccluded));
-      field(out, value(r.violation_fraction_unoccluded - r.violation_fraction));
-      field(out, value(r.exposure));
+      appendCsvField(out, value(r.length));
+      appendCsvField(out, value(r.length_ratio));
+      appendCsvField(out, value(r.violation_fraction));
+      appendCsvField(out, value(r.violation_fraction_unoccluded));
+      appendCsvField(out, value(r.violation_fraction_unoccluded - r.violation_fraction));
+      appendCsvField(out, value(r.exposure));
       out += ',';
       if (r.solved) out += std::to_string(r.path_vertices);
       out += ',' + std::to_string(r.ends_in_view) + '\n';
@@ -63,14 +58,14 @@ std::string instancesCsv(const std::vector<InstanceRuns>& instances) {
     const CrowdInstanceStats& s = i.stats;
     out += std::to_string(s.size) + ',' + std::to_string(s.seed) + ',' + std::to_string(s.people) +
            ',' + std::to_string(s.blocked_edges);
-    field(out, static_cast<double>(s.blocked_edges) /
+    appendCsvField(out, static_cast<double>(s.blocked_edges) /
                    static_cast<double>(std::max<std::size_t>(1, s.edges)));
     out += ',' + std::to_string(s.checked_edges) + ',' + std::to_string(s.labelled_edges);
-    field(out, s.mask_seconds);
-    field(out, s.label_seconds);
+    appendCsvField(out, s.mask_seconds);
+    appendCsvField(out, s.label_seconds);
     out += ',' + std::to_string(s.segments) + ',' + std::to_string(s.rays_traced);
-    field(out, s.violating_length_fraction);
-    field(out, s.violating_length_fraction_unoccluded);
+    appendCsvField(out, s.violating_length_fraction);
+    appendCsvField(out, s.violating_length_fraction_unoccluded);
     out += '\n';
   }
   return out;

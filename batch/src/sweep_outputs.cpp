@@ -12,11 +12,6 @@ namespace {
 
 using nlohmann::json;
 
-/// A CSV field: the number, or nothing for NaN (a missing value to pandas and R).
-void field(std::string& out, double v) {
-  out += ',';
-  if (std::isfinite(v)) appendNumber(out, v);
-}
 
 /// Quotes a header field when CSV needs it.
 std::string csvName(const std::string& name) {
@@ -48,16 +43,16 @@ std::string runsCsv(const SweepResult& result, const std::vector<std::string>& r
       appendNumber(out, result.weights[w]);
       out += r.solved ? ",1" : ",0";
       const auto value = [&](double v) { return r.solved ? v : kMissing; };
-      field(out, value(r.violationFraction()));
-      field(out, value(r.length));
-      field(out, value(r.violation));
-      field(out, has_exposure ? value(r.exposure) : kMissing);
-      field(out, result.lengthRatio(q, w));
+      appendCsvField(out, value(r.violationFraction()));
+      appendCsvField(out, value(r.length));
+      appendCsvField(out, value(r.violation));
+      appendCsvField(out, has_exposure ? value(r.exposure) : kMissing);
+      appendCsvField(out, result.lengthRatio(q, w));
       out += ',';
       if (r.solved) out += std::to_string(r.vertices.size());
-      field(out, value(r.cost));
+      appendCsvField(out, value(r.cost));
       out += ',' + std::to_string(result.ends_in_view[q]);
-      for (std::size_t i = 0; i < regions.size(); ++i) field(out, value(r.seen[i]));
+      for (std::size_t i = 0; i < regions.size(); ++i) appendCsvField(out, value(r.seen[i]));
       out += '\n';
     }
   }
@@ -71,7 +66,7 @@ std::string timingsCsv(const SweepResult& result) {
       const PathRecord& r = result.at(q, w);
       out += std::to_string(q) + ',';
       appendNumber(out, result.weights[w]);
-      field(out, r.search_seconds);
+      appendCsvField(out, r.search_seconds);
       out += ',' + std::to_string(r.settled) + '\n';
     }
   return out;

@@ -3,6 +3,7 @@
 // fixed digits for the summary lines people read.
 
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <ostream>
 #include <string>
@@ -19,6 +20,12 @@ inline void putNumber(std::ostream& out, double v) {
   char text[32];
   const auto r = std::to_chars(text, text + sizeof text, v);
   out.write(text, r.ptr - text);
+}
+
+/// Appends ",<v>" to a CSV row, or just "," for NaN or infinity (a missing value to pandas and R).
+inline void appendCsvField(std::string& row, double v) {
+  row += ',';
+  if (std::isfinite(v)) appendNumber(row, v);
 }
 
 /// printf's %.<digits>f.
