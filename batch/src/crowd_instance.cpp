@@ -34,21 +34,22 @@ struct PoseScratch {
 };
 
 /// Grows `box` by every robot sphere at group configuration q; returns the camera apex.
-Eigen::Vector3d placeRobot(const roadmap::ConfigurationChecker& checker, PoseScratch& s,
+Eigen::Vector3d placeRobot(const roadmap::ConfigurationChecker& checker,
+                           roadmap::ConfigurationChecker::Workspace& ws,
                            std::span<const double> q, Box* box) {
-  checker.toFull(q, s.ws.full);
-  kernels::forwardKinematics(checker.robot().tree(), s.ws.full.data(), s.ws.link_poses.data());
+  checker.toFull(q, ws.full);
+  kernels::forwardKinematics(checker.robot().tree(), ws.full.data(), ws.link_poses.data());
   if (box) {
     const auto& spheres = checker.robot().spheres();
-    kernels::placeSpheres(spheres, s.ws.link_poses.data(), s.ws.spheres);
+    kernels::placeSpheres(spheres, ws.link_poses.data(), ws.spheres);
     for (std::size_t i = 0; i < spheres.size(); ++i) {
-      const Eigen::Vector3d c(s.ws.spheres.x[i], s.ws.spheres.y[i], s.ws.spheres.z[i]);
-      const Eigen::Vector3d r = Eigen::Vector3d::Constant(s.ws.spheres.r[i]);
+      const Eigen::Vector3d c(ws.spheres.x[i], ws.spheres.y[i], ws.spheres.z[i]);
+      const Eigen::Vector3d r = Eigen::Vector3d::Constant(ws.spheres.r[i]);
       box->extend(c - r);
       box->extend(c + r);
     }
   }
-  return roadmap::cameraPose(checker.group().camera, s.ws.link_poses.data()).position;
+  return roadmap::cameraPose(checker.group().camera, ws.link_poses.data()).position;
 }
 
 Box personBox(const scenes::Human& h) {
@@ -62,6 +63,24 @@ bool meetsAny(const Box& box, const std::vector<Box>& others) {
   for (const Box& o : others)
     if (box.intersects(o)) return true;
   return false;
+}
+
+/// The motion check of the roadmap (the same interior states as roadmap::motionValid), but only
+/// states whose robot box meets a person's are checked in full: the environment was valid
+/// everywhere along the edge when the roadmap was built, so only the new people can block it.
+bool motionClearOfPeople(const roadmap::ConfigurationChecker& checker,
+                         roadmap::MotionWorkspace& ws, std::span<const double> a,
+                         std::span<const double> b, double length, double resolution,
+                         const std::vector<Box>& people) {
+  const std::size_t n = roadmap::motionSegments(length, resolution);
+  const double inv = 1.0 / static_cast<double>(n);
+  for (std::size_t i = 1; i < n; ++i) {
+    roadmap::interpolate(a, b, static_cast<double>(i) * inv, ws.q);
+    Box robot;
+    placeRobot(checker, ws.checker, ws.q, &robot);
+    if (meetsAny(robot, people) && !checker.isValid(ws.q, ws.checker)) return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -80,7 +99,7 @@ EdgeEnvelopes edgeEnvelopes(const roadmap::RoadmapGraph& graph,
     return PoseScratch{checker.makeWorkspace(), std::vector<double>(graph.dimension())};
   });
   tbb::parallel_for(std::size_t{0}, graph.vertexCount(), [&](std::size_t v) {
-    placeRobot(checker, scratch.local(), graph.state(v), &e.vertex_robot[v]);
+    placeRobot(checker, scratch.local().ws, graph.state(v), &e.vertex_robot[v]);
   });
   tbb::parallel_for(std::size_t{0}, graph.edgeCount(), [&](std::size_t edge) {
     PoseScratch& s = scratch.local();
@@ -91,7 +110,7 @@ EdgeEnvelopes edgeEnvelopes(const roadmap::RoadmapGraph& graph,
     Box robot;
     for (std::size_t i = 0; i <= n; ++i) {
       roadmap::interpolate(a, b, static_cast<double>(i) / static_cast<double>(n), s.q);
-      placeRobot(checker, s, s.q, &robot);
+      placeRobot(checker, s.ws, s.q, &robot);
     }
     e.edge_robot[edge] = robot;
     // Every midpoint the labeller visits.
@@ -99,7 +118,7 @@ EdgeEnvelopes edgeEnvelopes(const roadmap::RoadmapGraph& graph,
     Box camera;
     for (std::size_t i = 0; i < m; ++i) {
       roadmap::interpolate(a, b, (static_cast<double>(i) + 0.5) / static_cast<double>(m), s.q);
-      camera.extend(placeRobot(checker, s, s.q, nullptr));
+      camera.extend(placeRobot(checker, s.ws, s.q, nullptr));
     }
     e.edge_camera[edge] = camera;
   });
@@ -162,8 +181,8 @@ CrowdMask maskCrowd(const roadmap::RoadmapGraph& graph, const EdgeEnvelopes& env
     }
     if (!meetsAny(envelopes.edge_robot[e], boxes)) return;
     checked[e] = 1;
-    mask.edge_blocked[e] = !roadmap::motionValid(crowd_checker, workspaces.local(), graph.state(a),
-                                                 graph.state(b), resolution);
+    mask.edge_blocked[e] = !motionClearOfPeople(crowd_checker, workspaces.local(), graph.state(a),
+                                                graph.state(b), graph.length(e), resolution, boxes);
   });
   for (std::size_t e = 0; e < graph.edgeCount(); ++e) {
     mask.blocked_edges += mask.edge_blocked[e];

@@ -12,6 +12,7 @@
 #include "labelled_tiny.hpp"
 #include "privmap/batch/crowd_study.hpp"
 #include "privmap/batch/edge_labeller.hpp"
+#include "privmap/roadmap/motion_validation.hpp"
 #include "privmap/roadmap/roadmap_builder.hpp"
 #include "privmap/roadmap/state_space.hpp"
 #include "privmap/scenes/data_dir.hpp"
@@ -94,6 +95,28 @@ struct WorkfloorCrowd {
     envelopes = edgeEnvelopes(roadmap.graph, checker, 0.05, 0.05, 2);
   }
 };
+
+TEST(CrowdMask, EqualsCheckingEveryVertexAndEdgeAmongTheCrowd) {
+  const WorkfloorCrowd w;
+  const LoadedScene crowd = withCrowd(w.environment, crowdIn(-3.0, 3.0, -2.0, 2.0, 10));
+  const auto checker = crowd.checker("base_head");
+  const auto& g = w.roadmap.graph;
+  const CrowdMask mask = maskCrowd(g, w.envelopes, checker, crowd.scene.humans, 0.05, 2);
+  roadmap::MotionWorkspace ws(checker);
+  std::size_t blocked = 0;
+  for (std::size_t v = 0; v < g.vertexCount(); ++v)
+    ASSERT_EQ(mask.vertex_blocked[v], !checker.isValid(g.state(v), ws.checker)) << "vertex " << v;
+  for (std::size_t e = 0; e < g.edgeCount(); ++e) {
+    const auto a = g.state(g.source(e)), b = g.state(g.target(e));
+    const bool expected = !checker.isValid(a, ws.checker) || !checker.isValid(b, ws.checker) ||
+                          !roadmap::motionValid(checker, ws, a, b, 0.05);
+    ASSERT_EQ(mask.edge_blocked[e], expected) << "edge " << e;
+    blocked += expected;
+  }
+  EXPECT_GT(blocked, 0u);
+  EXPECT_LT(blocked, g.edgeCount());
+  EXPECT_LT(mask.checked_edges, g.edgeCount());  // the boxes spared some motion checks
+}
 
 EdgeLabels labels(const LoadedScene& scene, const roadmap::RoadmapGraph& g, bool occlusion,
                   std::span<const std::uint8_t> active = {}) {
