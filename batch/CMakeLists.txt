@@ -29,6 +29,7 @@ privmap_add_library(batch
   src/experiment.cpp
   src/python_scripts.cpp
   src/run_report.cpp
+  src/run_jobs.cpp
   src/run_command.cpp
   src/crowd_instance.cpp
   src/crowd_study.cpp
