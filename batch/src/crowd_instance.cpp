@@ -142,7 +142,8 @@ CrowdLabels labelCrowd(const roadmap::RoadmapGraph& graph, const EdgeEnvelopes& 
 scenes::Scene sceneWithCrowd(const scenes::Scene& environment, const scenes::CrowdSpec& crowd) {
   scenes::Scene s = environment;
   for (scenes::Human& h :
-       scenes::generateCrowd(crowd, environment.humans, environment.file.string() + ": crowd"))
+       scenes::generateCrowd(crowd, environment.humans, environment.file.string() + ": crowd",
+                             environment.obstacles))
     s.humans.push_back(std::move(h));
   s.regions.clear();
   for (std::size_t i = 0; i < s.humans.size(); ++i) {

@@ -129,7 +129,7 @@ ContentHash crowdStudyInputsHash(const ContentHash& environment_file,
                                  const ContentHash& roadmap_checksum,
                                  const CrowdStudySettings& s) {
   Hasher h;
-  h.string("privmap crowd study v1");  // bump when an output file changes
+  h.string("privmap crowd study v2");  // bump when an output file or the crowds change
   h.hash(environment_file).hash(roadmap_checksum);
   const scenes::CrowdSpec& c = s.spec;
   h.f64(c.region.x_min).f64(c.region.x_max).f64(c.region.y_min).f64(c.region.y_max);

@@ -1,10 +1,12 @@
 #include "privmap/scenes/crowd.hpp"
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
 #include <random>
 
 #include "privmap/roadmap/input_error.hpp"
+#include "privmap/scenes/mesh_loader.hpp"
 
 namespace privmap::scenes {
 
@@ -16,10 +18,33 @@ double uniform(std::mt19937_64& rng, double a, double b) {
   return a + (b - a) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
 }
 
+/// Horizontal distance from p to the obstacle's footprint (0 inside it).
+double footprintDistance(const Obstacle& o, const Eigen::Vector2d& p) {
+  const Eigen::Vector3d local =
+      o.pose.inverse() * Eigen::Vector3d(p.x(), p.y(), o.pose.translation().z());
+  switch (o.shape) {
+    case Shape::Box: {
+      const Eigen::Vector2d outside =
+          (local.head<2>().cwiseAbs() - 0.5 * o.size.head<2>()).cwiseMax(0.0);
+      return outside.norm();
+    }
+    case Shape::Sphere:
+    case Shape::Cylinder:
+      return std::max(0.0, (p - o.pose.translation().head<2>()).norm() - o.radius);
+    case Shape::Mesh: {
+      Eigen::AlignedBox2d box;
+      for (const Eigen::Vector3f& v : loadMeshCached(o.mesh).vertices)
+        box.extend((o.pose * (o.scale * v.cast<double>())).head<2>());
+      return std::sqrt(box.squaredExteriorDistance(p));
+    }
+  }
+  return 0.0;
+}
+
 }  // namespace
 
 std::vector<Human> generateCrowd(const CrowdSpec& spec, const std::vector<Human>& existing,
-                                 const std::string& source) {
+                                 const std::string& source, std::span<const Obstacle> avoid) {
   std::mt19937_64 rng(spec.seed);
   std::vector<Eigen::Vector2d> taken;
   for (const Human& h : existing) taken.emplace_back(h.pose.translation().head<2>());
@@ -39,6 +64,7 @@ std::vector<Human> generateCrowd(const CrowdSpec& spec, const std::vector<Human>
     const double height = uniform(rng, spec.height_min, spec.height_max);
     bool free = true;
     for (const auto& q : taken) free = free && (p - q).norm() >= spec.min_spacing;
+    for (const Obstacle& o : avoid) free = free && footprintDistance(o, p) >= kPersonRadius;
     if (!free) continue;
     if (spec.face_point) {
       const Eigen::Vector2d d = *spec.face_point - p;

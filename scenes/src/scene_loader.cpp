@@ -282,7 +282,8 @@ Scene loadScene(const std::filesystem::path& file) {
   }
   if (const auto crowd = root.optional("crowd")) {
     scene.crowd = readCrowdSpec(*crowd);
-    for (Human& h : generateCrowd(*scene.crowd, scene.humans, file.string() + ": crowd"))
+    for (Human& h :
+         generateCrowd(*scene.crowd, scene.humans, file.string() + ": crowd", scene.obstacles))
       scene.humans.push_back(std::move(h));
   }
 

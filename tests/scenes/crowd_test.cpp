@@ -19,6 +19,37 @@ CrowdSpec spec(std::size_t n, std::uint64_t seed) {
   return c;
 }
 
+TEST(Crowd, PeopleStandClearOfFurniture) {
+  // A rotated bench across the middle and a pillar: nobody's body may reach into them.
+  Obstacle bench;
+  bench.shape = Shape::Box;
+  bench.size = Eigen::Vector3d(3.0, 0.6, 0.9);
+  bench.pose = Eigen::Translation3d(0.0, 0.0, 0.45) * Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ());
+  Obstacle pillar;
+  pillar.shape = Shape::Cylinder;
+  pillar.radius = 0.3;
+  pillar.length = 3.0;
+  pillar.pose = Eigen::Isometry3d(Eigen::Translation3d(2.0, -1.0, 1.5));
+  const std::vector<Obstacle> furniture{bench, pillar};
+  std::size_t inside_without = 0;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    for (const Human& h : generateCrowd(spec(20, seed), {}, "test", furniture)) {
+      const Eigen::Vector3d local = bench.pose.inverse() * h.pose.translation();
+      const double bench_gap =
+          (local.head<2>().cwiseAbs() - Eigen::Vector2d(1.5, 0.3)).cwiseMax(0.0).norm();
+      EXPECT_GE(bench_gap, kPersonRadius) << "seed " << seed;
+      EXPECT_GE((h.pose.translation().head<2>() - Eigen::Vector2d(2.0, -1.0)).norm(),
+                0.3 + kPersonRadius);
+    }
+    for (const Human& h : generateCrowd(spec(20, seed), {}, "test")) {
+      const Eigen::Vector3d local = bench.pose.inverse() * h.pose.translation();
+      inside_without +=
+          (local.head<2>().cwiseAbs() - Eigen::Vector2d(1.5, 0.3)).cwiseMax(0.0).norm() < kPersonRadius;
+    }
+  }
+  EXPECT_GT(inside_without, 0u) << "without the furniture some would stand in the bench";
+}
+
 TEST(Crowd, RespectsRegionSpacingAndHeights) {
   Human fixed;
   fixed.pose.translation() = Eigen::Vector3d(0, 0, 0);

@@ -3,6 +3,7 @@
 // the `crowd:` block that describes one (a scene's, and an experiment's crowd studies).
 
 #include <initializer_list>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -26,10 +27,16 @@ CrowdSpec readCrowdSpec(const yaml::YamlNode& node,
                         std::initializer_list<const char*> extra_keys = {},
                         bool count_and_seed = true);
 
+/// How far a person's body reaches from their vertical axis, for keeping them out of furniture.
+inline constexpr double kPersonRadius = 0.25;
+
 /// Places spec.count humans in spec.region, each at least spec.min_spacing from every other
-/// and from the `existing` humans. Deterministic for a seed on every platform.
-/// Throws InputError (naming `source`) when the region cannot hold that many.
+/// and from the `existing` humans, and with their body (kPersonRadius about the axis) clear of
+/// the footprint of every obstacle in `avoid` (boxes as rotated rectangles, spheres and
+/// cylinders as discs, meshes by their bounding rectangle). Deterministic for a seed on every
+/// platform. Throws InputError (naming `source`) when the region cannot hold that many.
 std::vector<Human> generateCrowd(const CrowdSpec& spec, const std::vector<Human>& existing,
-                                 const std::string& source);
+                                 const std::string& source,
+                                 std::span<const Obstacle> avoid = {});
 
 }  // namespace privmap::scenes
