@@ -14,6 +14,7 @@
 #include "privmap/scenes/crowd.hpp"
 #include "privmap/scenes/mesh_loader.hpp"
 #include "privmap/scenes/occluders.hpp"
+#include "privmap/scenes/scene_hash.hpp"
 #include "privmap/scenes/world_builder.hpp"
 
 namespace privmap::batch {
@@ -213,7 +214,8 @@ std::vector<CrowdRun> runCrowdInstance(const LoadedScene& environment, const std
                                        const EdgeEnvelopes& envelopes,
                                        const scenes::CrowdSpec& spec,
                                        const CrowdInstanceSettings& settings,
-                                       CrowdInstanceStats& stats) {
+                                       CrowdInstanceStats& stats,
+                                       std::vector<CrowdLabelFile>* keep) {
   const auto& graph = roadmap.graph;
   LoadedScene crowd;
   crowd.scene = sceneWithCrowd(environment.scene, spec);
@@ -253,6 +255,19 @@ std::vector<CrowdRun> runCrowdInstance(const LoadedScene& environment, const std
     if (active[e]) stats.segments += labels_on.segments[e];
   }
   stats.rays_traced = labels.stats_with.rays_traced + labels.stats_without.rays_traced;
+  if (keep) {
+    for (const auto* v : {&with, &without}) {
+      CrowdLabelFile f;
+      f.info.roadmap_checksum = roadmap.checksum;
+      f.info.visibility_hash = scenes::visibilityHash(crowd.scene, *v);
+      f.info.visibility = *v;
+      f.info.resolution = settings.label_resolution;
+      for (const scenes::PrivacyRegion& r : crowd.scene.regions) f.info.regions.push_back(r.name);
+      f.labels = v == &with ? labels_on : labels_off;
+      f.labels.blocked = mask.edge_blocked;
+      keep->push_back(std::move(f));
+    }
+  }
   const EdgeMeasures m_on(graph, labels_on, on.bundleRays());
   const EdgeMeasures m_off(graph, labels_off, off.bundleRays());
   double open_length = 0.0, v_on = 0.0, v_off = 0.0;

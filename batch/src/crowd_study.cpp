@@ -5,6 +5,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
+#include "privmap/batch/label_file.hpp"
 #include "privmap/batch/output_folder.hpp"
 #include "privmap/batch/run_manifest.hpp"
 #include "privmap/batch/statistics.hpp"
@@ -129,7 +130,7 @@ ContentHash crowdStudyInputsHash(const ContentHash& environment_file,
                                  const ContentHash& roadmap_checksum,
                                  const CrowdStudySettings& s) {
   Hasher h;
-  h.string("privmap crowd study v2");  // bump when an output file or the crowds change
+  h.string("privmap crowd study v3");  // bump when an output file or the crowds change
   h.hash(environment_file).hash(roadmap_checksum);
   const scenes::CrowdSpec& c = s.spec;
   h.f64(c.region.x_min).f64(c.region.x_max).f64(c.region.y_min).f64(c.region.y_max);
@@ -171,8 +172,14 @@ CrowdStudySummary runCrowdStudy(const LoadedScene& environment, const std::strin
       spec.count = size;
       spec.seed = seed;
       InstanceRuns i;
+      std::vector<CrowdLabelFile> files;
       i.runs = runCrowdInstance(environment, group, roadmap, envelopes, spec, settings.instance,
-                                i.stats);
+                                i.stats, &files);
+      // The crowd's labels, its blocked edges with them: labels/<people>_<seed>_<model>.labels.
+      for (const CrowdLabelFile& f : files)
+        out.write("labels/" + std::to_string(size) + "_" + std::to_string(seed) +
+                      (f.info.visibility.occlusion ? "_occlusion" : "_no_occlusion") + ".labels",
+                  serializeLabels(f.info, f.labels));
       std::size_t solved = 0;
       for (const CrowdRun& r : i.runs) solved += r.solved;
       summary.runs += i.runs.size();

@@ -1,5 +1,7 @@
 #include "privmap/batch/label_file.hpp"
 
+#include <stdexcept>
+
 #include "privmap/batch/atomic_file.hpp"
 #include "privmap/roadmap/binary_io.hpp"
 #include "privmap/roadmap/input_error.hpp"
@@ -11,6 +13,9 @@ namespace {
 
 constexpr std::size_t kHeaderBytes = 112;
 constexpr std::uint32_t kModelRays = 0, kModelAnalytic = 1;
+constexpr std::uint32_t kFlagBlockedMask = 1;
+
+std::uint64_t maskBytes(std::uint64_t edges) { return padded8((edges + 7) / 8); }
 
 }  // namespace
 
@@ -20,9 +25,11 @@ std::string serializeLabels(const LabelInfo& info, const EdgeLabels& labels) {
   for (const auto& name : info.regions) meta.putString(name);
   meta.pad8();
   const std::uint64_t entries = labels.region_seen.size();
-  const std::uint64_t total =
-      kHeaderBytes + meta.bytes().size() + edges * 16 + (edges + 1) * 8 + entries * 8 +
-      kChecksumBytes;
+  const bool masked = !labels.blocked.empty();
+  if (masked && labels.blocked.size() != edges)
+    throw std::invalid_argument("serializeLabels: the blocked mask does not have one flag per edge");
+  const std::uint64_t total = kHeaderBytes + meta.bytes().size() + edges * 16 + (edges + 1) * 8 +
+                              entries * 8 + (masked ? maskBytes(edges) : 0) + kChecksumBytes;
 
   const bool rays = info.visibility.model == kernels::VisibilityModel::Rays;
   BinaryWriter w;
@@ -31,7 +38,7 @@ std::string serializeLabels(const LabelInfo& info, const EdgeLabels& labels) {
   w.put(kLabelFormatVersion);
   w.put(rays ? kModelRays : kModelAnalytic);
   w.put(static_cast<std::uint32_t>(rays && info.visibility.occlusion));
-  w.put(std::uint32_t{0});
+  w.put(masked ? kFlagBlockedMask : std::uint32_t{0});
   w.put(static_cast<std::uint64_t>(rays ? info.visibility.rays : 0));
   w.put(info.resolution);
   w.put(static_cast<std::uint64_t>(edges));
@@ -47,6 +54,12 @@ std::string serializeLabels(const LabelInfo& info, const EdgeLabels& labels) {
   w.putArray(labels.exposed_rays);
   w.putArray(labels.region_offsets);
   w.putArray(labels.region_seen);
+  if (masked) {
+    std::vector<std::uint8_t> bits(maskBytes(edges), 0);
+    for (std::size_t e = 0; e < edges; ++e)
+      if (labels.blocked[e]) bits[e / 8] |= static_cast<std::uint8_t>(1u << (e % 8));
+    w.putArray(bits);
+  }
   w.putChecksum();
   return std::move(w.bytes());
 }
@@ -64,7 +77,7 @@ LabelFile parseLabels(std::string_view bytes, const std::string& label) {
   LabelInfo& info = out.info;
   const auto model = r.get<std::uint32_t>("model");
   const auto occlusion = r.get<std::uint32_t>("occlusion");
-  r.get<std::uint32_t>("reserved");
+  const auto flags = r.get<std::uint32_t>("flags");
   const auto rays = r.get<std::uint64_t>("rays");
   info.resolution = r.get<double>("resolution");
   const auto edges = r.get<std::uint64_t>("edge count");
@@ -86,9 +99,12 @@ LabelFile parseLabels(std::string_view bytes, const std::string& label) {
   if (!(info.resolution > 0.0)) r.fail("resolution", "must be positive");
   const bool plausible = meta_bytes <= total && edges <= total / 24 && entries <= total / 8 &&
                          regions <= meta_bytes / 4;
-  const std::uint64_t expected = plausible ? kHeaderBytes + meta_bytes + edges * 16 +
-                                                 (edges + 1) * 8 + entries * 8 + kChecksumBytes
-                                           : 0;
+  const bool masked = (flags & kFlagBlockedMask) != 0;
+  if (flags & ~kFlagBlockedMask) r.fail("flags", "unknown flags " + std::to_string(flags));
+  const std::uint64_t expected =
+      plausible ? kHeaderBytes + meta_bytes + edges * 16 + (edges + 1) * 8 + entries * 8 +
+                      (masked ? maskBytes(edges) : 0) + kChecksumBytes
+                : 0;
   if (!plausible || expected != total || meta_bytes % 8 != 0)
     r.fail("counts", "the edge, region and metadata counts do not add up to the file size");
 
@@ -102,6 +118,11 @@ LabelFile parseLabels(std::string_view bytes, const std::string& label) {
   l.exposed_rays = r.getArray<std::uint64_t>(edges, "exposed rays");
   l.region_offsets = r.getArray<std::uint64_t>(edges + 1, "region offsets");
   l.region_seen = r.getArray<RegionSeen>(entries, "region entries");
+  if (masked) {
+    const auto bits = r.getArray<std::uint8_t>(maskBytes(edges), "blocked mask");
+    l.blocked.resize(edges);
+    for (std::uint64_t e = 0; e < edges; ++e) l.blocked[e] = (bits[e / 8] >> (e % 8)) & 1u;
+  }
 
   if (l.region_offsets.front() != 0 || l.region_offsets.back() != entries)
     r.fail("region offsets", "do not span the region entries");
@@ -110,6 +131,9 @@ LabelFile parseLabels(std::string_view bytes, const std::string& label) {
       r.fail("violating", "edge " + std::to_string(e) + " has more violating segments than segments");
     if (l.region_offsets[e + 1] < l.region_offsets[e])
       r.fail("region offsets", "decrease at edge " + std::to_string(e));
+    if (masked && l.blocked[e] &&
+        (l.violating[e] != 0 || l.region_offsets[e + 1] != l.region_offsets[e]))
+      r.fail("blocked mask", "blocked edge " + std::to_string(e) + " has a label that sees someone");
     std::uint64_t previous = 0;
     for (std::uint64_t i = l.region_offsets[e]; i < l.region_offsets[e + 1]; ++i) {
       const RegionSeen& s = l.region_seen[i];

@@ -60,7 +60,9 @@ OutputFolder::~OutputFolder() {
 }
 
 void OutputFolder::write(const std::string& name, std::string_view bytes) const {
-  writeFileAtomically(temporary_ / name, bytes);
+  const fs::path file = temporary_ / name;
+  fs::create_directories(file.parent_path());
+  writeFileAtomically(file, bytes);
 }
 
 void OutputFolder::commit() {

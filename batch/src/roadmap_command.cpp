@@ -107,7 +107,9 @@ void writeGraphml(const roadmap::Roadmap& roadmap, const LabelFile* labels, std:
   if (labels) {
     out << "  <key id=\"key5\" for=\"edge\" attr.name=\"violation\" attr.type=\"double\" />\n"
            "  <key id=\"key6\" for=\"edge\" attr.name=\"exposure\" attr.type=\"double\" />\n"
-           "  <key id=\"key7\" for=\"edge\" attr.name=\"segments\" attr.type=\"int\" />\n";
+           "  <key id=\"key7\" for=\"edge\" attr.name=\"segments\" attr.type=\"int\" />\n"
+           "  <key id=\"key8\" for=\"edge\" attr.name=\"blocked\" attr.type=\"boolean\">"
+           "<default>false</default></key>\n";
     for (std::size_t r = 0; r < labels->info.regions.size(); ++r) {
       out << "  <key id=\"seen" << r << "\" for=\"edge\" attr.name=\"seen:";
       xmlEscape(out, labels->info.regions[r]);
@@ -146,6 +148,7 @@ void writeGraphml(const roadmap::Roadmap& roadmap, const LabelFile* labels, std:
       out << "</data>\n      <data key=\"key6\">";
       putNumber(out, m.exposure);
       out << "</data>\n      <data key=\"key7\">" << l.segments[e] << "</data>\n";
+      if (!l.blocked.empty() && l.blocked[e]) out << "      <data key=\"key8\">true</data>\n";
       for (const RegionSeen& seen : l.regionsSeen(e)) {
         out << "      <data key=\"seen" << seen.region << "\">";
         putNumber(out, seenLength(g.length(e), l.segments[e], seen));
@@ -201,6 +204,7 @@ nlohmann::json roadmapJson(const roadmap::Roadmap& roadmap, const LabelFile* lab
     edge_labels.push_back({{"violation", m.violation},
                            {"exposure", rays ? json(m.exposure) : json(nullptr)},
                            {"segments", l.segments[e]},
+                           {"blocked", !l.blocked.empty() && l.blocked[e] != 0},
                            {"seen", std::move(seen)}});
   }
   out["edge_labels"] = std::move(edge_labels);

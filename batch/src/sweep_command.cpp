@@ -80,8 +80,9 @@ SweepSummaryLine sweepCommand(const SweepOptions& options, std::ostream& out) {
   const double query_seconds = secondsSince(query_start);
 
   const EdgeMeasures edges(r.graph, labels.labels, labels.info.bundleRays());
+  // Labels of a crowd instance carry the edges its people block.
   const SweepResult result = runSweep(r.graph, edges, labels.info.regions.size(), queries,
-                                      options.weights, options.threads);
+                                      options.weights, options.threads, labels.labels.blocked);
 
   const bool has_exposure = labels.info.bundleRays() > 0;
   const json summary = sweepSummary(result, labels.info.regions, has_exposure);

@@ -12,6 +12,7 @@
 #include "labelled_tiny.hpp"
 #include "privmap/batch/crowd_study.hpp"
 #include "privmap/batch/edge_labeller.hpp"
+#include "privmap/batch/label_file.hpp"
 #include "privmap/roadmap/motion_validation.hpp"
 #include "privmap/roadmap/roadmap_builder.hpp"
 #include "privmap/roadmap/state_space.hpp"
@@ -262,9 +263,25 @@ TEST(CrowdStudy, WritesRunsInstancesAndSummaryWithCrowdColumns) {
   EXPECT_EQ(manifest["study"], "test");
   EXPECT_EQ(manifest["inputs_hash"].get<std::string>().size(), 32u);
   std::istringstream instances(test::readAll(dir / "study/instances.csv"));
+  std::string instance_header, line;
+  std::getline(instances, instance_header);
   std::size_t instance_rows = 0;
-  for (std::string line; std::getline(instances, line);) ++instance_rows;
-  EXPECT_EQ(instance_rows, 1u + 4u);
+  for (; std::getline(instances, line); ++instance_rows) {
+    // Each crowd's labels are stored with the edges its people block.
+    const auto f = test::splitCsvLine(line);
+    for (const char* model : {"occlusion", "no_occlusion"}) {
+      const LabelFile l = loadLabels(dir / "study/labels" /
+                                     (f[0] + "_" + f[1] + "_" + model + ".labels"));
+      requireLabelsForRoadmap(l, "crowd labels", w.roadmap, "roadmap");
+      EXPECT_EQ(static_cast<std::size_t>(std::count(l.labels.blocked.begin(),
+                                                     l.labels.blocked.end(), 1)),
+                std::stoul(f[3]))
+          << line;
+      EXPECT_EQ(l.info.visibility.occlusion, std::string(model) == "occlusion");
+      EXPECT_EQ(l.info.regions.size(), std::stoul(f[0]));
+    }
+  }
+  EXPECT_EQ(instance_rows, 4u);
 }
 
 }  // namespace

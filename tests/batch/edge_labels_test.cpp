@@ -261,6 +261,27 @@ TEST(LabelFile, RoundTripsAndRefusesEveryCorruption) {
   test::expectInputError(
       [&] { parseLabels(roadmap::serializeRoadmap(rinfo, built.graph), "r.roadmap"); },
       {"r.roadmap", "magic", "not a privmap label file"});
+  // A crowd instance's labels carry their blocked edges (which see nobody).
+  EdgeLabels masked = labels;
+  masked.blocked.assign(labels.edgeCount(), 0);
+  std::size_t blocked = 0;
+  for (std::size_t e = 0; e < labels.edgeCount(); ++e)
+    if (labels.violating[e] == 0 && labels.regionsSeen(e).empty() && e % 3 == 0) {
+      masked.blocked[e] = 1;
+      ++blocked;
+    }
+  ASSERT_GT(blocked, 0u);
+  EXPECT_EQ(parseLabels(serializeLabels(info, masked), "m.labels").labels, masked);
+  EdgeLabels bad_mask = labels;
+  bad_mask.blocked.assign(labels.edgeCount(), 0);
+  for (std::size_t e = 0; e < labels.edgeCount(); ++e)
+    if (labels.violating[e] > 0) {
+      bad_mask.blocked[e] = 1;
+      break;
+    }
+  test::expectInputError([&] { parseLabels(serializeLabels(info, bad_mask), "m.labels"); },
+                         {"blocked mask", "sees someone"});
+
   std::string future = bytes;
   future[8] = 9;
   test::expectInputError([&] { parseLabels(future, "t.labels"); }, {"version", "format 9"});

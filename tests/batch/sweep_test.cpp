@@ -240,6 +240,36 @@ TEST(Sweep, AQueryThatCannotConnectIsReportedUnsolved) {
   EXPECT_EQ(summary["weights"][0]["queries"], 2);
 }
 
+TEST(Sweep, BlockedEdgesAreNeverTaken) {
+  const test::LabelledTiny t({}, 80);
+  const roadmap::Roadmap r = loadRoadmap(t.roadmap);
+  const LabelFile l = loadLabels(t.labels);
+  const EdgeMeasures edges(r.graph, l.labels, l.info.bundleRays());
+  std::vector<SweepQuery> queries;
+  for (std::uint32_t q = 0; q < 20; ++q) {
+    SweepQuery s;
+    s.start.connections.push_back({q, {}, {}, 1});
+    s.goal.connections.push_back({static_cast<std::uint32_t>(79 - q), {}, {}, 1});
+    queries.push_back(std::move(s));
+  }
+  std::vector<std::uint8_t> blocked(r.graph.edgeCount(), 0);
+  for (std::size_t e = 0; e < blocked.size(); e += 3) blocked[e] = 1;
+  const std::vector<double> weights{1, 10};
+  const SweepResult open = runSweep(r.graph, edges, 2, queries, weights, 2);
+  const SweepResult masked = runSweep(r.graph, edges, 2, queries, weights, 2, blocked);
+  std::size_t changed = 0, solved = 0;
+  for (std::size_t i = 0; i < masked.records.size(); ++i) {
+    const PathRecord& p = masked.records[i];
+    if (!p.solved) continue;
+    ++solved;
+    for (const std::uint32_t e : p.edges) EXPECT_EQ(blocked[e], 0) << "edge " << e;
+    EXPECT_GE(p.cost, open.records[i].cost - 1e-12);
+    changed += p.vertices != open.records[i].vertices;
+  }
+  EXPECT_GT(solved, 0u);
+  EXPECT_GT(changed, 0u) << "some shortest path should have used a blocked edge";
+}
+
 /// Runs the sweep expecting an InputError with the fragments, and checks nothing was written.
 void expectRefused(const SweepOptions& o, std::initializer_list<std::string> fragments) {
   const bool existed = std::filesystem::exists(o.output);

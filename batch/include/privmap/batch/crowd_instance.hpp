@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "privmap/batch/edge_labeller.hpp"
+#include "privmap/batch/label_file.hpp"
 #include "privmap/batch/loaded_scene.hpp"
 #include "privmap/batch/sweep.hpp"
 #include "privmap/roadmap/roadmap_file.hpp"
@@ -103,13 +104,21 @@ struct CrowdInstanceSettings {
   std::size_t threads = 0;
 };
 
+/// A crowd instance's labels as a label file holds them (the blocked mask included).
+struct CrowdLabelFile {
+  LabelInfo info;
+  EdgeLabels labels;
+};
+
 /// Places the crowd (spec.count people by spec.seed), masks, labels (occlusion on and off)
 /// and answers the queries on both labels. `environment`: the scene the roadmap was built in.
+/// `keep` (may be null) receives the instance's two label files (with occlusion, then without).
 std::vector<CrowdRun> runCrowdInstance(const LoadedScene& environment, const std::string& group,
                                        const roadmap::Roadmap& roadmap,
                                        const EdgeEnvelopes& envelopes,
                                        const scenes::CrowdSpec& spec,
                                        const CrowdInstanceSettings& settings,
-                                       CrowdInstanceStats& stats);
+                                       CrowdInstanceStats& stats,
+                                       std::vector<CrowdLabelFile>* keep = nullptr);
 
 }  // namespace privmap::batch

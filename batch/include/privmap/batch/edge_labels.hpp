@@ -65,6 +65,9 @@ struct EdgeLabels {
   std::vector<std::uint64_t> exposed_rays;
   std::vector<std::uint64_t> region_offsets{0};
   std::vector<RegionSeen> region_seen;
+  /// Edges no path may take (a crowd stands on them), one flag per edge; empty: none. Blocked
+  /// edges carry the label of a motion that sees nobody.
+  std::vector<std::uint8_t> blocked;
 
   std::size_t edgeCount() const noexcept { return segments.size(); }
   std::span<const RegionSeen> regionsSeen(std::size_t e) const noexcept {

@@ -3,7 +3,7 @@
 //
 // Layout (format 1), little-endian, every section 8-byte aligned:
 //   header (112 bytes): magic "PRIVMAPL", u32 version, u32 model (0 rays, 1 analytic),
-//     u32 occlusion, u32 reserved, u64 bundle rays, f64 resolution, u64 edges, u64 regions,
+//     u32 occlusion, u32 flags (bit 0: a blocked-edge mask follows), u64 bundle rays, f64 resolution, u64 edges, u64 regions,
 //     u64 region entries, u64 metadata bytes, 16-byte roadmap checksum, 16-byte visibility
 //     hash (scenes::visibilityHash), u64 total file bytes
 //   metadata: region names (u32 length + bytes each), zero padding
@@ -11,6 +11,8 @@
 //   u64 exposed_rays[edges]
 //   u64 region_offsets[edges + 1]
 //   {u32 region, u32 segments} region_seen[region entries]
+//   with flag bit 0: the blocked-edge mask, one bit per edge (edge e: byte e/8, bit e%8),
+//     zero-padded to 8 bytes (a crowd instance's labels: the edges its people stand on)
 //   16-byte XXH3-128 checksum of every byte before it
 // About 24 bytes per edge plus 8 per (edge, region seen) pair. Equal inputs give equal bytes.
 

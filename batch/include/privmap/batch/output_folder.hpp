@@ -24,7 +24,8 @@ class OutputFolder {
   OutputFolder(const OutputFolder&) = delete;
   OutputFolder& operator=(const OutputFolder&) = delete;
 
-  /// Writes one file of the folder (into the temporary folder until commit()).
+  /// Writes one file of the folder (into the temporary folder until commit()); `name` may hold
+  /// subfolders ("labels/a.labels").
   void write(const std::string& name, std::string_view bytes) const;
   /// Moves the folder into place (replacing an earlier folder of the same inputs).
   void commit();

@@ -58,14 +58,14 @@ struct ExportOptions {
 /// GraphML as OMPL's PlannerData::printGraphML lays it out (node key "coords": the state as
 /// comma-separated numbers; edge key "weight": the length), but undirected with one <edge>
 /// per roadmap edge; networkx.read_graphml reads it as a Graph. With labels, each edge also
-/// carries "violation" (V), "exposure", "segments" and one "seen:<region>" length per region
-/// (default 0, written only where it is not).
+/// carries "violation" (V), "exposure", "segments", "blocked" (labels of a crowd instance) and
+/// one "seen:<region>" length per region (default 0, written only where it is not).
 void writeGraphml(const roadmap::Roadmap& roadmap, const LabelFile* labels, std::ostream& out);
 
 /// {"format": "privmap-roadmap", "version", "group", "joints", "lower", "upper", "scene_hash",
 ///  "builder", "seed", "resolution", "vertices": [[q...], ...], "edges": [[a, b, length], ...]}
 /// With labels, also "labels": {"model", "occlusion", "rays", "resolution", "regions",
-/// "label_checksum"} and "edge_labels": [{"violation", "exposure", "segments",
+/// "label_checksum"} and "edge_labels": [{"violation", "exposure", "segments", "blocked",
 /// "seen": {region: length}}, ...] in the order of "edges".
 nlohmann::json roadmapJson(const roadmap::Roadmap& roadmap, const LabelFile* labels = nullptr);
 
