@@ -9,7 +9,6 @@
 #include "privmap/scenes/data_dir.hpp"
 #include "privmap/scenes/occluders.hpp"
 #include "privmap/scenes/scene_hash.hpp"
-#include "privmap/scenes/world_builder.hpp"
 
 namespace privmap::batch {
 
@@ -66,10 +65,8 @@ json benchCrowds(bool quick, std::size_t threads) {
       quick ? std::vector<std::size_t>{1, 8} : std::vector<std::size_t>{1, 2, 4, 8, 16, 32};
   for (const std::size_t n : counts) {
     spec.count = n;
-    LoadedScene crowd;
-    crowd.scene = sceneWithCrowd(environment.scene, spec);
-    crowd.device = environment.device;
-    crowd.world = scenes::buildWorld(crowd.scene, crowd.device);
+    const LoadedScene crowd =
+        LoadedScene::fromScene(sceneWithCrowd(environment.scene, spec), environment.device);
     const std::vector<scenes::Human> people(crowd.scene.humans.begin(), crowd.scene.humans.end());
     const auto crowd_checker = crowd.checker(kGroup);
 

@@ -15,7 +15,6 @@
 #include "privmap/scenes/mesh_loader.hpp"
 #include "privmap/scenes/occluders.hpp"
 #include "privmap/scenes/scene_hash.hpp"
-#include "privmap/scenes/world_builder.hpp"
 
 namespace privmap::batch {
 
@@ -217,10 +216,8 @@ std::vector<CrowdRun> runCrowdInstance(const LoadedScene& environment, const std
                                        CrowdInstanceStats& stats,
                                        std::vector<CrowdLabelFile>* keep) {
   const auto& graph = roadmap.graph;
-  LoadedScene crowd;
-  crowd.scene = sceneWithCrowd(environment.scene, spec);
-  crowd.device = environment.device;
-  crowd.world = scenes::buildWorld(crowd.scene, crowd.device);
+  const LoadedScene crowd =
+      LoadedScene::fromScene(sceneWithCrowd(environment.scene, spec), environment.device);
   const std::vector<scenes::Human> people(
       crowd.scene.humans.begin() + static_cast<std::ptrdiff_t>(environment.scene.humans.size()),
       crowd.scene.humans.end());

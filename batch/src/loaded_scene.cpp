@@ -6,9 +6,14 @@
 namespace privmap::batch {
 
 LoadedScene LoadedScene::load(const std::filesystem::path& file) {
+  return fromScene(scenes::loadScene(file), std::make_shared<const kernels::EmbreeDevice>());
+}
+
+LoadedScene LoadedScene::fromScene(scenes::Scene scene,
+                                   std::shared_ptr<const kernels::EmbreeDevice> device) {
   LoadedScene s;
-  s.scene = scenes::loadScene(file);
-  s.device = std::make_shared<const kernels::EmbreeDevice>();
+  s.scene = std::move(scene);
+  s.device = std::move(device);
   s.world = scenes::buildWorld(s.scene, s.device);
   return s;
 }

@@ -19,7 +19,6 @@
 #include "privmap/scenes/data_dir.hpp"
 #include "privmap/scenes/occluders.hpp"
 #include "privmap/scenes/scene_hash.hpp"
-#include "privmap/scenes/world_builder.hpp"
 
 namespace privmap::batch {
 namespace {
@@ -27,11 +26,7 @@ namespace {
 namespace fs = std::filesystem;
 
 LoadedScene withCrowd(const LoadedScene& environment, const scenes::CrowdSpec& spec) {
-  LoadedScene s;
-  s.scene = sceneWithCrowd(environment.scene, spec);
-  s.device = environment.device;
-  s.world = scenes::buildWorld(s.scene, s.device);
-  return s;
+  return LoadedScene::fromScene(sceneWithCrowd(environment.scene, spec), environment.device);
 }
 
 scenes::CrowdSpec crowdIn(double x_min, double x_max, double y_min, double y_max,

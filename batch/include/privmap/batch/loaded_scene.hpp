@@ -19,6 +19,9 @@ struct LoadedScene {
   scenes::SceneWorld world;
 
   static LoadedScene load(const std::filesystem::path& file);
+  /// A scene made in memory (a crowd added to an environment), on an existing Embree device.
+  static LoadedScene fromScene(scenes::Scene scene,
+                               std::shared_ptr<const kernels::EmbreeDevice> device);
 
   /// The validity checker of a group the scene sets up (throws InputError otherwise).
   roadmap::ConfigurationChecker checker(const std::string& group) const;
