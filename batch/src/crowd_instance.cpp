@@ -1,9 +1,8 @@
 #include "privmap/batch/crowd_instance.hpp"
 #include "privmap/batch/stopwatch.hpp"
+#include "privmap/batch/thread_limit.hpp"
 
 #include <tbb/enumerable_thread_specific.h>
-#include <tbb/global_control.h>
-#include <tbb/info.h>
 #include <tbb/parallel_for.h>
 
 #include <chrono>
@@ -22,10 +21,6 @@ namespace {
 
 using Box = Eigen::AlignedBox3d;
 
-
-std::size_t threadCount(std::size_t threads) {
-  return threads ? threads : static_cast<std::size_t>(tbb::info::default_concurrency());
-}
 
 /// FK scratch for the envelopes.
 struct PoseScratch {
@@ -89,8 +84,7 @@ EdgeEnvelopes edgeEnvelopes(const roadmap::RoadmapGraph& graph,
                             const roadmap::ConfigurationChecker& checker,
                             double motion_resolution, double label_resolution,
                             std::size_t threads) {
-  const tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
-                                  threadCount(threads));
+  const ThreadLimit limit(threads);
   EdgeEnvelopes e;
   e.vertex_robot.resize(graph.vertexCount());
   e.edge_robot.resize(graph.edgeCount());
@@ -160,8 +154,7 @@ CrowdMask maskCrowd(const roadmap::RoadmapGraph& graph, const EdgeEnvelopes& env
                     const roadmap::ConfigurationChecker& crowd_checker,
                     const std::vector<scenes::Human>& people, double resolution,
                     std::size_t threads) {
-  const tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
-                                  threadCount(threads));
+  const ThreadLimit limit(threads);
   std::vector<Box> boxes;
   for (const scenes::Human& h : people) boxes.push_back(personBox(h));
   CrowdMask mask;

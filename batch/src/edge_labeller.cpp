@@ -1,8 +1,7 @@
 #include "privmap/batch/edge_labeller.hpp"
+#include "privmap/batch/thread_limit.hpp"
 
 #include <tbb/enumerable_thread_specific.h>
-#include <tbb/global_control.h>
-#include <tbb/info.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -104,9 +103,7 @@ MotionTally EdgeLabeller::labelPoses(std::span<const Eigen::Vector3d> apex,
 MidpointPoses midpointPoses(const roadmap::RoadmapGraph& graph,
                             const roadmap::ConfigurationChecker& checker, double resolution,
                             std::size_t threads) {
-  const std::size_t used =
-      threads ? threads : static_cast<std::size_t>(tbb::info::default_concurrency());
-  const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, used);
+  const ThreadLimit limit(threads);
   MidpointPoses poses;
   poses.offsets.assign(graph.edgeCount() + 1, 0);
   for (std::size_t e = 0; e < graph.edgeCount(); ++e)
@@ -152,9 +149,7 @@ EdgeLabels labelRoadmap(const roadmap::RoadmapGraph& graph, const EdgeLabeller& 
                         std::size_t threads, ProgressBar* progress, LabelStats* stats,
                         std::span<const std::uint8_t> active, const MidpointPoses* poses) {
   const auto start = std::chrono::steady_clock::now();
-  const std::size_t threads_used =
-      threads ? threads : static_cast<std::size_t>(tbb::info::default_concurrency());
-  const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads_used);
+  const ThreadLimit limit(threads);
 
   const std::size_t edges = graph.edgeCount();
   EdgeLabels labels;
@@ -211,7 +206,7 @@ EdgeLabels labelRoadmap(const roadmap::RoadmapGraph& graph, const EdgeLabeller& 
   }
   if (stats) {
     const std::uint64_t bundle = labeller.bundleRays();
-    s.threads = threads_used;
+    s.threads = limit.count();
     s.edges = edges;
     for (std::size_t e = 0; e < edges; ++e) {
       s.segments += labels.segments[e];

@@ -1,8 +1,7 @@
 #include "privmap/batch/sweep.hpp"
+#include "privmap/batch/thread_limit.hpp"
 
 #include <tbb/enumerable_thread_specific.h>
-#include <tbb/global_control.h>
-#include <tbb/info.h>
 #include <tbb/parallel_for.h>
 
 #include <chrono>
@@ -131,9 +130,7 @@ SweepResult runSweep(const roadmap::RoadmapGraph& graph, const EdgeMeasures& edg
       if (blocked[e]) costs[w][e] = std::numeric_limits<double>::infinity();
   }
 
-  const std::size_t used =
-      threads ? threads : static_cast<std::size_t>(tbb::info::default_concurrency());
-  const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, used);
+  const ThreadLimit limit(threads);
   struct Scratch {
     roadmap::ShortestPathSearch search;
     std::vector<roadmap::SearchLink> start, goal;

@@ -1,7 +1,6 @@
 #include "privmap/batch/sweep_queries.hpp"
+#include "privmap/batch/thread_limit.hpp"
 
-#include <tbb/global_control.h>
-#include <tbb/info.h>
 #include <tbb/parallel_for.h>
 
 #include "privmap/kernels/embree_device.hpp"
@@ -64,9 +63,7 @@ std::vector<SweepQuery> makeQueries(const roadmap::RoadmapGraph& graph,
 
   const roadmap::NearestNeighbors nn(graph.states(), graph.dimension());
   std::vector<QueryEnd> ends(wanted);
-  const std::size_t threads =
-      options.threads ? options.threads : static_cast<std::size_t>(tbb::info::default_concurrency());
-  const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+  const ThreadLimit limit(options.threads);
   tbb::parallel_for(std::size_t{0}, wanted, [&](std::size_t i) {
     roadmap::MotionWorkspace motion(checker);
     EdgeLabeller::Workspace ws = labeller.makeWorkspace();
