@@ -28,23 +28,20 @@ struct PoseScratch {
   std::vector<double> q;
 };
 
-/// Grows `box` by every robot sphere at group configuration q; returns the camera apex.
-Eigen::Vector3d placeRobot(const roadmap::ConfigurationChecker& checker,
-                           roadmap::ConfigurationChecker::Workspace& ws,
-                           std::span<const double> q, Box* box) {
+/// Grows `box` by every robot sphere at group configuration q.
+void placeRobot(const roadmap::ConfigurationChecker& checker,
+                roadmap::ConfigurationChecker::Workspace& ws, std::span<const double> q,
+                Box& box) {
   checker.toFull(q, ws.full);
   kernels::forwardKinematics(checker.robot().tree(), ws.full.data(), ws.link_poses.data());
-  if (box) {
-    const auto& spheres = checker.robot().spheres();
-    kernels::placeSpheres(spheres, ws.link_poses.data(), ws.spheres);
-    for (std::size_t i = 0; i < spheres.size(); ++i) {
-      const Eigen::Vector3d c(ws.spheres.x[i], ws.spheres.y[i], ws.spheres.z[i]);
-      const Eigen::Vector3d r = Eigen::Vector3d::Constant(ws.spheres.r[i]);
-      box->extend(c - r);
-      box->extend(c + r);
-    }
+  const auto& spheres = checker.robot().spheres();
+  kernels::placeSpheres(spheres, ws.link_poses.data(), ws.spheres);
+  for (std::size_t i = 0; i < spheres.size(); ++i) {
+    const Eigen::Vector3d c(ws.spheres.x[i], ws.spheres.y[i], ws.spheres.z[i]);
+    const Eigen::Vector3d r = Eigen::Vector3d::Constant(ws.spheres.r[i]);
+    box.extend(c - r);
+    box.extend(c + r);
   }
-  return roadmap::cameraPose(checker.group().camera, ws.link_poses.data()).position;
 }
 
 Box personBox(const scenes::Human& h) {
@@ -72,7 +69,7 @@ bool motionClearOfPeople(const roadmap::ConfigurationChecker& checker,
   for (std::size_t i = 1; i < n; ++i) {
     roadmap::interpolate(a, b, static_cast<double>(i) * inv, ws.q);
     Box robot;
-    placeRobot(checker, ws.checker, ws.q, &robot);
+    placeRobot(checker, ws.checker, ws.q, robot);
     if (meetsAny(robot, people) && !checker.isValid(ws.q, ws.checker)) return false;
   }
   return true;
@@ -93,7 +90,7 @@ EdgeEnvelopes edgeEnvelopes(const roadmap::RoadmapGraph& graph,
     return PoseScratch{checker.makeWorkspace(), std::vector<double>(graph.dimension())};
   });
   tbb::parallel_for(std::size_t{0}, graph.vertexCount(), [&](std::size_t v) {
-    placeRobot(checker, scratch.local().ws, graph.state(v), &e.vertex_robot[v]);
+    placeRobot(checker, scratch.local().ws, graph.state(v), e.vertex_robot[v]);
   });
   tbb::parallel_for(std::size_t{0}, graph.edgeCount(), [&](std::size_t edge) {
     PoseScratch& s = scratch.local();
@@ -104,19 +101,18 @@ EdgeEnvelopes edgeEnvelopes(const roadmap::RoadmapGraph& graph,
     Box robot;
     for (std::size_t i = 0; i <= n; ++i) {
       roadmap::interpolate(a, b, static_cast<double>(i) / static_cast<double>(n), s.q);
-      placeRobot(checker, s.ws, s.q, &robot);
+      placeRobot(checker, s.ws, s.q, robot);
     }
     e.edge_robot[edge] = robot;
-    // Every midpoint the labeller visits.
-    const std::size_t m = roadmap::motionSegments(length, label_resolution);
+  });
+  // The camera at every midpoint the labeller visits (FK once, kept for labelling).
+  e.midpoints = midpointPoses(graph, checker, label_resolution, threads);
+  tbb::parallel_for(std::size_t{0}, graph.edgeCount(), [&](std::size_t edge) {
     Box camera;
-    for (std::size_t i = 0; i < m; ++i) {
-      roadmap::interpolate(a, b, (static_cast<double>(i) + 0.5) / static_cast<double>(m), s.q);
-      camera.extend(placeRobot(checker, s.ws, s.q, nullptr));
-    }
+    for (std::uint64_t i = e.midpoints.offsets[edge]; i < e.midpoints.offsets[edge + 1]; ++i)
+      camera.extend(e.midpoints.apex[i]);
     e.edge_camera[edge] = camera;
   });
-  e.midpoints = midpointPoses(graph, checker, label_resolution, threads);
   return e;
 }
 
