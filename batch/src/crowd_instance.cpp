@@ -274,7 +274,7 @@ std::vector<CrowdRun> runCrowdInstance(const LoadedScene& environment, const std
   q.threads = settings.threads;
   q.blocked_vertices = mask.vertex_blocked;
   const auto queries_on = makeQueries(graph, on, roadmap.info.resolution, q);
-  const auto queries_off = makeQueries(graph, off, roadmap.info.resolution, q);
+  const auto queries_off = relabelQueries(queries_on, graph, off, q);
   stats.query_seconds = secondsSince(t);
 
   t = Clock::now();

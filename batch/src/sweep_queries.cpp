@@ -17,6 +17,22 @@ namespace {
 constexpr std::uint64_t kQueryStateStream = 0x5eed5;
 constexpr std::uint64_t kQueryVertexStream = 0x5eed7;
 
+/// The end's in-view flag and (with `connections`) its connections' labels, by `labeller`.
+void labelEnd(QueryEnd& end, const roadmap::RoadmapGraph& graph, const EdgeLabeller& labeller,
+              EdgeLabeller::Workspace& ws, bool connections) {
+  end.in_view = labeller.seesAt(end.q, ws);
+  if (!connections) return;
+  for (QueryConnection& c : end.connections) {
+    // The roadmap metric exactly as the labeller and the roadmap compute it.
+    const auto target = graph.state(c.vertex);
+    const double length = roadmap::euclideanDistance(end.q, target);
+    c.regions_seen.clear();
+    const MotionTally t = labeller.label(end.q, target, length, ws, c.regions_seen);
+    c.segments = t.segments;
+    c.measures = measures(length, t.segments, t.violating, t.exposed_rays, labeller.bundleRays());
+  }
+}
+
 std::vector<SweepQuery> vertexQueries(const roadmap::RoadmapGraph& graph,
                                       const EdgeLabeller& labeller, const QueryOptions& options) {
   const std::size_t n = graph.vertexCount();
@@ -36,7 +52,7 @@ std::vector<SweepQuery> vertexQueries(const roadmap::RoadmapGraph& graph,
       const auto state = graph.state(v);
       end->q.assign(state.begin(), state.end());
       end->connections.push_back({v, {}, {}, 0});
-      end->in_view = labeller.seesAt(end->q, ws);
+      labelEnd(*end, graph, labeller, ws, /*connections=*/false);
     }
   }
   return queries;
@@ -69,21 +85,12 @@ std::vector<SweepQuery> makeQueries(const roadmap::RoadmapGraph& graph,
     EdgeLabeller::Workspace ws = labeller.makeWorkspace();
     QueryEnd& end = ends[i];
     end.q = states[i];
-    end.in_view = labeller.seesAt(end.q, ws);
     for (const roadmap::QueryLink& link :
          roadmap::connectToRoadmap(graph, nn, checker, motion, end.q, resolution)) {
       if (!options.blocked_vertices.empty() && options.blocked_vertices[link.vertex]) continue;
-      QueryConnection c;
-      c.vertex = link.vertex;
-      // The roadmap metric exactly as the labeller and the roadmap compute it.
-      const auto target = graph.state(link.vertex);
-      const double length = roadmap::euclideanDistance(end.q, target);
-      const MotionTally t = labeller.label(end.q, target, length, ws, c.regions_seen);
-      c.segments = t.segments;
-      c.measures =
-          measures(length, t.segments, t.violating, t.exposed_rays, labeller.bundleRays());
-      end.connections.push_back(std::move(c));
+      end.connections.push_back({link.vertex, {}, {}, 0});
     }
+    labelEnd(end, graph, labeller, ws, /*connections=*/true);
   });
   if (const auto* occluders = labeller.kernel().occluders()) occluders->device().throwIfError();
 
@@ -91,6 +98,20 @@ std::vector<SweepQuery> makeQueries(const roadmap::RoadmapGraph& graph,
   for (std::size_t p = 0; p < options.count; ++p)
     queries[p] = {std::move(ends[2 * p]), std::move(ends[2 * p + 1])};
   return queries;
+}
+
+std::vector<SweepQuery> relabelQueries(const std::vector<SweepQuery>& queries,
+                                       const roadmap::RoadmapGraph& graph,
+                                       const EdgeLabeller& labeller, const QueryOptions& options) {
+  std::vector<SweepQuery> out = queries;
+  const ThreadLimit limit(options.threads);
+  tbb::parallel_for(std::size_t{0}, 2 * out.size(), [&](std::size_t i) {
+    EdgeLabeller::Workspace ws = labeller.makeWorkspace();
+    QueryEnd& end = i % 2 ? out[i / 2].goal : out[i / 2].start;
+    labelEnd(end, graph, labeller, ws, /*connections=*/!options.vertices);
+  });
+  if (const auto* occluders = labeller.kernel().occluders()) occluders->device().throwIfError();
+  return out;
 }
 
 }  // namespace privmap::batch

@@ -220,6 +220,42 @@ TEST(CrowdLabels, OcclusionNeverSeesWhatTheOcclusionFreeModelDoesNot) {
                         << segments;
 }
 
+TEST(CrowdQueries, RelabellingEqualsDrawingAgainWithTheOtherModel) {
+  const WorkfloorCrowd w;
+  const LoadedScene crowd = withCrowd(w.environment, crowdIn(-3.0, 3.0, -2.0, 2.0, 8));
+  kernels::VisibilitySettings on, off;
+  off.occlusion = false;
+  const auto k_on = scenes::visibilityKernel(crowd.scene, crowd.device, on);
+  const auto k_off = scenes::visibilityKernel(crowd.scene, crowd.device, off);
+  const auto checker = crowd.checker("base_head");
+  const EdgeLabeller l_on(checker, k_on, 0.05), l_off(checker, k_off, 0.05);
+  QueryOptions q;
+  q.count = 8;
+  q.seed = 3;
+  const auto& g = w.roadmap.graph;
+  const auto expected = makeQueries(g, l_off, 0.05, q);
+  const auto relabelled = relabelQueries(makeQueries(g, l_on, 0.05, q), g, l_off, q);
+  ASSERT_EQ(relabelled.size(), expected.size());
+  std::size_t connections = 0;
+  for (std::size_t i = 0; i < expected.size(); ++i)
+    for (const auto& [a, b] : {std::pair{&expected[i].start, &relabelled[i].start},
+                              std::pair{&expected[i].goal, &relabelled[i].goal}}) {
+      EXPECT_EQ(a->q, b->q);
+      EXPECT_EQ(a->in_view, b->in_view);
+      ASSERT_EQ(a->connections.size(), b->connections.size());
+      for (std::size_t c = 0; c < a->connections.size(); ++c) {
+        const QueryConnection &x = a->connections[c], &y = b->connections[c];
+        EXPECT_EQ(x.vertex, y.vertex);
+        EXPECT_EQ(x.segments, y.segments);
+        EXPECT_EQ(x.measures.violation, y.measures.violation);
+        EXPECT_EQ(x.measures.exposure, y.measures.exposure);
+        EXPECT_EQ(x.regions_seen, y.regions_seen);
+        ++connections;
+      }
+    }
+  EXPECT_GT(connections, 0u);
+}
+
 TEST(CrowdStudy, WritesRunsInstancesAndSummaryWithCrowdColumns) {
   const WorkfloorCrowd w(100);
   CrowdStudySettings s;

@@ -50,4 +50,11 @@ std::vector<SweepQuery> makeQueries(const roadmap::RoadmapGraph& graph,
                                     const EdgeLabeller& labeller, double resolution,
                                     const QueryOptions& options);
 
+/// The same queries (configurations and connections) labelled by another labeller of the same
+/// roadmap and group: what makeQueries with that labeller and the same options would give,
+/// without drawing and motion-checking the connections again.
+std::vector<SweepQuery> relabelQueries(const std::vector<SweepQuery>& queries,
+                                       const roadmap::RoadmapGraph& graph,
+                                       const EdgeLabeller& labeller, const QueryOptions& options);
+
 }  // namespace privmap::batch
