@@ -117,7 +117,6 @@ Usage:
 from __future__ import annotations
 
 import argparse
-import difflib
 import heapq
 import math
 import multiprocessing
@@ -129,6 +128,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+
+from asset_output import write_or_check
 
 try:  # Debian: python3-scipy
     from scipy import sparse
@@ -1572,22 +1573,7 @@ def main() -> int:
                                                else "no overlap"), file=sys.stderr)
 
     text = urdf_text(fits, args)
-    if args.check:
-        current = args.output.read_text() if args.output.is_file() else ""
-        if current == text:
-            print(f"{args.output}: up to date", file=sys.stderr)
-            return 0
-        diff = list(difflib.unified_diff(current.splitlines(), text.splitlines(),
-                                         str(args.output), "regenerated", lineterm="", n=0))
-        print("\n".join(diff[:40]), file=sys.stderr)
-        print(f"{args.output}: out of date ({len(diff)} diff lines); rerun "
-              "scripts/assets/make_fetch_urdf.py", file=sys.stderr)
-        return 1
-    args.output.parent.mkdir(parents=True, exist_ok=True)
-    args.output.write_text(text)
-    print(f"wrote {args.output}", file=sys.stderr)
-    return 0
-
+    return write_or_check(args.output, text, args.check, "scripts/assets/make_fetch_urdf.py")
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -31,6 +31,8 @@ from pathlib import Path
 
 import numpy as np
 
+from asset_output import write_or_check
+
 REPO_ROOT = Path(__file__).resolve().parents[2]
 DEFAULT_OUT = REPO_ROOT / "scenes" / "assets" / "human.obj"
 
@@ -261,19 +263,7 @@ def main() -> int:
         raise AssertionError(f"height span {lo[2]}..{hi[2]}, expected 0..{HEIGHT}")
 
     text = obj_text(parts)
-    if args.check:
-        current = args.output.read_text() if args.output.is_file() else ""
-        if current == text:
-            print(f"{args.output}: up to date", file=sys.stderr)
-            return 0
-        print(f"{args.output}: out of date; rerun scripts/assets/make_human_mesh.py",
-              file=sys.stderr)
-        return 1
-    args.output.parent.mkdir(parents=True, exist_ok=True)
-    args.output.write_text(text)
-    print(f"wrote {args.output}", file=sys.stderr)
-    return 0
-
+    return write_or_check(args.output, text, args.check, "scripts/assets/make_human_mesh.py")
 
 if __name__ == "__main__":
     sys.exit(main())
