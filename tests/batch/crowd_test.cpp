@@ -141,6 +141,25 @@ void expectEqualOnOpenEdges(const EdgeLabels& a, const EdgeLabels& b, const Crow
   EXPECT_GT(seen, 0u) << "the crowd should be seen from some edge";
 }
 
+/// A crowd's two camera models on its checker: occlusion-aware and occlusion-free labellers.
+struct BothModels {
+  roadmap::ConfigurationChecker checker;
+  kernels::VisibilityKernel with, without;
+  EdgeLabeller on, off;
+
+  explicit BothModels(const LoadedScene& crowd)
+      : checker(crowd.checker("base_head")),
+        with(scenes::visibilityKernel(crowd.scene, crowd.device, settings(true))),
+        without(scenes::visibilityKernel(crowd.scene, crowd.device, settings(false))),
+        on(checker, with, 0.05),
+        off(checker, without, 0.05) {}
+  static kernels::VisibilitySettings settings(bool occlusion) {
+    kernels::VisibilitySettings v;
+    v.occlusion = occlusion;
+    return v;
+  }
+};
+
 TEST(CrowdLabels, CulledLabelsEqualFullLabellingAndTheSamePeopleAsAFixedScene) {
   const WorkfloorCrowd w;
   const LoadedScene crowd = withCrowd(w.environment, crowdIn(-2.0, 2.0, -1.5, 1.5, 6));
@@ -153,13 +172,8 @@ TEST(CrowdLabels, CulledLabelsEqualFullLabellingAndTheSamePeopleAsAFixedScene) {
   // The cull is exact: with occlusion on and off, the instance's labels (culled edges, cached
   // midpoint poses, occlusion only where the occlusion-free model sees someone) equal
   // labelling every edge with FK.
-  kernels::VisibilitySettings on, off;
-  off.occlusion = false;
-  const auto k_on = scenes::visibilityKernel(crowd.scene, crowd.device, on);
-  const auto k_off = scenes::visibilityKernel(crowd.scene, crowd.device, off);
-  const CrowdLabels culled =
-      labelCrowd(g, w.envelopes, active, EdgeLabeller(crowd_checker, k_on, 0.05),
-                 EdgeLabeller(crowd_checker, k_off, 0.05), 2);
+  const BothModels models(crowd);
+  const CrowdLabels culled = labelCrowd(g, w.envelopes, active, models.on, models.off, 2);
   expectEqualOnOpenEdges(culled.with_occlusion, labels(crowd, g, true), mask);
   expectEqualOnOpenEdges(culled.without_occlusion, labels(crowd, g, false), mask);
 
@@ -190,12 +204,8 @@ TEST(CrowdLabels, OcclusionNeverSeesWhatTheOcclusionFreeModelDoesNot) {
   const WorkfloorCrowd w;
   // Twelve people close together: some hide others.
   const LoadedScene crowd = withCrowd(w.environment, crowdIn(-2.0, 2.0, -1.5, 1.5, 12));
-  kernels::VisibilitySettings on, off;
-  off.occlusion = false;
-  const auto k_on = scenes::visibilityKernel(crowd.scene, crowd.device, on);
-  const auto k_off = scenes::visibilityKernel(crowd.scene, crowd.device, off);
-  const auto checker = crowd.checker("base_head");
-  const EdgeLabeller l_on(checker, k_on, 0.05), l_off(checker, k_off, 0.05);
+  const BothModels models(crowd);
+  const EdgeLabeller &l_on = models.on, &l_off = models.off;
   auto ws_on = l_on.makeWorkspace();
   auto ws_off = l_off.makeWorkspace();
   const auto& g = w.roadmap.graph;
@@ -223,12 +233,8 @@ TEST(CrowdLabels, OcclusionNeverSeesWhatTheOcclusionFreeModelDoesNot) {
 TEST(CrowdQueries, RelabellingEqualsDrawingAgainWithTheOtherModel) {
   const WorkfloorCrowd w;
   const LoadedScene crowd = withCrowd(w.environment, crowdIn(-3.0, 3.0, -2.0, 2.0, 8));
-  kernels::VisibilitySettings on, off;
-  off.occlusion = false;
-  const auto k_on = scenes::visibilityKernel(crowd.scene, crowd.device, on);
-  const auto k_off = scenes::visibilityKernel(crowd.scene, crowd.device, off);
-  const auto checker = crowd.checker("base_head");
-  const EdgeLabeller l_on(checker, k_on, 0.05), l_off(checker, k_off, 0.05);
+  const BothModels models(crowd);
+  const EdgeLabeller &l_on = models.on, &l_off = models.off;
   QueryOptions q;
   q.count = 8;
   q.seed = 3;
