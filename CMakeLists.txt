@@ -1,46 +1,32 @@
 cmake_minimum_required(VERSION 3.22)
 project(privmap VERSION 0.1.0 LANGUAGES CXX)
 
-# No global flags: every target states its own standard and warnings (see STYLE.md).
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+# No global flags: every target states its own standard and warnings. A parent project that
+# adds privmap with add_subdirectory keeps its own build type and does not build our tests.
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(PRIVMAP_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(PRIVMAP_BUILD_TESTS "Build the GoogleTest suites" ${PROJECT_IS_TOP_LEVEL})
 
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(embree 3 REQUIRED)
-find_package(TBB REQUIRED)
-find_package(assimp REQUIRED)
-find_package(urdfdom REQUIRED)
-find_package(console_bridge REQUIRED)  # urdfdom reports parse errors through it
-find_package(yaml-cpp REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
-find_package(CLI11 REQUIRED)
-find_package(ompl REQUIRED)
+include(GNUInstallDirs)
+include(cmake/privmap_dependencies.cmake)
 
 # Where shipped data (robots, human mesh, scenes) lives; a user may override with the
 # PRIVMAP_DATA_DIR environment variable at run time.
 set(PRIVMAP_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/scenes" CACHE PATH "Shipped scene data")
 
-add_library(privmap_warnings INTERFACE)
-target_compile_options(privmap_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-unused-parameter)
+include(cmake/privmap_targets.cmake)
 
-# One library per folder: privmap_<name> with the alias privmap::<name>, its include/ folder
-# public, C++20, warnings private.
-function(privmap_add_library name)
-  add_library(privmap_${name} ${ARGN})
-  add_library(privmap::${name} ALIAS privmap_${name})
-  target_include_directories(privmap_${name} PUBLIC
-    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-  target_compile_features(privmap_${name} PUBLIC cxx_std_20)
-  target_link_libraries(privmap_${name} PRIVATE privmap_warnings)
-endfunction()
+# The layers, lowest first (docs/architecture.md): each folder is one target that sees only
+# the include/ folders of the targets it links.
+add_subdirectory(kernels/foundation)  # privmap::foundation: errors, hashing, files, YAML, threads
+add_subdirectory(kernels)             # privmap::kernels: FK, collision and visibility loops
+add_subdirectory(roadmap)             # privmap::roadmap: robot, validity, PRM*, graph search
+add_subdirectory(scenes)              # privmap::scenes: scene files, meshes, crowds, worlds
+add_subdirectory(batch)               # labels, sweep, crowds, experiment; bench and cli
 
-add_subdirectory(kernels)
-add_subdirectory(roadmap)
-add_subdirectory(scenes)
-add_subdirectory(batch)
+include(cmake/privmap_install.cmake)
 
 if(PRIVMAP_BUILD_TESTS)
   enable_testing()

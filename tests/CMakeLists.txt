@@ -33,10 +33,9 @@ privmap_test_suite(roadmap_tests
   roadmap/self_collision_sampling_test.cpp
   roadmap/roadmap_builder_test.cpp
   roadmap/roadmap_file_test.cpp
-  roadmap/privacy_cost_test.cpp
   roadmap/graph_search_test.cpp
 )
-target_link_libraries(roadmap_tests PRIVATE privmap::roadmap urdfdom::urdfdom_model)
+target_link_libraries(roadmap_tests PRIVATE privmap::roadmap privmap::labels urdfdom::urdfdom_model yaml-cpp)
 
 privmap_test_suite(scenes_tests
   scenes/scene_loader_test.cpp
@@ -56,10 +55,11 @@ privmap_test_suite(batch_tests
   batch/edge_labels_test.cpp
   batch/sweep_test.cpp
   batch/ompl_privacy_baseline_test.cpp
+  batch/privacy_cost_test.cpp
   batch/experiment_test.cpp
   batch/run_command_test.cpp
   batch/crowd_test.cpp
 )
-target_link_libraries(batch_tests PRIVATE privmap::batch TBB::tbb)
+target_link_libraries(batch_tests PRIVATE privmap_cli privmap_bench TBB::tbb)
 target_compile_definitions(batch_tests PRIVATE PRIVMAP_EXE="$<TARGET_FILE:privmap>")
 add_dependencies(batch_tests privmap)

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "privmap/roadmap/input_error.hpp"
+#include "privmap/foundation/input_error.hpp"
 
 namespace privmap::test {
 

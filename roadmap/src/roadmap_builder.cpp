@@ -18,7 +18,7 @@
 #include <mutex>
 
 #include "privmap/roadmap/connection_strategy.hpp"
-#include "privmap/roadmap/input_error.hpp"
+#include "privmap/foundation/input_error.hpp"
 #include "privmap/roadmap/nearest_neighbors.hpp"
 #include "privmap/roadmap/ompl_adapters.hpp"
 #include "privmap/roadmap/sampling.hpp"
@@ -35,8 +35,8 @@ double secondsSince(Clock::time_point t) {
 }
 
 struct Phase {
-  const BuildProgress& p;
-  Phase(const BuildProgress& progress, std::string_view name, std::uint64_t total) : p(progress) {
+  const Progress& p;
+  Phase(const Progress& progress, std::string_view name, std::uint64_t total) : p(progress) {
     if (p.begin) p.begin(name, total);
   }
   ~Phase() {
@@ -44,6 +44,7 @@ struct Phase {
   }
   void advance(std::uint64_t n) const {
     if (p.advance && n) p.advance(n);
+    p.throwIfCancelled();
   }
 };
 
@@ -100,7 +101,7 @@ std::vector<double> sampleValidStates(const ConfigurationChecker& checker,
 }
 
 RoadmapGraph buildParallel(const ConfigurationChecker& checker, const GroupStateSpace& space,
-                           const RoadmapSettings& s, std::size_t n, const BuildProgress& progress,
+                           const RoadmapSettings& s, std::size_t n, const Progress& progress,
                            BuildStats& stats) {
   const std::size_t d = space.dimension();
   auto t = Clock::now();
@@ -173,7 +174,7 @@ RoadmapGraph buildParallel(const ConfigurationChecker& checker, const GroupState
 }
 
 RoadmapGraph buildOmpl(const ConfigurationChecker& checker, const GroupStateSpace& space,
-                       const RoadmapSettings& s, std::size_t n, const BuildProgress& progress,
+                       const RoadmapSettings& s, std::size_t n, const Progress& progress,
                        BuildStats& stats) {
   namespace ob = ompl::base;
   namespace og = ompl::geometric;
@@ -233,7 +234,7 @@ RoadmapGraph buildOmpl(const ConfigurationChecker& checker, const GroupStateSpac
 }  // namespace
 
 BuildResult buildRoadmap(const ConfigurationChecker& checker, const RoadmapSettings& settings,
-                         const ContentHash& scene_hash, const BuildProgress& progress) {
+                         const ContentHash& scene_hash, const Progress& progress) {
   const GroupStateSpace space = GroupStateSpace::fromGroup(checker.robot(), checker.group());
   const std::size_t n = settings.vertices ? settings.vertices : defaultVertexCount(space.group);
   if (n < 2)

@@ -1,9 +1,11 @@
 #include "privmap/roadmap/roadmap_file.hpp"
 
+#include "privmap/foundation/atomic_file.hpp"
+
 #include <span>
 #include <stdexcept>
 
-#include "privmap/roadmap/binary_io.hpp"
+#include "privmap/foundation/binary_io.hpp"
 
 namespace privmap::roadmap {
 
@@ -131,6 +133,17 @@ void requireRoadmapMatches(const Roadmap& roadmap, const std::string& roadmap_la
     throw InputError(roadmap_label + ": scene hash: the roadmap was built for a different scene (" +
                      roadmap.info.scene_hash.hex() + ") than " + scene_label + " (" +
                      scene_hash.hex() + "); rebuild it with privmap roadmap");
+}
+
+std::size_t saveRoadmap(const std::filesystem::path& file, const RoadmapInfo& info,
+                        const RoadmapGraph& graph) {
+  const std::string bytes = serializeRoadmap(info, graph);
+  writeFileAtomically(file, bytes);
+  return bytes.size();
+}
+
+Roadmap loadRoadmap(const std::filesystem::path& file) {
+  return parseRoadmap(readWholeFile(file, "roadmap"), file.string());
 }
 
 }  // namespace privmap::roadmap

@@ -1,6 +1,6 @@
 #include "privmap/roadmap/roadmap_settings.hpp"
 
-#include "privmap/roadmap/input_error.hpp"
+#include "privmap/foundation/input_error.hpp"
 
 namespace privmap::roadmap {
 

@@ -10,8 +10,8 @@
 #include <numbers>
 #include <optional>
 
-#include "privmap/roadmap/input_error.hpp"
-#include "privmap/roadmap/yaml_input.hpp"
+#include "privmap/foundation/input_error.hpp"
+#include "privmap/foundation/yaml_input.hpp"
 
 namespace privmap::roadmap {
 

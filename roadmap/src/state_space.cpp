@@ -2,7 +2,7 @@
 
 #include <sstream>
 
-#include "privmap/roadmap/input_error.hpp"
+#include "privmap/foundation/input_error.hpp"
 
 namespace privmap::roadmap {
 

@@ -5,7 +5,7 @@
 #include <numbers>
 #include <random>
 
-#include "privmap/roadmap/input_error.hpp"
+#include "privmap/foundation/input_error.hpp"
 #include "privmap/scenes/mesh_loader.hpp"
 
 namespace privmap::scenes {

@@ -8,7 +8,7 @@
 #include <map>
 #include <mutex>
 
-#include "privmap/roadmap/input_error.hpp"
+#include "privmap/foundation/input_error.hpp"
 
 namespace privmap::scenes {
 

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "privmap/roadmap/input_error.hpp"
+#include "privmap/foundation/input_error.hpp"
 #include "privmap/scenes/world_builder.hpp"
 
 namespace privmap::scenes {

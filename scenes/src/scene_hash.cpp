@@ -3,7 +3,7 @@
 #include <map>
 #include <stdexcept>
 
-#include "privmap/roadmap/input_error.hpp"
+#include "privmap/foundation/input_error.hpp"
 
 namespace privmap::scenes {
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "privmap/roadmap/input_error.hpp"
-#include "privmap/roadmap/yaml_input.hpp"
+#include "privmap/foundation/input_error.hpp"
+#include "privmap/foundation/yaml_input.hpp"
 #include "privmap/scenes/crowd.hpp"
 #include "privmap/scenes/data_dir.hpp"
 #include "privmap/scenes/scene.hpp"

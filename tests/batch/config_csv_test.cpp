@@ -1,4 +1,4 @@
-#include "privmap/batch/config_csv.hpp"
+#include "privmap/cli/config_csv.hpp"
 
 #include <gtest/gtest.h>
 

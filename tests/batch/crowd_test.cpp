@@ -10,9 +10,10 @@
 
 #include "../test_support.hpp"
 #include "labelled_tiny.hpp"
-#include "privmap/batch/crowd_study.hpp"
-#include "privmap/batch/edge_labeller.hpp"
-#include "privmap/batch/label_file.hpp"
+#include "privmap/crowds/crowd_study.hpp"
+#include "privmap/experiment/crowd_study_folder.hpp"
+#include "privmap/labels/edge_labeller.hpp"
+#include "privmap/labels/label_file.hpp"
 #include "privmap/roadmap/motion_validation.hpp"
 #include "privmap/roadmap/roadmap_builder.hpp"
 #include "privmap/roadmap/state_space.hpp"
@@ -25,8 +26,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-LoadedScene withCrowd(const LoadedScene& environment, const scenes::CrowdSpec& spec) {
-  return LoadedScene::fromScene(sceneWithCrowd(environment.scene, spec), environment.device);
+scenes::LoadedScene withCrowd(const scenes::LoadedScene& environment, const scenes::CrowdSpec& spec) {
+  return scenes::LoadedScene::fromScene(sceneWithCrowd(environment.scene, spec), environment.device);
 }
 
 scenes::CrowdSpec crowdIn(double x_min, double x_max, double y_min, double y_max,
@@ -50,7 +51,7 @@ TEST(CrowdMask, AnEdgeThroughANewPersonIsMaskedAndAnEdgeClearOfEveryoneIsNot) {
   test::TempDir dir;
   const auto file = dir.write("empty.yaml", "robot: " + (test::testData() / "two_link.yaml").string() +
                                                 "\ngroups: [mobile]\nworkspace: {x: [-2, 2], y: [-2, 2]}\n");
-  const LoadedScene environment = LoadedScene::load(file);
+  const scenes::LoadedScene environment = scenes::LoadedScene::load(file);
   const auto checker = environment.checker("mobile");
   std::vector<double> states{-1.5, -1.5, 0, -1.5, 1.5, 0, 1.5, -1.5, 0, 1.5, 1.5, 0,
                              -1.5, 0.0,  0.0};  // vertex 4 where the person will stand
@@ -61,7 +62,7 @@ TEST(CrowdMask, AnEdgeThroughANewPersonIsMaskedAndAnEdgeClearOfEveryoneIsNot) {
   const EdgeEnvelopes envelopes = edgeEnvelopes(graph, checker, 0.05, 0.05, 2);
   EXPECT_TRUE(envelopes.edge_robot[0].contains(Eigen::Vector3d(-1.5, 0.0, 0.4)));
 
-  const LoadedScene crowd = withCrowd(environment, crowdIn(-1.51, -1.49, -0.01, 0.01, 1));
+  const scenes::LoadedScene crowd = withCrowd(environment, crowdIn(-1.51, -1.49, -0.01, 0.01, 1));
   ASSERT_EQ(crowd.scene.humans.size(), 1u);
   const auto crowd_checker = crowd.checker("mobile");
   const CrowdMask mask =
@@ -77,7 +78,7 @@ TEST(CrowdMask, AnEdgeThroughANewPersonIsMaskedAndAnEdgeClearOfEveryoneIsNot) {
 
 /// The work floor with a small base_head roadmap and a crowd of `count` people in its middle.
 struct WorkfloorCrowd {
-  LoadedScene environment = LoadedScene::load(scenes::dataDirectory() / "workfloor.yaml");
+  scenes::LoadedScene environment = scenes::LoadedScene::load(scenes::dataDirectory() / "workfloor.yaml");
   roadmap::ConfigurationChecker checker = environment.checker("base_head");
   roadmap::Roadmap roadmap;
   EdgeEnvelopes envelopes;
@@ -94,7 +95,7 @@ struct WorkfloorCrowd {
 
 TEST(CrowdMask, EqualsCheckingEveryVertexAndEdgeAmongTheCrowd) {
   const WorkfloorCrowd w;
-  const LoadedScene crowd = withCrowd(w.environment, crowdIn(-3.0, 3.0, -2.0, 2.0, 10));
+  const scenes::LoadedScene crowd = withCrowd(w.environment, crowdIn(-3.0, 3.0, -2.0, 2.0, 10));
   const auto checker = crowd.checker("base_head");
   const auto& g = w.roadmap.graph;
   const CrowdMask mask = maskCrowd(g, w.envelopes, checker, crowd.scene.humans, 0.05, 2);
@@ -114,13 +115,13 @@ TEST(CrowdMask, EqualsCheckingEveryVertexAndEdgeAmongTheCrowd) {
   EXPECT_LT(mask.checked_edges, g.edgeCount());  // the boxes spared some motion checks
 }
 
-EdgeLabels labels(const LoadedScene& scene, const roadmap::RoadmapGraph& g, bool occlusion,
+EdgeLabels labels(const scenes::LoadedScene& scene, const roadmap::RoadmapGraph& g, bool occlusion,
                   std::span<const std::uint8_t> active = {}) {
   kernels::VisibilitySettings v;
   v.occlusion = occlusion;
   const auto kernel = scenes::visibilityKernel(scene.scene, scene.device, v);
   const auto checker = scene.checker("base_head");
-  return labelRoadmap(g, EdgeLabeller(checker, kernel, 0.05), 2, nullptr, nullptr, active);
+  return labelRoadmap(g, EdgeLabeller(checker, kernel, 0.05), 2, {}, nullptr, active);
 }
 
 void expectEqualOnOpenEdges(const EdgeLabels& a, const EdgeLabels& b, const CrowdMask& mask) {
@@ -147,7 +148,7 @@ struct BothModels {
   kernels::VisibilityKernel with, without;
   EdgeLabeller on, off;
 
-  explicit BothModels(const LoadedScene& crowd)
+  explicit BothModels(const scenes::LoadedScene& crowd)
       : checker(crowd.checker("base_head")),
         with(scenes::visibilityKernel(crowd.scene, crowd.device, settings(true))),
         without(scenes::visibilityKernel(crowd.scene, crowd.device, settings(false))),
@@ -162,7 +163,7 @@ struct BothModels {
 
 TEST(CrowdLabels, CulledLabelsEqualFullLabellingAndTheSamePeopleAsAFixedScene) {
   const WorkfloorCrowd w;
-  const LoadedScene crowd = withCrowd(w.environment, crowdIn(-2.0, 2.0, -1.5, 1.5, 6));
+  const scenes::LoadedScene crowd = withCrowd(w.environment, crowdIn(-2.0, 2.0, -1.5, 1.5, 6));
   const auto crowd_checker = crowd.checker("base_head");
   const auto& g = w.roadmap.graph;
   const CrowdMask mask = maskCrowd(g, w.envelopes, crowd_checker, crowd.scene.humans, 0.05, 2);
@@ -195,7 +196,7 @@ TEST(CrowdLabels, CulledLabelsEqualFullLabellingAndTheSamePeopleAsAFixedScene) {
   text.replace(text.find(robot), robot.size(),
                "robot: " + (scenes::dataDirectory() / "robots/fetch.yaml").string());
   test::TempDir dir;
-  const LoadedScene fixed = LoadedScene::load(dir.write("fixed.yaml", text));
+  const scenes::LoadedScene fixed = scenes::LoadedScene::load(dir.write("fixed.yaml", text));
   ASSERT_EQ(fixed.scene.regions.size(), crowd.scene.regions.size());
   expectEqualOnOpenEdges(labels(crowd, g, false, active), labels(fixed, g, false), mask);
 }
@@ -203,7 +204,7 @@ TEST(CrowdLabels, CulledLabelsEqualFullLabellingAndTheSamePeopleAsAFixedScene) {
 TEST(CrowdLabels, OcclusionNeverSeesWhatTheOcclusionFreeModelDoesNot) {
   const WorkfloorCrowd w;
   // Twelve people close together: some hide others.
-  const LoadedScene crowd = withCrowd(w.environment, crowdIn(-2.0, 2.0, -1.5, 1.5, 12));
+  const scenes::LoadedScene crowd = withCrowd(w.environment, crowdIn(-2.0, 2.0, -1.5, 1.5, 12));
   const BothModels models(crowd);
   const EdgeLabeller &l_on = models.on, &l_off = models.off;
   auto ws_on = l_on.makeWorkspace();
@@ -232,7 +233,7 @@ TEST(CrowdLabels, OcclusionNeverSeesWhatTheOcclusionFreeModelDoesNot) {
 
 TEST(CrowdQueries, RelabellingEqualsDrawingAgainWithTheOtherModel) {
   const WorkfloorCrowd w;
-  const LoadedScene crowd = withCrowd(w.environment, crowdIn(-3.0, 3.0, -2.0, 2.0, 8));
+  const scenes::LoadedScene crowd = withCrowd(w.environment, crowdIn(-3.0, 3.0, -2.0, 2.0, 8));
   const BothModels models(crowd);
   const EdgeLabeller &l_on = models.on, &l_off = models.off;
   QueryOptions q;
@@ -273,9 +274,11 @@ TEST(CrowdStudy, WritesRunsInstancesAndSummaryWithCrowdColumns) {
   s.instance.threads = 2;
   test::TempDir dir;
   std::vector<std::string> lines;
-  const CrowdStudySummary summary =
-      runCrowdStudy(w.environment, "base_head", w.roadmap, s, dir / "study",
-                    {{"study", "test"}}, [&](const std::string& l) { lines.push_back(l); });
+  Hasher environment_file;
+  environment_file.fileBytes(w.environment.scene.file);
+  const CrowdStudySummary summary = writeCrowdStudy(
+      w.environment, environment_file.digest(), "base_head", w.roadmap, s, dir / "study",
+      {{"study", "test"}}, [&](const std::string& l) { lines.push_back(l); });
   EXPECT_EQ(summary.instances, 4u);
   EXPECT_EQ(lines.size(), 4u);
   EXPECT_EQ(summary.runs, 4u * 3u * 2u * 2u);

@@ -12,13 +12,13 @@
 
 #include "../test_support.hpp"
 #include "labelled_tiny.hpp"
-#include "privmap/batch/edge_labeller.hpp"
-#include "privmap/batch/inspect_visibility.hpp"
-#include "privmap/batch/label_command.hpp"
-#include "privmap/batch/label_file.hpp"
-#include "privmap/batch/loaded_scene.hpp"
-#include "privmap/batch/roadmap_command.hpp"
-#include "privmap/batch/roadmap_io.hpp"
+#include "privmap/labels/edge_labeller.hpp"
+#include "privmap/cli/inspect_visibility.hpp"
+#include "privmap/cli/label_command.hpp"
+#include "privmap/labels/label_file.hpp"
+#include "privmap/scenes/loaded_scene.hpp"
+#include "privmap/cli/export_command.hpp"
+#include "privmap/cli/roadmap_command.hpp"
 #include "privmap/roadmap/roadmap_builder.hpp"
 #include "privmap/roadmap/state_space.hpp"
 #include "privmap/scenes/occluders.hpp"
@@ -47,7 +47,7 @@ std::filesystem::path regionScene(const test::TempDir& dir, const std::string& r
 }
 
 /// A roadmap of two vertices and one edge, built by hand for `group` of the scene.
-roadmap::Roadmap twoVertexRoadmap(const LoadedScene& scene, const std::string& group,
+roadmap::Roadmap twoVertexRoadmap(const scenes::LoadedScene& scene, const std::string& group,
                                   std::vector<double> a, std::vector<double> b) {
   const auto checker = scene.checker(group);
   const auto space = roadmap::GroupStateSpace::fromGroup(*scene.scene.robot, checker.group());
@@ -77,7 +77,7 @@ bool sphereInCone(double y) {
 
 TEST(EdgeLabel, HandBuiltEdgeInFrontOfARegionGetsTheExactViolation) {
   test::TempDir dir;
-  const LoadedScene scene = LoadedScene::load(regionScene(dir));
+  const scenes::LoadedScene scene = scenes::LoadedScene::load(regionScene(dir));
   const auto r = twoVertexRoadmap(scene, "mobile", {0.0, -2.0, 0.0}, {0.0, 2.0, 0.0});
   ASSERT_EQ(r.graph.edgeCount(), 1u);
   ASSERT_DOUBLE_EQ(r.graph.length(0), 4.0);
@@ -90,7 +90,7 @@ TEST(EdgeLabel, HandBuiltEdgeInFrontOfARegionGetsTheExactViolation) {
 
   const auto checker = scene.checker("mobile");
   const auto exact = scenes::visibilityKernel(scene.scene, scene.device, analytic());
-  const EdgeLabels labels = labelRoadmap(r.graph, EdgeLabeller(checker, exact, 0.05), 1, nullptr);
+  const EdgeLabels labels = labelRoadmap(r.graph, EdgeLabeller(checker, exact, 0.05), 1, {});
   ASSERT_EQ(labels.edgeCount(), 1u);
   EXPECT_EQ(labels.segments[0], 80u);
   EXPECT_EQ(labels.violating[0], by_hand);
@@ -102,7 +102,7 @@ TEST(EdgeLabel, HandBuiltEdgeInFrontOfARegionGetsTheExactViolation) {
 
   // The ray bundle may miss the two grazing midpoints, never sees more, and has exposure.
   const auto rays = scenes::visibilityKernel(scene.scene, scene.device, {});
-  const EdgeLabels traced = labelRoadmap(r.graph, EdgeLabeller(checker, rays, 0.05), 1, nullptr);
+  const EdgeLabels traced = labelRoadmap(r.graph, EdgeLabeller(checker, rays, 0.05), 1, {});
   EXPECT_LE(traced.violating[0], 40u);
   EXPECT_GE(traced.violating[0], 38u);
   const MotionMeasures t = traced.measuresOf(0, r.graph.length(0), kernels::kDefaultRayCount);
@@ -111,17 +111,17 @@ TEST(EdgeLabel, HandBuiltEdgeInFrontOfARegionGetsTheExactViolation) {
 
   // Moving the region 3 m further away puts it out of range: nothing is seen.
   test::TempDir far_dir;
-  const LoadedScene far = LoadedScene::load(regionScene(far_dir, "5.5"));
+  const scenes::LoadedScene far = scenes::LoadedScene::load(regionScene(far_dir, "5.5"));
   const auto far_kernel = scenes::visibilityKernel(far.scene, far.device, analytic());
   const auto far_checker = far.checker("mobile");
   const EdgeLabels none =
-      labelRoadmap(r.graph, EdgeLabeller(far_checker, far_kernel, 0.05), 1, nullptr);
+      labelRoadmap(r.graph, EdgeLabeller(far_checker, far_kernel, 0.05), 1, {});
   EXPECT_EQ(none.violating[0], 0u);
   EXPECT_TRUE(none.regionsSeen(0).empty());
 }
 
 /// A small roadmap of the tiny scene's arm (alice and the desk both come into view).
-roadmap::BuildResult tinyArmRoadmap(const LoadedScene& scene, std::size_t vertices) {
+roadmap::BuildResult tinyArmRoadmap(const scenes::LoadedScene& scene, std::size_t vertices) {
   roadmap::RoadmapSettings s;
   s.vertices = vertices;
   s.seed = 5;
@@ -140,13 +140,13 @@ class LabelsVersusInspect : public ::testing::TestWithParam<bool> {};
 TEST_P(LabelsVersusInspect, SampledEdgesEqualARecomputationAtTheMidpoints) {
   const bool use_rays = GetParam();
   const auto file = test::testData() / "tiny_scene.yaml";
-  const LoadedScene scene = LoadedScene::load(file);
+  const scenes::LoadedScene scene = scenes::LoadedScene::load(file);
   const auto built = tinyArmRoadmap(scene, 60);
   const auto& g = built.graph;
   const auto checker = scene.checker("arm");
   const kernels::VisibilitySettings settings = use_rays ? kernels::VisibilitySettings{} : analytic();
   const auto kernel = scenes::visibilityKernel(scene.scene, scene.device, settings);
-  const EdgeLabels labels = labelRoadmap(g, EdgeLabeller(checker, kernel, 0.05), 2, nullptr);
+  const EdgeLabels labels = labelRoadmap(g, EdgeLabeller(checker, kernel, 0.05), 2, {});
 
   // Every 7th edge: its midpoints as a configuration file for `inspect visibility`.
   std::vector<std::size_t> sample;
@@ -203,14 +203,14 @@ INSTANTIATE_TEST_SUITE_P(Models, LabelsVersusInspect, ::testing::Values(false, t
                          [](const auto& info) { return info.param ? "Rays" : "Analytic"; });
 
 TEST(LabelRoadmap, SameBytesForOneAndTwoThreads) {
-  const LoadedScene scene = LoadedScene::load(test::testData() / "tiny_scene.yaml");
+  const scenes::LoadedScene scene = scenes::LoadedScene::load(test::testData() / "tiny_scene.yaml");
   const auto built = tinyArmRoadmap(scene, 150);
   const auto checker = scene.checker("arm");
   const auto kernel = scenes::visibilityKernel(scene.scene, scene.device, {});
   const EdgeLabeller labeller(checker, kernel, 0.05);
   LabelStats one_stats, two_stats;
-  const EdgeLabels one = labelRoadmap(built.graph, labeller, 1, nullptr, &one_stats);
-  const EdgeLabels two = labelRoadmap(built.graph, labeller, 2, nullptr, &two_stats);
+  const EdgeLabels one = labelRoadmap(built.graph, labeller, 1, {}, &one_stats);
+  const EdgeLabels two = labelRoadmap(built.graph, labeller, 2, {}, &two_stats);
   EXPECT_EQ(one, two);
   LabelInfo info;
   info.resolution = 0.05;
@@ -223,7 +223,7 @@ TEST(LabelRoadmap, SameBytesForOneAndTwoThreads) {
 }
 
 TEST(LabelFile, RoundTripsAndRefusesEveryCorruption) {
-  const LoadedScene scene = LoadedScene::load(test::testData() / "tiny_scene.yaml");
+  const scenes::LoadedScene scene = scenes::LoadedScene::load(test::testData() / "tiny_scene.yaml");
   const auto built = tinyArmRoadmap(scene, 40);
   const auto checker = scene.checker("arm");
   const auto kernel = scenes::visibilityKernel(scene.scene, scene.device, {});
@@ -234,7 +234,7 @@ TEST(LabelFile, RoundTripsAndRefusesEveryCorruption) {
   info.resolution = 0.05;
   info.regions = {"alice", "desk"};
   const EdgeLabels labels =
-      labelRoadmap(built.graph, EdgeLabeller(checker, kernel, 0.05), 2, nullptr);
+      labelRoadmap(built.graph, EdgeLabeller(checker, kernel, 0.05), 2, {});
   const std::string bytes = serializeLabels(info, labels);
   EXPECT_EQ(bytes.size() % 8, 0u);
 
@@ -295,8 +295,8 @@ TEST(LabelCommand, WritesTheFileAndOneSummaryLine) {
                         "(rays 1024, occlusion on, ", " bytes/edge -> "})
     EXPECT_NE(t.line.find(f), std::string::npos) << f << " not in " << t.line;
 
-  const LoadedScene scene = LoadedScene::load(t.scene);
-  const roadmap::Roadmap r = loadRoadmapFor(t.roadmap, scene, "arm");
+  const scenes::LoadedScene scene = scenes::LoadedScene::load(t.scene);
+  const roadmap::Roadmap r = scenes::loadRoadmapFor(t.roadmap, scene, "arm");
   const LabelFile l = loadLabels(t.labels);
   requireLabelsForRoadmap(l, t.labels.string(), r, t.roadmap.string());
   requireLabelsForScene(l, t.labels.string(), scenes::visibilityHash(scene.scene, l.info.visibility),
@@ -311,7 +311,7 @@ TEST(LabelCommand, WritesTheFileAndOneSummaryLine) {
 TEST(LabelCommand, LabelsOfAnotherRoadmapOrSceneAreRefused) {
   const test::LabelledTiny t;
   const LabelFile l = loadLabels(t.labels);
-  const LoadedScene scene = LoadedScene::load(t.scene);
+  const scenes::LoadedScene scene = scenes::LoadedScene::load(t.scene);
 
   // Another roadmap of the same scene (another seed).
   RoadmapCommandOptions r;
@@ -323,7 +323,7 @@ TEST(LabelCommand, LabelsOfAnotherRoadmapOrSceneAreRefused) {
   r.output = t.dir / "other.roadmap";
   std::ostringstream ignored;
   buildRoadmapCommand(r, ignored);
-  const roadmap::Roadmap other = loadRoadmap(r.output);
+  const roadmap::Roadmap other = roadmap::loadRoadmap(r.output);
   test::expectInputError(
       [&] { requireLabelsForRoadmap(l, t.labels.string(), other, r.output.string()); },
       {t.labels.string(), "roadmap checksum", r.output.string(), "privmap label"});
@@ -332,7 +332,7 @@ TEST(LabelCommand, LabelsOfAnotherRoadmapOrSceneAreRefused) {
   std::string text = test::readAll(t.scene);
   text += "  - {name: extra, center: [0.0, 1.5, 1.0], radius: 0.3}\n";
   const auto moved = t.dir.write("moved.yaml", text);
-  const LoadedScene moved_scene = LoadedScene::load(moved);
+  const scenes::LoadedScene moved_scene = scenes::LoadedScene::load(moved);
   test::expectInputError(
       [&] {
         requireLabelsForScene(l, t.labels.string(),
@@ -361,7 +361,7 @@ TEST(LabelCommand, LabelsOfAnotherRoadmapOrSceneAreRefused) {
 
 TEST(Export, LabelsAddViolationExposureAndSeenLengthsPerEdge) {
   const test::LabelledTiny t;
-  const roadmap::Roadmap r = loadRoadmap(t.roadmap);
+  const roadmap::Roadmap r = roadmap::loadRoadmap(t.roadmap);
   const LabelFile l = loadLabels(t.labels);
 
   ExportOptions o{t.roadmap, "json", t.dir / "r.json", t.labels};

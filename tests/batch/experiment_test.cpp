@@ -2,7 +2,7 @@
 // per-field merging, crowd studies, and a one-line error naming file, line and field for every
 // bad input.
 
-#include "privmap/batch/experiment.hpp"
+#include "privmap/experiment/experiment.hpp"
 
 #include <gtest/gtest.h>
 

@@ -7,8 +7,8 @@
 #include <string>
 
 #include "../test_support.hpp"
-#include "privmap/batch/label_command.hpp"
-#include "privmap/batch/roadmap_command.hpp"
+#include "privmap/cli/label_command.hpp"
+#include "privmap/cli/roadmap_command.hpp"
 
 namespace privmap::test {
 

@@ -3,7 +3,7 @@
 // path costs and solvable queries on the same roadmap, the objective's V bit-identical to the
 // cached labels, and every weighting paying the visibility of every edge.
 
-#include "privmap/batch/ompl_privacy_baseline.hpp"
+#include "privmap/bench/ompl_privacy_baseline.hpp"
 
 #include <gtest/gtest.h>
 #include <ompl/base/ScopedState.h>
@@ -15,10 +15,10 @@
 #include <string>
 
 #include "../test_support.hpp"
-#include "privmap/batch/loaded_scene.hpp"
+#include "privmap/scenes/loaded_scene.hpp"
 #include "privmap/roadmap/graph_search.hpp"
 #include "privmap/roadmap/ompl_adapters.hpp"
-#include "privmap/roadmap/privacy_cost.hpp"
+#include "privmap/labels/privacy_cost.hpp"
 #include "privmap/roadmap/roadmap_builder.hpp"
 #include "privmap/roadmap/state_space.hpp"
 #include "privmap/scenes/occluders.hpp"
@@ -31,7 +31,7 @@ constexpr double kWeights[] = {1.0, 2.0, 10.0, -2.0, -10.0};
 
 /// The tiny scene's arm with its visibility kernel (rays, occlusion on) and a labeller.
 struct TinyArm {
-  LoadedScene scene = LoadedScene::load(test::testData() / "tiny_scene.yaml");
+  scenes::LoadedScene scene = scenes::LoadedScene::load(test::testData() / "tiny_scene.yaml");
   roadmap::ConfigurationChecker checker = scene.checker("arm");
   kernels::VisibilityKernel kernel = scenes::visibilityKernel(scene.scene, scene.device, {});
   EdgeLabeller labeller{checker, kernel, 0.05};
@@ -66,7 +66,7 @@ TEST(OmplPrivacyBaseline, SameCostsAsPrivmapOnRandomQueries) {
   ASSERT_GT(g.edgeCount(), g.vertexCount());
 
   // privmap: label once, then per weight a pass of privacyCosts and Dijkstra.
-  const EdgeLabels labels = labelRoadmap(g, arm.labeller, 2, nullptr);
+  const EdgeLabels labels = labelRoadmap(g, arm.labeller, 2, {});
   const std::vector<double> v = violations(g, labels, arm.labeller.bundleRays());
   double seen = 0.0;
   for (const double x : v) seen += x;
@@ -113,7 +113,7 @@ TEST(OmplPrivacyBaseline, SameCostsAsPrivmapOnRandomQueries) {
     RecordProperty("w" + std::to_string(k) + "_weighting_s", std::to_string(r.weighting_seconds));
     RecordProperty("w" + std::to_string(k) + "_search_s", std::to_string(r.search_seconds));
 
-    roadmap::privacyCosts(w, lengths, v, costs);
+    batch::privacyCosts(w, lengths, v, costs);
     for (std::size_t i = 0; i < queries.size(); ++i) {
       SCOPED_TRACE("query " + std::to_string(i));
       const roadmap::SearchLink start[] = {{queries[i].start, 0.0}};

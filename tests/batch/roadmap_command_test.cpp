@@ -1,6 +1,7 @@
 // `privmap roadmap` / `privmap export` as functions: files, summary, refusals, progress.
 
-#include "privmap/batch/roadmap_command.hpp"
+#include "privmap/cli/export_command.hpp"
+#include "privmap/cli/roadmap_command.hpp"
 
 #include <gtest/gtest.h>
 #include <tbb/parallel_for.h>
@@ -9,8 +10,8 @@
 #include <sstream>
 
 #include "../test_support.hpp"
-#include "privmap/batch/progress.hpp"
-#include "privmap/batch/roadmap_io.hpp"
+#include "privmap/cli/progress_bar.hpp"
+#include "privmap/scenes/loaded_scene.hpp"
 
 namespace privmap::batch {
 namespace {
@@ -59,7 +60,7 @@ TEST(RoadmapCommand, WritesAFileAndPrintsOneSummaryLine) {
        {"roadmap mobile: 300 vertices", " edges, 1 component (largest 300 = 100.0%)", "mean degree",
         "(parallel, ", "-> "})
     EXPECT_NE(line.find(f), std::string::npos) << f << " not in " << line;
-  const auto r = loadRoadmap(dir / "r.roadmap");
+  const auto r = roadmap::loadRoadmap(dir / "r.roadmap");
   EXPECT_EQ(r.graph.vertexCount(), 300u);
   EXPECT_EQ(r.info.group, "mobile");
   EXPECT_EQ(r.info.joints, (std::vector<std::string>{"base_x", "base_y", "base_yaw"}));
@@ -102,7 +103,7 @@ TEST(RoadmapCommand, OmplBuilderWritesTheSameKindOfFile) {
   o.vertices = 150;
   const auto s = buildRoadmapCommand(o, out);
   EXPECT_NE(out.str().find("(ompl, 1 thread)"), std::string::npos) << out.str();
-  const auto r = loadRoadmap(dir / "r.roadmap");
+  const auto r = roadmap::loadRoadmap(dir / "r.roadmap");
   EXPECT_EQ(r.info.builder, roadmap::BuilderKind::Ompl);
   EXPECT_EQ(r.graph.vertexCount(), 150u);
   EXPECT_EQ(r.graph.edgeCount(), s.edges);
@@ -112,12 +113,12 @@ TEST(RoadmapIo, LaterStagesRefuseARoadmapOfAnotherSceneOrGroup) {
   test::TempDir dir;
   std::ostringstream out;
   buildRoadmapCommand(options(dir), out);
-  const LoadedScene same = LoadedScene::load(tinyScene(dir));
-  EXPECT_NO_THROW(loadRoadmapFor(dir / "r.roadmap", same, "mobile"));
-  test::expectInputError([&] { loadRoadmapFor(dir / "r.roadmap", same, "arm"); },
+  const scenes::LoadedScene same = scenes::LoadedScene::load(tinyScene(dir));
+  EXPECT_NO_THROW(scenes::loadRoadmapFor(dir / "r.roadmap", same, "mobile"));
+  test::expectInputError([&] { scenes::loadRoadmapFor(dir / "r.roadmap", same, "arm"); },
                          {"r.roadmap", "tiny.yaml", "group", "'mobile'", "'arm'"});
-  const LoadedScene moved = LoadedScene::load(tinyScene(dir, "0.3"));  // the block moved
-  test::expectInputError([&] { loadRoadmapFor(dir / "r.roadmap", moved, "mobile"); },
+  const scenes::LoadedScene moved = scenes::LoadedScene::load(tinyScene(dir, "0.3"));  // the block moved
+  test::expectInputError([&] { scenes::loadRoadmapFor(dir / "r.roadmap", moved, "mobile"); },
                          {"r.roadmap", "tiny.yaml", "scene hash", "rebuild"});
 }
 
@@ -126,18 +127,18 @@ TEST(RoadmapIo, MissingCorruptAndTruncatedFilesAreRefused) {
   std::ostringstream out;
   buildRoadmapCommand(options(dir), out);
   const std::string good = readAll(dir / "r.roadmap");
-  test::expectInputError([&] { loadRoadmap(dir / "absent.roadmap"); },
+  test::expectInputError([&] { roadmap::loadRoadmap(dir / "absent.roadmap"); },
                          {"absent.roadmap", "cannot open"});
   dir.write("short.roadmap", good.substr(0, good.size() / 2));
-  test::expectInputError([&] { loadRoadmap(dir / "short.roadmap"); },
+  test::expectInputError([&] { roadmap::loadRoadmap(dir / "short.roadmap"); },
                          {"short.roadmap", "truncated"});
   std::string flipped = good;
   flipped[good.size() / 2] = static_cast<char>(flipped[good.size() / 2] ^ 0x10);
   { std::ofstream(dir / "bad.roadmap", std::ios::binary) << flipped; }
-  test::expectInputError([&] { loadRoadmap(dir / "bad.roadmap"); },
+  test::expectInputError([&] { roadmap::loadRoadmap(dir / "bad.roadmap"); },
                          {"bad.roadmap", "checksum", "corrupt"});
   dir.write("scene.roadmap", readAll(tinyScene(dir)));
-  test::expectInputError([&] { loadRoadmap(dir / "scene.roadmap"); },
+  test::expectInputError([&] { roadmap::loadRoadmap(dir / "scene.roadmap"); },
                          {"scene.roadmap", "not a privmap roadmap"});
 }
 
@@ -147,7 +148,7 @@ TEST(Export, GraphmlAndJsonCarryEveryVertexAndEdge) {
   auto o = options(dir);
   o.vertices = 40;
   buildRoadmapCommand(o, out);
-  const auto r = loadRoadmap(dir / "r.roadmap");
+  const auto r = roadmap::loadRoadmap(dir / "r.roadmap");
 
   exportCommand({dir / "r.roadmap", "json", dir / "r.json", {}});
   const auto j = nlohmann::json::parse(readAll(dir / "r.json"));

@@ -1,7 +1,7 @@
 // `privmap run` on a miniature experiment: every stage end to end, the cache (nothing changed,
 // a weight changed, the crowd changed), a failure that keeps finished stages, the figures.
 
-#include "privmap/batch/run_command.hpp"
+#include "privmap/experiment/run_command.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 
 #include "../test_support.hpp"
 #include "labelled_tiny.hpp"
-#include "privmap/batch/python_scripts.hpp"
+#include "privmap/experiment/python_scripts.hpp"
 #include "privmap/scenes/data_dir.hpp"
 
 namespace privmap::batch {

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "../test_support.hpp"
-#include "privmap/batch/loaded_scene.hpp"
+#include "privmap/scenes/loaded_scene.hpp"
 #include "privmap/roadmap/connection_strategy.hpp"
 #include "privmap/roadmap/roadmap_builder.hpp"
 #include "privmap/roadmap/state_space.hpp"
@@ -29,7 +29,7 @@ TEST_P(ShippedRoadmap, EdgesHoldAtHalfResolutionAndBytesDoNotDependOnThreads) {
   if (!fetchAssetsPresent())
     GTEST_SKIP() << "Fetch URDF, allowed collisions or human mesh not generated yet";
   const auto [file, group] = GetParam();
-  const LoadedScene scene = LoadedScene::load(scenes::dataDirectory() / file);
+  const scenes::LoadedScene scene = scenes::LoadedScene::load(scenes::dataDirectory() / file);
   const auto checker = scene.checker(group);
   roadmap::RoadmapSettings settings;
   settings.vertices = 150;

@@ -1,7 +1,7 @@
 // `privmap sweep`: plain shortest paths at w = 1, the paper's monotonicity, determinism, the
 // folder's files, and every refusal.
 
-#include "privmap/batch/sweep_command.hpp"
+#include "privmap/cli/sweep_command.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,10 +13,10 @@
 
 #include "../test_support.hpp"
 #include "labelled_tiny.hpp"
-#include "privmap/batch/label_file.hpp"
-#include "privmap/batch/roadmap_io.hpp"
-#include "privmap/batch/sweep_outputs.hpp"
-#include "privmap/roadmap/privacy_cost.hpp"
+#include "privmap/labels/label_file.hpp"
+#include "privmap/scenes/loaded_scene.hpp"
+#include "privmap/sweep/sweep_outputs.hpp"
+#include "privmap/labels/privacy_cost.hpp"
 
 namespace privmap::batch {
 namespace {
@@ -83,7 +83,7 @@ TEST(Sweep, QueryVerticesAtWeightOneGivePlainShortestPaths) {
   ASSERT_EQ(runs.rows.size(), 30u * 3u);
 
   // Floyd–Warshall on the roadmap's lengths: an independent shortest-path answer.
-  const roadmap::Roadmap r = loadRoadmap(t.roadmap);
+  const roadmap::Roadmap r = roadmap::loadRoadmap(t.roadmap);
   const auto& g = r.graph;
   const std::size_t n = g.vertexCount();
   const double inf = std::numeric_limits<double>::infinity();
@@ -177,7 +177,7 @@ TEST(Sweep, SameBytesForOneAndTwoThreadsAndTheFolderHasEveryFile) {
   EXPECT_TRUE(std::filesystem::exists(one.output / "timings.csv"));
 
   EXPECT_NE(out.str().find("sweep: 30 queries x 7 weights"), std::string::npos) << out.str();
-  EXPECT_EQ(line.queries, 30u);
+  EXPECT_EQ(line.run.queries.size(), 30u);
   const Runs runs(test::readAll(one.output / "runs.csv"));
   EXPECT_EQ(runs.header,
             (std::vector<std::string>{"query", "weight", "solved", "violation_fraction", "length",
@@ -187,7 +187,7 @@ TEST(Sweep, SameBytesForOneAndTwoThreadsAndTheFolderHasEveryFile) {
 
   const json manifest = json::parse(test::readAll(one.output / "manifest.json"));
   EXPECT_EQ(manifest["command"], "privmap sweep (test)");
-  EXPECT_EQ(manifest["inputs"]["roadmap"]["checksum"], loadRoadmap(t.roadmap).checksum.hex());
+  EXPECT_EQ(manifest["inputs"]["roadmap"]["checksum"], roadmap::loadRoadmap(t.roadmap).checksum.hex());
   EXPECT_EQ(manifest["inputs"]["labels"]["checksum"], loadLabels(t.labels).checksum.hex());
   EXPECT_EQ(manifest["inputs"]["labels"]["model"], "rays");
   EXPECT_EQ(manifest["settings"]["seed"], 4);
@@ -197,7 +197,7 @@ TEST(Sweep, SameBytesForOneAndTwoThreadsAndTheFolderHasEveryFile) {
   EXPECT_GT(manifest["machine"]["logical_cores"].get<int>(), 0);
 
   // Each saved path runs start → roadmap vertices → goal along roadmap edges.
-  const roadmap::Roadmap r = loadRoadmap(t.roadmap);
+  const roadmap::Roadmap r = roadmap::loadRoadmap(t.roadmap);
   std::istringstream paths(test::readAll(one.output / "paths.jsonl"));
   std::size_t lines = 0;
   for (std::string text; std::getline(paths, text); ++lines) {
@@ -216,7 +216,7 @@ TEST(Sweep, SameBytesForOneAndTwoThreadsAndTheFolderHasEveryFile) {
 
 TEST(Sweep, AQueryThatCannotConnectIsReportedUnsolved) {
   const test::LabelledTiny t;
-  const roadmap::Roadmap r = loadRoadmap(t.roadmap);
+  const roadmap::Roadmap r = roadmap::loadRoadmap(t.roadmap);
   const LabelFile l = loadLabels(t.labels);
   const EdgeMeasures edges(r.graph, l.labels, l.info.bundleRays());
   std::vector<SweepQuery> queries(2);
@@ -242,7 +242,7 @@ TEST(Sweep, AQueryThatCannotConnectIsReportedUnsolved) {
 
 TEST(Sweep, BlockedEdgesAreNeverTaken) {
   const test::LabelledTiny t({}, 80);
-  const roadmap::Roadmap r = loadRoadmap(t.roadmap);
+  const roadmap::Roadmap r = roadmap::loadRoadmap(t.roadmap);
   const LabelFile l = loadLabels(t.labels);
   const EdgeMeasures edges(r.graph, l.labels, l.info.bundleRays());
   std::vector<SweepQuery> queries;

@@ -4,8 +4,8 @@
 #include <sstream>
 
 #include "../test_support.hpp"
-#include "privmap/batch/bench_visibility.hpp"
-#include "privmap/batch/inspect_visibility.hpp"
+#include "privmap/bench/bench_visibility.hpp"
+#include "privmap/cli/inspect_visibility.hpp"
 
 namespace privmap::batch {
 namespace {

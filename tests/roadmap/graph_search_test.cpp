@@ -13,7 +13,7 @@
 #include <random>
 #include <string>
 
-#include "privmap/roadmap/privacy_cost.hpp"
+#include "privmap/labels/privacy_cost.hpp"
 
 namespace privmap::roadmap {
 namespace {
@@ -282,7 +282,7 @@ TEST(ShortestPathSearch, LengthCostsGiveShortestPaths) {
   const std::vector<double> lengths = lengthCosts(g);
   std::vector<double> violations(g.edgeCount(), 0.0), costs(g.edgeCount());
   for (std::size_t e = 0; e < g.edgeCount(); ++e) violations[e] = 0.5 * g.length(e);
-  privacyCosts(1.0, lengths, violations, costs);
+  batch::privacyCosts(1.0, lengths, violations, costs);
   std::vector<double> d(n * n, kInf);
   for (std::size_t v = 0; v < n; ++v) {
     d[v * n + v] = 0.0;
@@ -322,7 +322,7 @@ TEST(ShortestPathSearch, PrivacyWeightsChooseTheirRoutes) {
     const auto& unseen = short_is_seen ? long_route : short_route;
     for (const double w : {1.0, -1.0, 2.0, 5.0, -2.0, -5.0}) {
       SCOPED_TRACE("w=" + std::to_string(w) + (short_is_seen ? ", short seen" : ", long seen"));
-      privacyCosts(w, lengths, violations, costs);
+      batch::privacyCosts(w, lengths, violations, costs);
       const PathResult r = search.search(costs, start, goal);
       ASSERT_TRUE(r.found);
       EXPECT_EQ(r.vertices, std::abs(w) == 1.0 ? short_route : w > 1.0 ? unseen : seen);

@@ -7,7 +7,7 @@
 #include <cstring>
 
 #include "../test_support.hpp"
-#include "privmap/roadmap/content_hash.hpp"
+#include "privmap/foundation/content_hash.hpp"
 #include "privmap/roadmap/roadmap_graph.hpp"
 
 namespace privmap::roadmap {

@@ -18,18 +18,12 @@
 #include <string_view>
 
 #include "privmap/roadmap/configuration_checker.hpp"
-#include "privmap/roadmap/content_hash.hpp"
+#include "privmap/foundation/content_hash.hpp"
+#include "privmap/foundation/progress.hpp"
 #include "privmap/roadmap/roadmap_file.hpp"
 #include "privmap/roadmap/roadmap_settings.hpp"
 
 namespace privmap::roadmap {
-
-/// Progress callbacks; `advance` may be called from any worker thread at once.
-struct BuildProgress {
-  std::function<void(std::string_view phase, std::uint64_t total)> begin;
-  std::function<void(std::uint64_t amount)> advance;
-  std::function<void()> end;
-};
 
 struct BuildStats {
   double seconds = 0.0;               ///< whole build
@@ -53,6 +47,6 @@ struct BuildResult {
 /// InputError for N < 2, a non-positive resolution, unbounded variables, or a group in which
 /// no valid state turns up.
 BuildResult buildRoadmap(const ConfigurationChecker& checker, const RoadmapSettings& settings,
-                         const ContentHash& scene_hash, const BuildProgress& progress = {});
+                         const ContentHash& scene_hash, const Progress& progress = {});
 
 }  // namespace privmap::roadmap

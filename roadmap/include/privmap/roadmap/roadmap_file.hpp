@@ -15,11 +15,12 @@
 // The thread count and timings are not stored: equal settings give equal bytes.
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include "privmap/roadmap/content_hash.hpp"
+#include "privmap/foundation/content_hash.hpp"
 #include "privmap/roadmap/roadmap_graph.hpp"
 #include "privmap/roadmap/roadmap_settings.hpp"
 
@@ -62,5 +63,14 @@ Roadmap parseRoadmap(std::string_view bytes, const std::string& label);
 void requireRoadmapMatches(const Roadmap& roadmap, const std::string& roadmap_label,
                            const ContentHash& scene_hash, const std::string& scene_label,
                            const std::string& group);
+
+/// Writes the roadmap file atomically; returns its size in bytes. Throws std::runtime_error
+/// naming the path when it cannot be written.
+std::size_t saveRoadmap(const std::filesystem::path& file, const RoadmapInfo& info,
+                        const RoadmapGraph& graph);
+
+/// Reads and checks a roadmap file (InputError for a missing, corrupt, truncated or
+/// wrong-version file).
+Roadmap loadRoadmap(const std::filesystem::path& file);
 
 }  // namespace privmap::roadmap

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "privmap/kernels/visibility.hpp"
-#include "privmap/roadmap/content_hash.hpp"
+#include "privmap/foundation/content_hash.hpp"
 #include "privmap/scenes/scene.hpp"
 
 namespace privmap::scenes {

@@ -1,0 +1,22 @@
+# The privmap executable: one file per subcommand, progress bars, JSON printing. privmap_cli
+# holds everything but main() so the tests can call the commands; neither is installed as a
+# library.
+privmap_add_library(cli PRIVATE_TARGET
+  src/progress_bar.cpp
+  src/json_output.cpp
+  src/config_csv.cpp
+  src/group_rows.cpp
+  src/inspect.cpp
+  src/inspect_visibility.cpp
+  src/roadmap_command.cpp
+  src/export_command.cpp
+  src/label_command.cpp
+  src/sweep_command.cpp
+  src/allowed_collisions_io.cpp
+)
+target_link_libraries(privmap_cli PUBLIC privmap::experiment privmap::bench)
+
+add_executable(privmap src/main.cpp)
+target_link_libraries(privmap PRIVATE privmap_cli CLI11::CLI11 privmap_warnings)
+# build/privmap, where the README's commands expect it.
+set_target_properties(privmap PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")

@@ -1,0 +1,70 @@
+#include "privmap/cli/roadmap_command.hpp"
+
+#include <chrono>
+#include <sstream>
+
+#include "privmap/foundation/atomic_file.hpp"
+#include "privmap/scenes/loaded_scene.hpp"
+#include "privmap/cli/progress_bar.hpp"
+#include "privmap/foundation/text_format.hpp"
+#include "privmap/foundation/input_error.hpp"
+#include "privmap/scenes/scene_hash.hpp"
+
+namespace privmap::batch {
+
+std::string RoadmapSummary::line() const {
+  std::ostringstream s;
+  const double share =
+      vertices ? 100.0 * static_cast<double>(largest_component) / static_cast<double>(vertices)
+               : 0.0;
+  s << "roadmap " << group << ": " << vertices << " vertices, " << edges << " edges, " << components
+    << (components == 1 ? " component" : " components") << " (largest " << largest_component
+    << " = " << fixed(share, 1) << "%), mean degree " << fixed(mean_degree, 2) << ", "
+    << fixed(seconds, 1) << " s (" << builder << ", " << threads
+    << (threads == 1 ? " thread" : " threads") << ")";
+  if (!output.empty()) s << " -> " << output.string();
+  return s.str();
+}
+
+RoadmapSummary summarize(const roadmap::RoadmapGraph& graph) {
+  RoadmapSummary s;
+  const roadmap::Components c = roadmap::connectedComponents(graph);
+  s.vertices = graph.vertexCount();
+  s.edges = graph.edgeCount();
+  s.components = c.count;
+  s.largest_component = c.largest;
+  s.mean_degree =
+      s.vertices ? 2.0 * static_cast<double>(s.edges) / static_cast<double>(s.vertices) : 0.0;
+  return s;
+}
+
+RoadmapSummary buildRoadmapCommand(const RoadmapCommandOptions& options, std::ostream& out) {
+  roadmap::RoadmapSettings settings;
+  if (options.vertices) {
+    if (*options.vertices < 2)
+      throw InputError("--vertices: a roadmap needs at least 2 vertices, found " +
+                       std::to_string(*options.vertices));
+    settings.vertices = *options.vertices;
+  }
+  settings.seed = options.seed;
+  settings.builder = roadmap::parseBuilder(options.builder);
+  settings.threads = options.threads;
+
+  const scenes::LoadedScene scene = scenes::LoadedScene::load(options.scene);
+  const roadmap::ConfigurationChecker checker = scene.checker(options.group);
+  const ContentHash hash = scenes::validityHash(scene.scene, options.group);
+  const auto result = roadmap::buildRoadmap(checker, settings, hash, progressBars(options.quiet));
+
+  RoadmapSummary summary = summarize(result.graph);
+  summary.file_bytes = roadmap::saveRoadmap(options.output, result.info, result.graph);
+  summary.group = options.group;
+  summary.builder = std::string(roadmap::builderName(settings.builder));
+  summary.threads = result.stats.threads;
+  summary.seconds = result.stats.seconds;
+  summary.output = options.output;
+  out << summary.line() << '\n';
+  return summary;
+}
+
+
+}  // namespace privmap::batch

@@ -1,0 +1,325 @@
+#include "privmap/crowds/crowd_instance.hpp"
+#include "privmap/foundation/stopwatch.hpp"
+#include "privmap/foundation/thread_arena.hpp"
+
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+#include <chrono>
+
+#include "privmap/kernels/kinematic_tree.hpp"
+#include "privmap/roadmap/motion_validation.hpp"
+#include "privmap/roadmap/state_space.hpp"
+#include "privmap/scenes/crowd.hpp"
+#include "privmap/scenes/mesh_loader.hpp"
+#include "privmap/scenes/occluders.hpp"
+#include "privmap/scenes/scene_hash.hpp"
+
+namespace privmap::batch {
+
+namespace {
+
+using Box = Eigen::AlignedBox3d;
+
+
+/// FK scratch for the envelopes.
+struct PoseScratch {
+  roadmap::ConfigurationChecker::Workspace ws;
+  std::vector<double> q;
+};
+
+/// Grows `box` by every robot sphere at group configuration q.
+void placeRobot(const roadmap::ConfigurationChecker& checker,
+                roadmap::ConfigurationChecker::Workspace& ws, std::span<const double> q,
+                Box& box) {
+  checker.toFull(q, ws.full);
+  kernels::forwardKinematics(checker.robot().tree(), ws.full.data(), ws.link_poses.data());
+  const auto& spheres = checker.robot().spheres();
+  kernels::placeSpheres(spheres, ws.link_poses.data(), ws.spheres);
+  for (std::size_t i = 0; i < spheres.size(); ++i) {
+    const Eigen::Vector3d c(ws.spheres.x[i], ws.spheres.y[i], ws.spheres.z[i]);
+    const Eigen::Vector3d r = Eigen::Vector3d::Constant(ws.spheres.r[i]);
+    box.extend(c - r);
+    box.extend(c + r);
+  }
+}
+
+Box personBox(const scenes::Human& h) {
+  Box box;
+  for (const Eigen::Vector3f& v : scenes::loadMeshCached(h.mesh).vertices)
+    box.extend(h.pose * (h.scale * v.cast<double>()));
+  return box;
+}
+
+bool meetsAny(const Box& box, const std::vector<Box>& others) {
+  for (const Box& o : others)
+    if (box.intersects(o)) return true;
+  return false;
+}
+
+/// The motion check of the roadmap (the same interior states as roadmap::motionValid), but only
+/// states whose robot box meets a person's are checked in full: the environment was valid
+/// everywhere along the edge when the roadmap was built, so only the new people can block it.
+bool motionClearOfPeople(const roadmap::ConfigurationChecker& checker,
+                         roadmap::MotionWorkspace& ws, std::span<const double> a,
+                         std::span<const double> b, double length, double resolution,
+                         const std::vector<Box>& people) {
+  const std::size_t n = roadmap::motionSegments(length, resolution);
+  const double inv = 1.0 / static_cast<double>(n);
+  for (std::size_t i = 1; i < n; ++i) {
+    roadmap::interpolate(a, b, static_cast<double>(i) * inv, ws.q);
+    Box robot;
+    placeRobot(checker, ws.checker, ws.q, robot);
+    if (meetsAny(robot, people) && !checker.isValid(ws.q, ws.checker)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+EdgeEnvelopes edgeEnvelopes(const roadmap::RoadmapGraph& graph,
+                            const roadmap::ConfigurationChecker& checker,
+                            double motion_resolution, double label_resolution,
+                            std::size_t threads) {
+  EdgeEnvelopes e;
+  e.vertex_robot.resize(graph.vertexCount());
+  e.edge_robot.resize(graph.edgeCount());
+  e.edge_camera.resize(graph.edgeCount());
+  tbb::enumerable_thread_specific<PoseScratch> scratch([&] {
+    return PoseScratch{checker.makeWorkspace(), std::vector<double>(graph.dimension())};
+  });
+  runWithThreads(threads, [&] {
+    tbb::parallel_for(std::size_t{0}, graph.vertexCount(), [&](std::size_t v) {
+      placeRobot(checker, scratch.local().ws, graph.state(v), e.vertex_robot[v]);
+    });
+  });
+  runWithThreads(threads, [&] {
+    tbb::parallel_for(std::size_t{0}, graph.edgeCount(), [&](std::size_t edge) {
+      PoseScratch& s = scratch.local();
+      const auto a = graph.state(graph.source(edge)), b = graph.state(graph.target(edge));
+      const double length = graph.length(edge);
+      // Every state the motion check visits, endpoints included.
+      const std::size_t n = roadmap::motionSegments(length, motion_resolution);
+      Box robot;
+      for (std::size_t i = 0; i <= n; ++i) {
+        roadmap::interpolate(a, b, static_cast<double>(i) / static_cast<double>(n), s.q);
+        placeRobot(checker, s.ws, s.q, robot);
+      }
+      e.edge_robot[edge] = robot;
+    });
+  });
+  // The camera at every midpoint the labeller visits (FK once, kept for labelling).
+  e.midpoints = midpointPoses(graph, checker, label_resolution, threads);
+  runWithThreads(threads, [&] {
+    tbb::parallel_for(std::size_t{0}, graph.edgeCount(), [&](std::size_t edge) {
+      Box camera;
+      for (std::uint64_t i = e.midpoints.offsets[edge]; i < e.midpoints.offsets[edge + 1]; ++i)
+        camera.extend(e.midpoints.apex[i]);
+      e.edge_camera[edge] = camera;
+    });
+  });
+  return e;
+}
+
+CrowdLabels labelCrowd(const roadmap::RoadmapGraph& graph, const EdgeEnvelopes& envelopes,
+                       std::span<const std::uint8_t> active, const EdgeLabeller& with_occlusion,
+                       const EdgeLabeller& without_occlusion, std::size_t threads) {
+  CrowdLabels l;
+  l.without_occlusion = labelRoadmap(graph, without_occlusion, threads, {}, &l.stats_without,
+                                     active, &envelopes.midpoints);
+  std::vector<std::uint8_t> seen(graph.edgeCount(), 0);
+  for (std::size_t e = 0; e < seen.size(); ++e) seen[e] = l.without_occlusion.violating[e] > 0;
+  l.with_occlusion = labelRoadmap(graph, with_occlusion, threads, {}, &l.stats_with, seen,
+                                  &envelopes.midpoints);
+  return l;
+}
+
+scenes::Scene sceneWithCrowd(const scenes::Scene& environment, const scenes::CrowdSpec& crowd) {
+  scenes::Scene s = environment;
+  for (scenes::Human& h :
+       scenes::generateCrowd(crowd, environment.humans, environment.file.string() + ": crowd",
+                             environment.obstacles))
+    s.humans.push_back(std::move(h));
+  s.regions.clear();
+  for (std::size_t i = 0; i < s.humans.size(); ++i) {
+    const scenes::Human& h = s.humans[i];
+    s.regions.push_back({h.name, h.headCenter(), h.privacy_radius, static_cast<std::int32_t>(i)});
+  }
+  for (const scenes::PrivacyRegion& r : environment.regions)
+    if (r.human < 0) s.regions.push_back(r);
+  s.crowd = crowd;
+  return s;
+}
+
+CrowdMask maskCrowd(const roadmap::RoadmapGraph& graph, const EdgeEnvelopes& envelopes,
+                    const roadmap::ConfigurationChecker& crowd_checker,
+                    const std::vector<scenes::Human>& people, double resolution,
+                    std::size_t threads) {
+  std::vector<Box> boxes;
+  for (const scenes::Human& h : people) boxes.push_back(personBox(h));
+  CrowdMask mask;
+  mask.vertex_blocked.assign(graph.vertexCount(), 0);
+  mask.edge_blocked.assign(graph.edgeCount(), 0);
+  tbb::enumerable_thread_specific<roadmap::MotionWorkspace> workspaces(
+      [&] { return roadmap::MotionWorkspace(crowd_checker); });
+  runWithThreads(threads, [&] {
+    tbb::parallel_for(std::size_t{0}, graph.vertexCount(), [&](std::size_t v) {
+      if (!meetsAny(envelopes.vertex_robot[v], boxes)) return;
+      mask.vertex_blocked[v] = !crowd_checker.isValid(graph.state(v), workspaces.local().checker);
+    });
+  });
+  std::vector<std::uint8_t> checked(graph.edgeCount(), 0);
+  runWithThreads(threads, [&] {
+    tbb::parallel_for(std::size_t{0}, graph.edgeCount(), [&](std::size_t e) {
+      const std::uint32_t a = graph.source(e), b = graph.target(e);
+      if (mask.vertex_blocked[a] || mask.vertex_blocked[b]) {
+        mask.edge_blocked[e] = 1;
+        return;
+      }
+      if (!meetsAny(envelopes.edge_robot[e], boxes)) return;
+      checked[e] = 1;
+      mask.edge_blocked[e] = !motionClearOfPeople(crowd_checker, workspaces.local(), graph.state(a),
+                                                  graph.state(b), graph.length(e), resolution, boxes);
+    });
+  });
+  for (std::size_t e = 0; e < graph.edgeCount(); ++e) {
+    mask.blocked_edges += mask.edge_blocked[e];
+    mask.checked_edges += checked[e];
+  }
+  return mask;
+}
+
+std::vector<std::uint8_t> edgesInReach(const EdgeEnvelopes& envelopes, const CrowdMask& mask,
+                                       const scenes::Scene& scene) {
+  std::vector<std::uint8_t> active(envelopes.edge_camera.size(), 0);
+  for (std::size_t e = 0; e < active.size(); ++e) {
+    if (mask.edge_blocked[e]) continue;
+    for (const scenes::PrivacyRegion& r : scene.regions) {
+      const double reach = scene.camera.range + r.radius;
+      if (envelopes.edge_camera[e].squaredExteriorDistance(r.center) <= reach * reach) {
+        active[e] = 1;
+        break;
+      }
+    }
+  }
+  return active;
+}
+
+std::vector<CrowdRun> runCrowdInstance(const scenes::LoadedScene& environment, const std::string& group,
+                                       const roadmap::Roadmap& roadmap,
+                                       const EdgeEnvelopes& envelopes,
+                                       const scenes::CrowdSpec& spec,
+                                       const CrowdInstanceSettings& settings,
+                                       CrowdInstanceStats& stats,
+                                       std::vector<CrowdLabelFile>* keep) {
+  const auto& graph = roadmap.graph;
+  const scenes::LoadedScene crowd =
+      scenes::LoadedScene::fromScene(sceneWithCrowd(environment.scene, spec), environment.device);
+  const std::vector<scenes::Human> people(
+      crowd.scene.humans.begin() + static_cast<std::ptrdiff_t>(environment.scene.humans.size()),
+      crowd.scene.humans.end());
+  const roadmap::ConfigurationChecker checker = crowd.checker(group);
+  stats.size = spec.count;
+  stats.seed = spec.seed;
+  stats.people = people.size();
+  stats.edges = graph.edgeCount();
+
+  auto t = Clock::now();
+  const CrowdMask mask =
+      maskCrowd(graph, envelopes, checker, people, roadmap.info.resolution, settings.threads);
+  stats.mask_seconds = secondsSince(t);
+  stats.blocked_edges = mask.blocked_edges;
+  stats.checked_edges = mask.checked_edges;
+
+  t = Clock::now();
+  const std::vector<std::uint8_t> active = edgesInReach(envelopes, mask, crowd.scene);
+  kernels::VisibilitySettings with, without;
+  with.rays = without.rays = settings.rays;
+  without.occlusion = false;
+  const auto kernel_on = scenes::visibilityKernel(crowd.scene, crowd.device, with);
+  const auto kernel_off = scenes::visibilityKernel(crowd.scene, crowd.device, without);
+  const EdgeLabeller on(checker, kernel_on, settings.label_resolution);
+  const EdgeLabeller off(checker, kernel_off, settings.label_resolution);
+  const CrowdLabels labels = labelCrowd(graph, envelopes, active, on, off, settings.threads);
+  const EdgeLabels& labels_on = labels.with_occlusion;
+  const EdgeLabels& labels_off = labels.without_occlusion;
+  stats.label_seconds = secondsSince(t);
+  for (std::size_t e = 0; e < active.size(); ++e) {
+    stats.labelled_edges += active[e];
+    if (active[e]) stats.segments += labels_on.segments[e];
+  }
+  stats.rays_traced = labels.stats_with.rays_traced + labels.stats_without.rays_traced;
+  if (keep) {
+    for (const auto* v : {&with, &without}) {
+      CrowdLabelFile f;
+      f.info.roadmap_checksum = roadmap.checksum;
+      f.info.visibility_hash = scenes::visibilityHash(crowd.scene, *v);
+      f.info.visibility = *v;
+      f.info.resolution = settings.label_resolution;
+      for (const scenes::PrivacyRegion& r : crowd.scene.regions) f.info.regions.push_back(r.name);
+      f.labels = v == &with ? labels_on : labels_off;
+      f.labels.blocked = mask.edge_blocked;
+      keep->push_back(std::move(f));
+    }
+  }
+  const EdgeMeasures m_on(graph, labels_on, on.bundleRays());
+  const EdgeMeasures m_off(graph, labels_off, off.bundleRays());
+  double open_length = 0.0, v_on = 0.0, v_off = 0.0;
+  for (std::size_t e = 0; e < graph.edgeCount(); ++e) {
+    if (mask.edge_blocked[e]) continue;
+    open_length += m_on.length[e];
+    v_on += m_on.violation[e];
+    v_off += m_off.violation[e];
+  }
+  stats.violating_length_fraction = open_length > 0 ? v_on / open_length : 0.0;
+  stats.violating_length_fraction_unoccluded = open_length > 0 ? v_off / open_length : 0.0;
+
+  // The same queries for both models: drawn and connected among this crowd, labelled twice.
+  t = Clock::now();
+  QueryOptions q;
+  q.count = settings.queries;
+  q.seed = settings.query_seed;
+  q.threads = settings.threads;
+  q.blocked_vertices = mask.vertex_blocked;
+  const auto queries_on = makeQueries(graph, on, roadmap.info.resolution, q);
+  const auto queries_off = relabelQueries(queries_on, graph, off, q);
+  stats.query_seconds = secondsSince(t);
+
+  t = Clock::now();
+  std::vector<CrowdRun> runs;
+  const std::size_t regions = crowd.scene.regions.size();
+  for (const bool occlusion : {true, false}) {
+    const EdgeMeasures& planned = occlusion ? m_on : m_off;
+    const auto& queries = occlusion ? queries_on : queries_off;
+    const SweepResult result = runSweep(graph, planned, regions, queries, settings.weights,
+                                        settings.threads, mask.edge_blocked);
+    for (std::size_t qi = 0; qi < queries.size(); ++qi)
+      for (std::size_t w = 0; w < settings.weights.size(); ++w) {
+        const PathRecord& r = result.at(qi, w);
+        CrowdRun run;
+        run.query = qi;
+        run.weight = settings.weights[w];
+        run.planned_with_occlusion = occlusion;
+        run.solved = r.solved;
+        run.ends_in_view =
+            static_cast<std::uint8_t>(queries_on[qi].start.in_view + queries_on[qi].goal.in_view);
+        if (r.solved) {
+          const PathMeasure seen = occlusion ? PathMeasure{r.length, r.violation, r.exposure}
+                                             : measurePath(r, m_on, queries_on[qi]);
+          const PathMeasure unoccluded = occlusion ? measurePath(r, m_off, queries_off[qi])
+                                                   : PathMeasure{r.length, r.violation, r.exposure};
+          run.length = r.length;
+          run.length_ratio = result.lengthRatio(qi, w);
+          run.violation_fraction = r.length > 0 ? seen.violation / r.length : 0.0;
+          run.violation_fraction_unoccluded = r.length > 0 ? unoccluded.violation / r.length : 0.0;
+          run.exposure = seen.exposure;
+          run.path_vertices = r.vertices.size();
+        }
+        runs.push_back(run);
+      }
+  }
+  stats.search_seconds = secondsSince(t);
+  return runs;
+}
+
+}  // namespace privmap::batch

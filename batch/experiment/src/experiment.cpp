@@ -1,0 +1,323 @@
+#include "privmap/experiment/experiment.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <charconv>
+#include <map>
+#include <optional>
+#include <string>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+#include "privmap/labels/label_settings.hpp"
+#include "privmap/foundation/input_error.hpp"
+#include "privmap/labels/privacy_cost.hpp"
+#include "privmap/foundation/yaml_input.hpp"
+#include "privmap/scenes/crowd.hpp"
+
+namespace privmap::batch {
+
+namespace {
+
+using yaml::YamlNode;
+
+std::string shortest(double v) {
+  char buffer[64];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
+  return ec == std::errc() ? std::string(buffer, end) : std::string("?");
+}
+
+/// A name that becomes a folder: [A-Za-z0-9_-]+.
+std::string readName(const YamlNode& node) {
+  const std::string name = node.asString();
+  const bool ok = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '-';
+  });
+  if (!ok)
+    node.fail("'" + name +
+              "' is not a valid name: it names a folder, so use only letters, "
+              "digits, '_' and '-'");
+  return name;
+}
+
+std::size_t readCount(const YamlNode& node, long long minimum) {
+  const long long v = node.asInteger();
+  if (v < minimum)
+    node.fail("must be at least " + std::to_string(minimum) + ", found " + std::to_string(v));
+  return static_cast<std::size_t>(v);
+}
+
+std::uint64_t readSeed(const YamlNode& node) {
+  const long long v = node.asInteger();
+  if (v < 0) node.fail("must not be negative, found " + std::to_string(v));
+  return static_cast<std::uint64_t>(v);
+}
+
+/// What YamlNode::asBool takes (true/false, on/off, yes/no), with a message that says so.
+bool readSwitch(const YamlNode& node) {
+  const std::string expected = "expected true or false (or on/off)";
+  if (node.isMap() || node.isSequence()) node.fail(expected);
+  try {
+    return node.asBool();
+  } catch (const InputError&) {
+    node.fail(expected + ", found '" + node.asString() + "'");
+  }
+}
+
+std::vector<double> readWeights(const YamlNode& node) {
+  const std::vector<YamlNode> items = node.items();
+  if (items.empty()) node.fail("list at least one privacy weight, e.g. [1, 2, 5, 10, -2, -5, -10]");
+  std::vector<double> weights;
+  for (const YamlNode& item : items) {
+    const double w = item.asDouble();
+    // The cost model's own wording, moved behind this file's "<file>:<line>: <field>: ".
+    try {
+      batch::requireValidPrivacyWeight(w, item.field());
+    } catch (const InputError& e) {
+      const std::string message = e.what();
+      const std::string prefix = item.field() + ": ";
+      item.fail(message.rfind(prefix, 0) == 0 ? message.substr(prefix.size()) : message);
+    }
+    if (std::find(weights.begin(), weights.end(), w) != weights.end())
+      item.fail("privacy weight " + shortest(w) + " is listed twice");
+    weights.push_back(w);
+  }
+  return weights;
+}
+
+void readRoadmap(const YamlNode& node, StudyRoadmap& roadmap) {
+  node.allowOnly({"vertices", "seed"});
+  if (const auto vertices = node.optional("vertices")) roadmap.vertices = readCount(*vertices, 2);
+  if (const auto seed = node.optional("seed")) roadmap.seed = readSeed(*seed);
+}
+
+void readLabels(const YamlNode& node, StudyLabels& labels) {
+  node.allowOnly({"model", "occlusion", "rays", "resolution"});
+  if (const auto model = node.optional("model")) {
+    const std::string m = model->asString();
+    const auto parsed = parseVisibilityModel(m);
+    if (!parsed) model->fail("unknown model '" + m + "' (expected rays or analytic)");
+    labels.visibility.model = *parsed;
+  }
+  if (const auto occlusion = node.optional("occlusion"))
+    labels.visibility.occlusion = readSwitch(*occlusion);
+  if (const auto rays = node.optional("rays")) labels.visibility.rays = readCount(*rays, 1);
+  if (const auto resolution = node.optional("resolution")) {
+    const double r = resolution->asDouble();
+    if (!(r > 0.0)) resolution->fail("must be greater than 0, found " + shortest(r));
+    labels.resolution = r;
+  }
+}
+
+/// The fields `defaults` and a study share; each one given replaces (roadmap and labels:
+/// merges over) what `study` holds.
+void readSettings(const YamlNode& node, Study& study) {
+  if (const auto weights = node.optional("weights")) study.weights = readWeights(*weights);
+  if (const auto queries = node.optional("queries")) study.queries = readCount(*queries, 1);
+  if (const auto seed = node.optional("seed")) study.seed = readSeed(*seed);
+  if (const auto roadmap = node.optional("roadmap")) readRoadmap(*roadmap, study.roadmap);
+  if (const auto labels = node.optional("labels")) readLabels(*labels, study.labels);
+}
+
+/// The scene file's top level, for the few fields checked here; nullopt when it does not parse
+/// (the scene itself is loaded, and any fault in it reported, by the stage that uses it).
+std::optional<YamlNode> sceneTopLevel(const std::filesystem::path& scene) {
+  try {
+    YamlNode root = YamlNode::loadFile(scene);
+    if (root.isMap()) return root;
+  } catch (const InputError&) {
+  }
+  return std::nullopt;
+}
+
+/// Fails when the scene's `groups` list lacks the study's group.
+void checkGroup(const YamlNode& node, const Study& study, const std::optional<YamlNode>& scene) {
+  std::vector<std::string> groups;
+  try {
+    if (!scene || !scene->has("groups")) return;
+    groups = (*scene)["groups"].asStrings();
+  } catch (const InputError&) {
+    return;
+  }
+  if (std::find(groups.begin(), groups.end(), study.group) != groups.end()) return;
+  std::string known;
+  for (const auto& g : groups) known += (known.empty() ? "" : ", ") + g;
+  node.fail("study '" + study.name + "': the scene " + study.scene.filename().string() +
+            " does not set up group '" + study.group + "' (it has: " + known + ")");
+}
+
+/// A crowd study's `crowd:` block: the scene's crowd fields (less count and seed) plus sizes
+/// and seeds. Every crowd is generated once, in the region alone, to check that it fits.
+StudyCrowd readStudyCrowd(const YamlNode& node) {
+  StudyCrowd crowd;
+  crowd.spec = scenes::readCrowdSpec(node, {"sizes", "seeds"}, /*count_and_seed=*/false);
+
+  const YamlNode sizes = node["sizes"];
+  const std::vector<YamlNode> size_items = sizes.items();
+  if (size_items.empty()) sizes.fail("list at least one crowd size, e.g. [1, 2, 4, 8]");
+  for (const YamlNode& item : size_items) {
+    const std::size_t n = readCount(item, 1);
+    if (std::find(crowd.sizes.begin(), crowd.sizes.end(), n) != crowd.sizes.end())
+      item.fail("crowd size " + std::to_string(n) + " is listed twice");
+    crowd.sizes.push_back(n);
+  }
+
+  if (const auto seeds = node.optional("seeds")) {
+    if (seeds->isSequence()) {
+      const std::vector<YamlNode> items = seeds->items();
+      if (items.empty()) seeds->fail("list at least one seed, or give a count n for seeds 1..n");
+      for (const YamlNode& item : items) {
+        const std::uint64_t seed = readSeed(item);
+        if (std::find(crowd.seeds.begin(), crowd.seeds.end(), seed) != crowd.seeds.end())
+          item.fail("seed " + std::to_string(seed) + " is listed twice");
+        crowd.seeds.push_back(seed);
+      }
+    } else {
+      const long long n = seeds->asInteger();
+      if (n < 1)
+        seeds->fail("must be at least 1, found " + std::to_string(n) +
+                    " (a number n means seeds 1..n; a list such as [0] names the seeds)");
+      for (long long seed = 1; seed <= n; ++seed)
+        crowd.seeds.push_back(static_cast<std::uint64_t>(seed));
+    }
+  } else {
+    crowd.seeds = {1};
+  }
+
+  for (std::size_t i = 0; i < size_items.size(); ++i) {
+    scenes::CrowdSpec spec = crowd.spec;
+    spec.count = crowd.sizes[i];
+    for (const std::uint64_t seed : crowd.seeds) {
+      spec.seed = seed;
+      try {
+        scenes::generateCrowd(spec, {}, "seed " + std::to_string(seed));
+      } catch (const InputError& e) {
+        size_items[i].fail(e.what());
+      }
+    }
+  }
+  std::sort(crowd.sizes.begin(), crowd.sizes.end());
+  return crowd;
+}
+
+/// A crowd study labels every crowd with occlusion on and off, so with the rays model and
+/// without an `occlusion` of its own (the defaults' does not apply to it).
+void checkCrowdLabels(const YamlNode& node, Study& study) {
+  const std::optional<YamlNode> labels = node.optional("labels");
+  if (study.labels.visibility.model != kernels::VisibilityModel::Rays) {
+    const std::string message =
+        "a crowd study labels with occlusion on and off, so with the rays model, not ";
+    if (labels && labels->has("model")) (*labels)["model"].fail(message + "analytic");
+    node["crowd"].fail(message +
+                       "the analytic of defaults.labels.model (give the study "
+                       "labels: {model: rays})");
+  }
+  if (labels && labels->has("occlusion"))
+    (*labels)["occlusion"].fail("a crowd study labels with occlusion on and off: leave it out");
+  study.labels.visibility.occlusion = true;
+}
+
+Study readStudy(const YamlNode& node, const Study& defaults, std::size_t line) {
+  node.allowOnly({"name", "title", "scene", "group", "weights", "queries", "seed", "roadmap",
+                  "labels", "crowd"});
+  Study study = defaults;
+  study.line = line;
+  study.name = readName(node["name"]);
+  if (const auto title = node.optional("title")) study.title = title->asString();
+
+  const YamlNode scene = node["scene"];
+  study.scene = scene.asPath();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(study.scene, ec))
+    scene.fail("study '" + study.name + "': cannot read the scene file '" + study.scene.string() +
+               "'");
+  const std::optional<YamlNode> scene_root = sceneTopLevel(study.scene);
+  const YamlNode group = node["group"];
+  study.group = group.asString();
+  checkGroup(group, study, scene_root);
+
+  readSettings(node, study);
+  if (const auto crowd = node.optional("crowd")) {
+    if (scene_root && scene_root->has("crowd"))
+      crowd->fail("study '" + study.name + "': the scene " + study.scene.filename().string() +
+                  " has a crowd of its own; a crowd study's scene is the environment its crowds "
+                  "join, so give it none");
+    study.crowd = readStudyCrowd(*crowd);
+    checkCrowdLabels(node, study);
+  }
+  return study;
+}
+
+/// 1-based line of each item of `studies`. YamlNode keeps its marks to itself, so the file is
+/// parsed a second time (it parsed once already; this cannot fail short of a race).
+std::vector<std::size_t> studyLines(const std::filesystem::path& file, std::size_t count) {
+  std::vector<std::size_t> lines(count, 0);
+  try {
+    const YAML::Node root = YAML::LoadFile(file.string());
+    const YAML::Node studies = root["studies"];
+    if (!studies.IsSequence()) return lines;
+    for (std::size_t i = 0; i < count && i < studies.size(); ++i)
+      lines[i] = static_cast<std::size_t>(studies[i].Mark().line + 1);
+  } catch (const YAML::Exception&) {
+  }
+  return lines;
+}
+
+}  // namespace
+
+Experiment loadExperiment(const std::filesystem::path& file) {
+  const YamlNode root = YamlNode::loadFile(file);
+  root.allowOnly({"name", "defaults", "studies"});
+  Experiment experiment;
+  experiment.file = file;
+  experiment.name = readName(root["name"]);
+
+  Study defaults;
+  if (const auto node = root.optional("defaults")) {
+    node->allowOnly({"weights", "queries", "seed", "roadmap", "labels"});
+    readSettings(*node, defaults);
+  }
+
+  const YamlNode studies = root["studies"];
+  const std::vector<YamlNode> items = studies.items();
+  if (items.empty()) studies.fail("list at least one study");
+  const std::vector<std::size_t> lines = studyLines(file, items.size());
+  std::map<std::string, std::size_t> index;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    Study study = readStudy(items[i], defaults, lines[i]);
+    const auto [it, fresh] = index.emplace(study.name, i);
+    if (!fresh) {
+      const Study& first = experiment.studies[it->second];
+      items[i]["name"].fail("the name '" + study.name + "' is already used by studies[" +
+                            std::to_string(it->second) + "] (line " + std::to_string(first.line) +
+                            ")");
+    }
+    experiment.studies.push_back(std::move(study));
+  }
+  return experiment;
+}
+
+std::string describeStudy(const Study& study) {
+  const std::size_t w = study.weights.size(), q = study.queries;
+  std::string labels = describeVisibility(study.labels.visibility);
+  std::string crowd;
+  if (study.crowd) {
+    const std::vector<std::size_t>& sizes = study.crowd->sizes;
+    const std::size_t s = study.crowd->seeds.size();
+    if (sizes.size() == 1)
+      crowd = std::to_string(sizes[0]) + (sizes[0] == 1 ? " person" : " people");
+    else
+      crowd = std::to_string(sizes.front()) + "-" + std::to_string(sizes.back()) + " people (" +
+              std::to_string(sizes.size()) + " sizes)";
+    crowd = "crowd of " + crowd + " x " + std::to_string(s) + (s == 1 ? " seed, " : " seeds, ");
+    labels = "rays " + std::to_string(study.labels.visibility.rays) + ", occlusion on and off";
+  }
+  return study.name + ": " + study.scene.filename().string() + " " + study.group + ", " + crowd +
+         labels + ", " + std::to_string(w) + (w == 1 ? " weight" : " weights") + " x " +
+         std::to_string(q) + (q == 1 ? " query" : " queries");
+}
+
+}  // namespace privmap::batch

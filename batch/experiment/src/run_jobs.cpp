@@ -1,0 +1,166 @@
+#include "run_jobs.hpp"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "privmap/foundation/atomic_file.hpp"
+#include "privmap/experiment/crowd_study_folder.hpp"
+#include "privmap/labels/label_stage.hpp"
+#include "privmap/labels/label_file.hpp"
+#include "privmap/foundation/output_folder.hpp"
+#include "privmap/experiment/python_scripts.hpp"
+#include "privmap/scenes/loaded_scene.hpp"
+#include "privmap/foundation/stopwatch.hpp"
+#include "privmap/foundation/text_format.hpp"
+#include "privmap/foundation/input_error.hpp"
+#include "privmap/roadmap/roadmap_builder.hpp"
+#include "privmap/scenes/scene_hash.hpp"
+
+namespace privmap::batch::run {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string key16(const ContentHash& h) { return h.hex().substr(0, 16); }
+
+std::string readFileOr(const fs::path& file, const std::string& fallback) {
+  std::ifstream in(file);
+  if (!in) return fallback;
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+void runJob(RoadmapJob& job, StageLog& log) {
+  const auto t0 = Clock::now();
+  const std::string what = job.scene->stem + " " + job.group;
+  const auto keep = [&](roadmap::Roadmap r) {
+    job.checksum = r.checksum;
+    job.vertices = r.graph.vertexCount();
+    job.edges = r.graph.edgeCount();
+    job.roadmap = std::make_shared<const roadmap::Roadmap>(std::move(r));
+  };
+  if (fs::exists(job.file)) {
+    try {
+      keep(scenes::loadRoadmapFor(job.file, job.scene->loaded, job.group));
+      job.cached = true;
+      log.line("[roadmap] " + what + ": cached (" + std::to_string(job.edges) + " edges)");
+      return;
+    } catch (const InputError& e) {
+      log.line("[roadmap] " + what + ": cached file unusable (" + e.what() + "), rebuilding");
+    }
+  }
+  const auto checker = job.scene->loaded.checker(job.group);
+  const auto built = roadmap::buildRoadmap(
+      checker, job.settings, scenes::validityHash(job.scene->loaded.scene, job.group));
+  const std::string bytes = roadmap::serializeRoadmap(built.info, built.graph);
+  writeFileAtomically(job.file, bytes);
+  keep(roadmap::parseRoadmap(bytes, job.file.string()));  // what the file holds, checksum too
+  job.seconds = secondsSince(t0);
+  log.line("[roadmap] " + what + ": built " + std::to_string(job.vertices) + " vertices, " +
+           std::to_string(job.edges) + " edges in " + fixed(job.seconds, 1) + " s");
+}
+
+void runJob(LabelJob& job, StageLog& log) {
+  const auto t0 = Clock::now();
+  const RoadmapJob& r = *job.roadmap;
+  const scenes::LoadedScene& scene = r.scene->loaded;
+  const std::string what =
+      r.scene->stem + " " + r.group + " (" + describeVisibility(job.visibility) + ")";
+  const auto keep = [&](LabelFile l) {
+    job.checksum = l.checksum;
+    job.labels = std::make_shared<const LabelFile>(std::move(l));
+  };
+  if (fs::exists(job.file)) {
+    try {
+      LabelFile l = loadLabels(job.file);
+      requireLabelsForRoadmap(l, job.file.string(), *r.roadmap, r.file.string());
+      requireLabelsForScene(l, job.file.string(),
+                            scenes::visibilityHash(scene.scene, job.visibility),
+                            scene.scene.file.string());
+      keep(std::move(l));
+      job.cached = true;
+      log.line("[labels] " + what + ": cached");
+      return;
+    } catch (const InputError& e) {
+      log.line("[labels] " + what + ": cached file unusable (" + e.what() + "), relabelling");
+    }
+  }
+  LabelSettings settings;
+  settings.visibility = job.visibility;
+  settings.resolution = job.resolution;
+  settings.threads = r.settings.threads;
+  const LabelResult result =
+      computeLabels(scene, *r.roadmap, settings, {}, scene.scene.file.string(), r.file.string());
+  const std::string bytes = serializeLabels(result.info, result.labels);
+  writeFileAtomically(job.file, bytes);
+  keep(parseLabels(bytes, job.file.string()));
+  job.seconds = secondsSince(t0);
+  log.line("[labels] " + what + ": " +
+           describeLabelling(result.stats, job.visibility, bytes.size()) + " -> " +
+           job.file.string());
+}
+
+void runJob(SweepJob& job, const SceneEntry& scene, StageLog& log) {
+  const auto t0 = Clock::now();
+  if (recordedInputsHash(job.options.output) == job.key.hex()) {
+    job.cached = true;
+    log.line("[sweep] " + job.study->name + ": cached");
+    return;
+  }
+  const RoadmapJob& r = *job.labels->roadmap;
+  const SweepFolderInputs inputs{job.options,   scene.loaded, *r.roadmap, *job.labels->labels,
+                                 scene.file_hash, job.key};
+  OutputFolder folder(job.options.output, job.key);
+  const SweepInputNames names{job.options.scene.string(), r.file.string(),
+                              job.labels->file.string()};
+  const SweepRun run =
+      runSweepStage(scene.loaded, *r.roadmap, *job.labels->labels, job.options, {}, names);
+  writeSweepFolder(folder, run, inputs);
+  folder.commit();
+  job.seconds = secondsSince(t0);
+  log.line("[sweep] " + job.study->name + ": " + describeSweep(run) + " -> " +
+           job.options.output.string());
+}
+
+void runJob(CrowdJob& job, StageLog& log) {
+  const auto t0 = Clock::now();
+  const std::string name = job.study->name;
+  if (recordedInputsHash(job.folder) == job.key.hex()) {
+    job.cached = true;
+    log.line("[crowd] " + name + ": cached");
+    return;
+  }
+  const json manifest = {{"study", name},
+                         {"title", job.study->title},
+                         {"scene", job.scene->stem},
+                         {"command", job.command}};
+  const CrowdStudySummary summary = writeCrowdStudy(
+      job.scene->loaded, job.scene->file_hash, job.study->group, *job.roadmap->roadmap,
+      job.settings, job.folder, manifest,
+      [&](const std::string& line) { log.line("[crowd] " + name + ": " + line); });
+  job.seconds = secondsSince(t0);
+  log.line("[crowd] " + name + ": " + std::to_string(summary.instances) + " crowds, " +
+           std::to_string(summary.solved) + "/" + std::to_string(summary.runs) + " solved in " +
+           fixed(job.seconds, 1) + " s");
+}
+
+void runJob(FigureJob& f, const fs::path& figures, StageLog& log) {
+  const fs::path prefix = figures / f.name;
+  const fs::path stamp = figures / ("." + f.name + ".key");
+  if (fs::exists(prefix.string() + ".png") && fs::exists(prefix.string() + ".pdf") &&
+      readFileOr(stamp, "") == f.key.hex()) {
+    f.cached = f.drawn = true;
+    return;
+  }
+  const auto t0 = Clock::now();
+  std::vector<std::string> args = f.args;
+  args.push_back("-o");
+  args.push_back(prefix.string());
+  f.drawn = runPythonScript(f.script, args, /*quiet_stdout=*/true) == 0;
+  f.seconds = secondsSince(t0);
+  if (f.drawn) writeFileAtomically(stamp, f.key.hex());
+  log.line("[figure] " + f.name +
+           (f.drawn ? ": drawn in " + fixed(f.seconds, 1) + " s"
+                    : ": " + f.script + " failed (see above)"));
+}
+
+}  // namespace privmap::batch::run

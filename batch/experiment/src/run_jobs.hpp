@@ -1,0 +1,118 @@
+#pragma once
+// The stages of `privmap run`, one job each: a job knows where its output lives (named by the
+// hash of its inputs), finds it cached or computes it, and says which in one stage line. The
+// runner (run_command.cpp) plans the jobs, shares them between studies and runs independent
+// ones as TBB tasks.
+
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "privmap/crowds/crowd_study.hpp"
+#include "privmap/experiment/crowd_study_folder.hpp"
+#include "privmap/experiment/experiment.hpp"
+#include "privmap/experiment/sweep_folder.hpp"
+#include "privmap/foundation/content_hash.hpp"
+#include "privmap/roadmap/roadmap_settings.hpp"
+#include "privmap/scenes/loaded_scene.hpp"
+
+namespace privmap::batch::run {
+
+/// Stage lines from concurrent tasks, one whole line at a time.
+class StageLog {
+ public:
+  explicit StageLog(std::ostream& out) : out_(out) {}
+  void line(const std::string& text) {
+    const std::lock_guard lock(mutex_);
+    out_ << text << '\n' << std::flush;
+  }
+
+ private:
+  std::ostream& out_;
+  std::mutex mutex_;
+};
+
+/// A scene the experiment names, loaded once.
+struct SceneEntry {
+  scenes::LoadedScene loaded;
+  ContentHash file_hash;
+  std::string stem;
+};
+
+struct RoadmapJob {
+  const SceneEntry* scene = nullptr;
+  std::string group;
+  roadmap::RoadmapSettings settings;
+  ContentHash key;
+  std::filesystem::path file;
+  // Results.
+  std::shared_ptr<const roadmap::Roadmap> roadmap;  ///< the file's contents, kept for later stages
+  ContentHash checksum;
+  bool cached = false;
+  double seconds = 0.0;
+  std::size_t vertices = 0, edges = 0;
+};
+
+struct LabelJob {
+  const RoadmapJob* roadmap = nullptr;
+  kernels::VisibilitySettings visibility;
+  std::optional<double> resolution;
+  ContentHash key;
+  std::filesystem::path file;
+  std::shared_ptr<const LabelFile> labels;  ///< the file's contents, kept for the sweep
+  ContentHash checksum;
+  bool cached = false;
+  double seconds = 0.0;
+};
+
+struct SweepJob {
+  const Study* study = nullptr;
+  const LabelJob* labels = nullptr;
+  SweepOptions options;
+  ContentHash key;
+  bool cached = false;
+  double seconds = 0.0;
+};
+
+struct CrowdJob {
+  const Study* study = nullptr;
+  const SceneEntry* scene = nullptr;
+  const RoadmapJob* roadmap = nullptr;
+  CrowdStudySettings settings;
+  std::string command;
+  ContentHash key;
+  std::filesystem::path folder;
+  bool cached = false;
+  double seconds = 0.0;
+};
+
+struct FigureJob {
+  FigureJob(std::string name, std::string script, std::vector<std::string> args, ContentHash key)
+      : name(std::move(name)), script(std::move(script)), args(std::move(args)), key(key) {}
+  std::string name;    ///< figures/<name>.png|pdf
+  std::string script;  ///< in scripts/
+  std::vector<std::string> args;
+  ContentHash key;
+  bool cached = false, drawn = false;
+  double seconds = 0.0;
+};
+
+/// Each finds its output cached (checked, not just present) or computes it.
+void runJob(RoadmapJob& job, StageLog& log);
+void runJob(LabelJob& job, StageLog& log);
+void runJob(SweepJob& job, const SceneEntry& scene, StageLog& log);
+void runJob(CrowdJob& job, StageLog& log);
+/// `figures`: the run's figures folder (the key is stamped beside the files).
+void runJob(FigureJob& job, const std::filesystem::path& figures, StageLog& log);
+
+/// The first 16 hex digits of a key: the name part of a cached output.
+std::string key16(const ContentHash& h);
+
+/// The whole file, or `fallback` when it cannot be read.
+std::string readFileOr(const std::filesystem::path& file, const std::string& fallback);
+
+}  // namespace privmap::batch::run

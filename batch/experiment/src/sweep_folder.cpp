@@ -1,0 +1,89 @@
+#include "privmap/experiment/sweep_folder.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "privmap/experiment/run_manifest.hpp"
+#include "privmap/labels/label_settings.hpp"
+#include "privmap/sweep/sweep_outputs.hpp"
+
+namespace privmap::batch {
+
+namespace {
+
+using nlohmann::json;
+
+json inputsJson(const SweepFolderInputs& in) {
+  const LabelInfo& labels = in.labels.info;
+  json labels_json = visibilityJson(labels.visibility);
+  labels_json.update({{"path", in.options.labels.string()},
+                      {"checksum", in.labels.checksum.hex()},
+                      {"resolution", labels.resolution},
+                      {"regions", labels.regions}});
+  return {{"scene",
+           {{"path", in.options.scene.string()},
+            {"file_hash", in.scene_file.hex()},
+            {"validity_hash", in.roadmap.info.scene_hash.hex()},
+            {"visibility_hash", labels.visibility_hash.hex()}}},
+          {"roadmap",
+           {{"path", in.options.roadmap.string()},
+            {"checksum", in.roadmap.checksum.hex()},
+            {"vertices", in.roadmap.graph.vertexCount()},
+            {"edges", in.roadmap.graph.edgeCount()},
+            {"seed", in.roadmap.info.seed},
+            {"resolution", in.roadmap.info.resolution}}},
+          {"labels", labels_json}};
+}
+
+json manifestJson(const SweepRun& run, const SweepFolderInputs& in) {
+  const SweepOptions& o = in.options;
+  return {{"format", "privmap-sweep"},
+          {"version", 1},
+          {"inputs_hash", in.inputs.hex()},
+          {"command", o.command},
+          {"created", utcNow()},
+          {"scene", in.scene.scene.file.stem().string()},
+          {"group", in.roadmap.info.group},
+          {"settings",
+           {{"weights", o.weights},
+            {"queries", o.queries},
+            {"seed", o.seed},
+            {"query_vertices", o.query_vertices},
+            {"save_paths", o.save_paths},
+            {"threads", o.threads}}},
+          {"inputs", inputsJson(in)},
+          {"results",
+           {{"solved", run.solved},
+            {"unattached_queries", run.unattached},
+            {"query_seconds", run.query_seconds},
+            {"search_seconds", run.result.seconds}}},
+          {"build", buildInfo()},
+          {"machine", machineInfo()}};
+}
+
+}  // namespace
+
+ContentHash sweepInputsHash(const ContentHash& scene_file, const ContentHash& roadmap_checksum,
+                            const ContentHash& labels_checksum, const SweepOptions& o) {
+  Hasher h;
+  h.string("privmap sweep v2");  // bump when runs.csv or summary.json change
+  h.hash(scene_file).hash(roadmap_checksum).hash(labels_checksum);
+  h.f64s(o.weights).u64(o.queries).u64(o.seed).u64(o.query_vertices).u64(o.save_paths);
+  return h.digest();
+}
+
+json sweepFolderSummary(const SweepRun& run, const LabelFile& labels) {
+  return sweepSummary(run.result, labels.info.regions, labels.info.bundleRays() > 0);
+}
+
+void writeSweepFolder(OutputFolder& folder, const SweepRun& run, const SweepFolderInputs& in) {
+  const LabelInfo& info = in.labels.info;
+  const bool has_exposure = info.bundleRays() > 0;
+  folder.write("runs.csv", runsCsv(run.result, info.regions, has_exposure));
+  folder.write("timings.csv", timingsCsv(run.result));
+  folder.write("summary.json", sweepFolderSummary(run, in.labels).dump(2) + "\n");
+  if (in.options.save_paths)
+    folder.write("paths.jsonl", pathsJsonl(run.result, in.roadmap.graph, run.queries));
+  folder.write("manifest.json", manifestJson(run, in).dump(2) + "\n");
+}
+
+}  // namespace privmap::batch

@@ -1,0 +1,75 @@
+#pragma once
+// The label file: a roadmap's edge labels, tied to the roadmap and the scene they came from.
+//
+// Layout (format 1), little-endian, every section 8-byte aligned:
+//   header (112 bytes): magic "PRIVMAPL", u32 version, u32 model (0 rays, 1 analytic),
+//     u32 occlusion, u32 flags (bit 0: a blocked-edge mask follows), u64 bundle rays, f64 resolution, u64 edges, u64 regions,
+//     u64 region entries, u64 metadata bytes, 16-byte roadmap checksum, 16-byte visibility
+//     hash (scenes::visibilityHash), u64 total file bytes
+//   metadata: region names (u32 length + bytes each), zero padding
+//   u32 segments[edges], u32 violating[edges]
+//   u64 exposed_rays[edges]
+//   u64 region_offsets[edges + 1]
+//   {u32 region, u32 segments} region_seen[region entries]
+//   with flag bit 0: the blocked-edge mask, one bit per edge (edge e: byte e/8, bit e%8),
+//     zero-padded to 8 bytes (a crowd instance's labels: the edges its people stand on)
+//   16-byte XXH3-128 checksum of every byte before it
+// About 24 bytes per edge plus 8 per (edge, region seen) pair. Equal inputs give equal bytes.
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "privmap/labels/edge_labels.hpp"
+#include "privmap/kernels/visibility.hpp"
+#include "privmap/foundation/content_hash.hpp"
+#include "privmap/roadmap/roadmap_file.hpp"
+
+namespace privmap::batch {
+
+inline constexpr char kLabelMagic[8] = {'P', 'R', 'I', 'V', 'M', 'A', 'P', 'L'};
+inline constexpr std::uint32_t kLabelFormatVersion = 1;
+
+/// What labels were computed from and how.
+struct LabelInfo {
+  ContentHash roadmap_checksum;  ///< the roadmap file's checksum
+  ContentHash visibility_hash;   ///< scenes::visibilityHash of the scene and the settings
+  kernels::VisibilitySettings visibility;  ///< model, occlusion, rays (tracing is not stored)
+  double resolution = 0.0;
+  std::vector<std::string> regions;  ///< the scene's region names, in index order
+
+  /// N of the exposure integral (0 for the analytic model).
+  std::uint64_t bundleRays() const noexcept {
+    return visibility.model == kernels::VisibilityModel::Rays ? visibility.rays : 0;
+  }
+};
+
+struct LabelFile {
+  LabelInfo info;
+  EdgeLabels labels;
+  ContentHash checksum;  ///< the file's checksum (set by parseLabels)
+};
+
+std::string serializeLabels(const LabelInfo& info, const EdgeLabels& labels);
+
+/// Parses and checks a file's bytes: InputError "<label>: <field>: <problem>" for a wrong
+/// magic or version, truncation, a checksum mismatch, or counts that do not add up.
+LabelFile parseLabels(std::string_view bytes, const std::string& label);
+
+/// Writes atomically; returns the size in bytes.
+std::size_t saveLabels(const std::filesystem::path& file, const LabelInfo& info,
+                       const EdgeLabels& labels);
+LabelFile loadLabels(const std::filesystem::path& file);
+
+/// Refuses (InputError naming both files) labels that were not computed for this roadmap file,
+/// or whose segment counts do not follow from its edge lengths.
+void requireLabelsForRoadmap(const LabelFile& labels, const std::string& labels_label,
+                             const roadmap::Roadmap& roadmap, const std::string& roadmap_label);
+
+/// Refuses (InputError naming both files) labels computed for other privacy regions, camera or
+/// occluders than a scene whose scenes::visibilityHash (with the labels' settings) is given.
+void requireLabelsForScene(const LabelFile& labels, const std::string& labels_label,
+                           const ContentHash& visibility_hash, const std::string& scene_label);
+
+}  // namespace privmap::batch

@@ -1,0 +1,68 @@
+#pragma once
+// The privacy-aware edge costs of the paper (Shome, Kingston, Kavraki, IROS 2023, eq. 1 and 2).
+//
+// An edge of length L whose camera sees a private region along a length V (0 ≤ V ≤ L) costs,
+// for a privacy weight w with |w| ≥ 1:
+//   w > 1,   preserving:                  c = w·V + (L − V)/w     (seen length is dear)
+//   w < −1,  violating ("double agent"):   c = V/|w| + |w|·(L − V)  (unseen length is dear)
+//   |w| = 1, agnostic:                     c = L                    (plain path length)
+// The costs depend only on cached labels (L, V), so a weight costs one pass over the edges.
+
+#include <cmath>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace privmap::batch {
+
+namespace detail {
+// One expression per formula, shared by the scalar and the bulk function so both round alike.
+inline double preservingCost(double w, double length, double violation) noexcept {
+  return w * violation + (length - violation) / w;
+}
+inline double violatingCost(double magnitude, double length, double violation) noexcept {
+  return violation / magnitude + magnitude * (length - violation);
+}
+}  // namespace detail
+
+/// The paper's seven weights (section V), the default of every sweep: agnostic, three
+/// preserving and three violating.
+inline const std::vector<double>& paperWeights() {
+  static const std::vector<double> weights{1, 2, 5, 10, -2, -5, -10};
+  return weights;
+}
+
+/// A weight list as the command line writes it: "1,2,5,10,-2,-5,-10".
+std::string formatPrivacyWeights(std::span<const double> weights);
+
+/// True iff w is finite and |w| ≥ 1 (the weights the cost model defines).
+inline bool isValidPrivacyWeight(double w) noexcept {
+  return std::isfinite(w) && std::abs(w) >= 1.0;
+}
+
+/// Throws privmap::InputError "<field>: privacy weight <w> is not allowed: ..." unless
+/// isValidPrivacyWeight(w).
+void requireValidPrivacyWeight(double w, const std::string& field);
+
+/// The cost of an edge of length `length` with violating length `violation` (0 ≤ V ≤ L) under
+/// weight w. Precondition: isValidPrivacyWeight(w). |w| = 1 returns `length` itself, so the
+/// agnostic cost is bit-identical to the path length.
+inline double privacyCost(double w, double length, double violation) noexcept {
+  if (w > 1.0) return detail::preservingCost(w, length, violation);
+  if (w < -1.0) return detail::violatingCost(-w, length, violation);
+  return length;
+}
+
+/// out[i] = privacyCost(w, lengths[i], violations[i]) for every edge, bit-identical to the
+/// scalar function. The branch on w is taken once, outside the loop, so each loop vectorises.
+/// Precondition: valid w; the three spans have the same size.
+void privacyCosts(double w, std::span<const double> lengths, std::span<const double> violations,
+                  std::span<double> out) noexcept;
+
+/// Parses a comma-separated weight list such as "1,2,5,10,-2,-5,-10" (spaces around items
+/// allowed, order kept). Throws privmap::InputError naming `field` and the offending item on an
+/// empty item, something that is not a number, a repeated weight or an invalid weight.
+std::vector<double> parsePrivacyWeights(std::string_view list, const std::string& field);
+
+}  // namespace privmap::batch

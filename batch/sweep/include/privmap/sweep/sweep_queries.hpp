@@ -1,0 +1,60 @@
+#pragma once
+// The queries of a weight sweep (DESIGN.md, "Query"): start/goal pairs drawn once by seed and
+// answered for every weight, so comparisons between weights are paired.
+//
+// Each end is a random valid configuration joined to the roadmap by the PRM* neighbour rule
+// (roadmap::connectToRoadmap); every connection is labelled once, by the labeller that made the
+// roadmap's labels, and its label is reused for every weight. With `query_vertices` the ends
+// are roadmap vertices instead (no connection edges), for checks against other graph tools.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "privmap/labels/edge_labeller.hpp"
+#include "privmap/roadmap/roadmap_graph.hpp"
+
+namespace privmap::batch {
+
+/// A labelled connection from a query end to a roadmap vertex.
+struct QueryConnection {
+  std::uint32_t vertex = 0;
+  MotionMeasures measures;                ///< length, violation, exposure
+  std::vector<RegionSeen> regions_seen;   ///< segment counts per region seen
+  std::uint32_t segments = 0;
+};
+
+struct QueryEnd {
+  std::vector<double> q;                     ///< the configuration
+  std::vector<QueryConnection> connections;  ///< nearest first; empty: not attached
+  bool in_view = false;  ///< the camera at q itself sees a region: no path avoids violating
+};
+
+struct SweepQuery {
+  QueryEnd start, goal;
+};
+
+struct QueryOptions {
+  std::size_t count = 100;
+  std::uint64_t seed = 1;
+  bool vertices = false;   ///< ends are roadmap vertices (each with one zero-length connection)
+  std::size_t threads = 0; ///< 0: all cores
+  /// Vertices no query may connect to (invalid among a crowd); empty: none.
+  std::span<const std::uint8_t> blocked_vertices;
+};
+
+/// Draws and connects the queries. `resolution` is the roadmap's motion-check resolution.
+/// Throws InputError when not enough valid configurations can be drawn (or the roadmap has
+/// fewer than 2 vertices with `vertices`).
+std::vector<SweepQuery> makeQueries(const roadmap::RoadmapGraph& graph,
+                                    const EdgeLabeller& labeller, double resolution,
+                                    const QueryOptions& options);
+
+/// The same queries (configurations and connections) labelled by another labeller of the same
+/// roadmap and group: what makeQueries with that labeller and the same options would give,
+/// without drawing and motion-checking the connections again.
+std::vector<SweepQuery> relabelQueries(const std::vector<SweepQuery>& queries,
+                                       const roadmap::RoadmapGraph& graph,
+                                       const EdgeLabeller& labeller, const QueryOptions& options);
+
+}  // namespace privmap::batch

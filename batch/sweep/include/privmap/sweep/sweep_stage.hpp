@@ -1,0 +1,60 @@
+#pragma once
+// The sweep stage as one library call: a scene, its roadmap and the roadmap's labels in
+// (checked against each other), the queries drawn and connected once and answered for every
+// weight out. `privmap sweep` and the experiment runner both call it; writing the sweep folder
+// is theirs.
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "privmap/foundation/progress.hpp"
+#include "privmap/labels/label_file.hpp"
+#include "privmap/labels/privacy_cost.hpp"
+#include "privmap/scenes/loaded_scene.hpp"
+#include "privmap/sweep/sweep.hpp"
+#include "privmap/sweep/sweep_queries.hpp"
+
+namespace privmap::batch {
+
+struct SweepSettings {
+  std::vector<double> weights = paperWeights();  ///< each |w| >= 1, distinct
+  std::size_t queries = 100;
+  std::uint64_t seed = 1;       ///< the queries' seed
+  bool query_vertices = false;  ///< query ends are roadmap vertices (no connections)
+  std::size_t threads = 0;      ///< 0: all cores
+};
+
+struct SweepRun {
+  std::vector<SweepQuery> queries;
+  SweepResult result;
+  double query_seconds = 0.0;  ///< drawing, connecting and labelling the queries
+  std::size_t unattached = 0;  ///< queries with an end that could not join the roadmap
+  std::size_t solved = 0;      ///< (query, weight) pairs with a path
+};
+
+/// The names of a sweep's three inputs, for errors ("scene.yaml", "r.roadmap", "l.labels").
+struct SweepInputNames {
+  std::string scene = "scene", roadmap = "roadmap", labels = "labels";
+};
+
+/// InputError "--weights: …" / "--queries: …" for settings the sweep cannot run.
+void requireValidSweepSettings(const SweepSettings& settings);
+
+/// Refuses (InputError naming both files) a roadmap not built in this scene, or labels not
+/// computed for this roadmap or for this scene's regions, camera and occluders.
+void requireSweepInputsMatch(const scenes::LoadedScene& scene, const roadmap::Roadmap& roadmap,
+                             const LabelFile& labels, const SweepInputNames& names = {});
+
+/// Checks settings and inputs, draws the queries, connects them with the labels' own camera
+/// settings, and answers every (query, weight). Cancellable between queries.
+SweepRun runSweepStage(const scenes::LoadedScene& scene, const roadmap::Roadmap& roadmap,
+                       const LabelFile& labels, const SweepSettings& settings,
+                       const Progress& progress = {}, const SweepInputNames& names = {});
+
+/// "100 queries x 7 weights, 700/700 solved (0 queries unattached), queries 1.2 s (connected
+/// and labelled once), searches 0.30 s"
+std::string describeSweep(const SweepRun& run);
+
+}  // namespace privmap::batch

@@ -1,0 +1,119 @@
+#include "privmap/sweep/sweep_queries.hpp"
+#include "privmap/foundation/thread_arena.hpp"
+
+#include <tbb/parallel_for.h>
+
+#include "privmap/kernels/embree_device.hpp"
+#include "privmap/foundation/input_error.hpp"
+#include "privmap/roadmap/nearest_neighbors.hpp"
+#include "privmap/roadmap/roadmap_queries.hpp"
+#include "privmap/roadmap/sampling.hpp"
+
+namespace privmap::batch {
+
+namespace {
+
+/// Streams of the query seed, apart from the roadmap's own sampling streams.
+constexpr std::uint64_t kQueryStateStream = 0x5eed5;
+constexpr std::uint64_t kQueryVertexStream = 0x5eed7;
+
+/// The end's in-view flag and (with `connections`) its connections' labels, by `labeller`.
+void labelEnd(QueryEnd& end, const roadmap::RoadmapGraph& graph, const EdgeLabeller& labeller,
+              EdgeLabeller::Workspace& ws, bool connections) {
+  end.in_view = labeller.seesAt(end.q, ws);
+  if (!connections) return;
+  for (QueryConnection& c : end.connections) {
+    // The roadmap metric exactly as the labeller and the roadmap compute it.
+    const auto target = graph.state(c.vertex);
+    const double length = roadmap::euclideanDistance(end.q, target);
+    c.regions_seen.clear();
+    const MotionTally t = labeller.label(end.q, target, length, ws, c.regions_seen);
+    c.segments = t.segments;
+    c.measures = measures(length, t.segments, t.violating, t.exposed_rays, labeller.bundleRays());
+  }
+}
+
+std::vector<SweepQuery> vertexQueries(const roadmap::RoadmapGraph& graph,
+                                      const EdgeLabeller& labeller, const QueryOptions& options) {
+  const std::size_t n = graph.vertexCount();
+  if (n < 2)
+    throw InputError("--query-vertices: the roadmap has " + std::to_string(n) +
+                     " vertices; a query needs two");
+  std::vector<SweepQuery> queries(options.count);
+  const std::uint64_t key = roadmap::splitmix64(options.seed ^ kQueryVertexStream);
+  std::uint64_t draw = 0;
+  auto next = [&] { return static_cast<std::uint32_t>(roadmap::splitmix64(key + draw++) % n); };
+  EdgeLabeller::Workspace ws = labeller.makeWorkspace();
+  for (SweepQuery& query : queries) {
+    const std::uint32_t s = next();
+    std::uint32_t g = next();
+    while (g == s) g = next();
+    for (auto [end, v] : {std::pair{&query.start, s}, std::pair{&query.goal, g}}) {
+      const auto state = graph.state(v);
+      end->q.assign(state.begin(), state.end());
+      end->connections.push_back({v, {}, {}, 0});
+      labelEnd(*end, graph, labeller, ws, /*connections=*/false);
+    }
+  }
+  return queries;
+}
+
+}  // namespace
+
+std::vector<SweepQuery> makeQueries(const roadmap::RoadmapGraph& graph,
+                                    const EdgeLabeller& labeller, double resolution,
+                                    const QueryOptions& options) {
+  if (options.vertices) return vertexQueries(graph, labeller, options);
+
+  const roadmap::ConfigurationChecker& checker = labeller.checker();
+  const auto space = roadmap::GroupStateSpace::fromGroup(checker.robot(), checker.group());
+  const roadmap::IndexedSampler sampler(space, options.seed, kQueryStateStream);
+  const std::size_t wanted = 2 * options.count;
+  const auto states =
+      roadmap::sampleValidStates(checker, sampler, wanted, 1'000'000 + 1000 * wanted);
+  if (states.size() < wanted)
+    throw InputError("--queries: found only " + std::to_string(states.size()) +
+                     " valid configurations of group '" + checker.group().name + "' in " +
+                     std::to_string(1'000'000 + 1000 * wanted) + " random draws; " +
+                     std::to_string(wanted) + " are needed");
+
+  const roadmap::NearestNeighbors nn(graph.states(), graph.dimension());
+  std::vector<QueryEnd> ends(wanted);
+  runWithThreads(options.threads, [&] {
+    tbb::parallel_for(std::size_t{0}, wanted, [&](std::size_t i) {
+      roadmap::MotionWorkspace motion(checker);
+      EdgeLabeller::Workspace ws = labeller.makeWorkspace();
+      QueryEnd& end = ends[i];
+      end.q = states[i];
+      for (const roadmap::QueryLink& link :
+           roadmap::connectToRoadmap(graph, nn, checker, motion, end.q, resolution)) {
+        if (!options.blocked_vertices.empty() && options.blocked_vertices[link.vertex]) continue;
+        end.connections.push_back({link.vertex, {}, {}, 0});
+      }
+      labelEnd(end, graph, labeller, ws, /*connections=*/true);
+    });
+  });
+  if (const auto* occluders = labeller.kernel().occluders()) occluders->device().throwIfError();
+
+  std::vector<SweepQuery> queries(options.count);
+  for (std::size_t p = 0; p < options.count; ++p)
+    queries[p] = {std::move(ends[2 * p]), std::move(ends[2 * p + 1])};
+  return queries;
+}
+
+std::vector<SweepQuery> relabelQueries(const std::vector<SweepQuery>& queries,
+                                       const roadmap::RoadmapGraph& graph,
+                                       const EdgeLabeller& labeller, const QueryOptions& options) {
+  std::vector<SweepQuery> out = queries;
+  runWithThreads(options.threads, [&] {
+    tbb::parallel_for(std::size_t{0}, 2 * out.size(), [&](std::size_t i) {
+      EdgeLabeller::Workspace ws = labeller.makeWorkspace();
+      QueryEnd& end = i % 2 ? out[i / 2].goal : out[i / 2].start;
+      labelEnd(end, graph, labeller, ws, /*connections=*/!options.vertices);
+    });
+  });
+  if (const auto* occluders = labeller.kernel().occluders()) occluders->device().throwIfError();
+  return out;
+}
+
+}  // namespace privmap::batch

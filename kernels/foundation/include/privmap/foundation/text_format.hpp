@@ -1,0 +1,38 @@
+#pragma once
+// Numbers as text, the same way in every output: shortest round-trip form for data files,
+// fixed digits for the summary lines people read.
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <ostream>
+#include <string>
+
+namespace privmap {
+
+/// Appends the shortest text that reads back as the same double ("0.1", "2", "1e-07").
+inline void appendNumber(std::string& out, double v) {
+  char text[32];
+  const auto r = std::to_chars(text, text + sizeof text, v);
+  out.append(text, r.ptr);
+}
+inline void putNumber(std::ostream& out, double v) {
+  char text[32];
+  const auto r = std::to_chars(text, text + sizeof text, v);
+  out.write(text, r.ptr - text);
+}
+
+/// Appends ",<v>" to a CSV row, or just "," for NaN or infinity (a missing value to pandas and R).
+inline void appendCsvField(std::string& row, double v) {
+  row += ',';
+  if (std::isfinite(v)) appendNumber(row, v);
+}
+
+/// printf's %.<digits>f.
+inline std::string fixed(double v, int digits) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", digits, v);
+  return text;
+}
+
+}  // namespace privmap

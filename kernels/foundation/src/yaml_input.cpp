@@ -1,0 +1,160 @@
+#include "privmap/foundation/yaml_input.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "privmap/foundation/input_error.hpp"
+
+namespace privmap::yaml {
+
+namespace {
+
+std::string describeFile(const std::filesystem::path& file) { return file.string(); }
+
+}  // namespace
+
+YamlNode::YamlNode(std::shared_ptr<const std::filesystem::path> file, YAML::Node node,
+                   std::string field)
+    : file_(std::move(file)), node_(std::move(node)), field_(std::move(field)) {}
+
+YamlNode YamlNode::loadFile(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(describeFile(file) + ": cannot read the file");
+  std::stringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(describeFile(file) + ": cannot read the file");
+  return loadString(text.str(), file.string());
+}
+
+YamlNode YamlNode::loadString(const std::string& text, const std::string& file_label) {
+  auto file = std::make_shared<const std::filesystem::path>(file_label);
+  try {
+    return YamlNode(file, YAML::Load(text), "");
+  } catch (const YAML::Exception& e) {
+    throw InputError(file_label + ":" + std::to_string(e.mark.line + 1) +
+                     ": malformed YAML: " + e.msg);
+  }
+}
+
+void YamlNode::fail(const std::string& message) const {
+  std::string where = describeFile(*file_);
+  if (node_ && node_.Mark().line >= 0) where += ":" + std::to_string(node_.Mark().line + 1);
+  throw InputError(where + ": " + (field_.empty() ? std::string("(top level)") : field_) + ": " +
+                   message);
+}
+
+bool YamlNode::has(const std::string& key) const {
+  return node_.IsMap() && node_[key] && !node_[key].IsNull();
+}
+
+YamlNode YamlNode::operator[](const std::string& key) const {
+  if (!node_.IsMap()) fail("expected a map with the field '" + key + "'");
+  const YAML::Node child = node_[key];
+  const std::string child_field = field_.empty() ? key : field_ + "." + key;
+  if (!child || child.IsNull()) fail("missing required field '" + key + "'");
+  return YamlNode(file_, child, child_field);
+}
+
+std::optional<YamlNode> YamlNode::optional(const std::string& key) const {
+  if (!has(key)) return std::nullopt;
+  return (*this)[key];
+}
+
+std::vector<YamlNode> YamlNode::items() const {
+  if (!node_.IsSequence()) fail("expected a list");
+  std::vector<YamlNode> out;
+  out.reserve(node_.size());
+  for (std::size_t i = 0; i < node_.size(); ++i)
+    out.push_back(YamlNode(file_, node_[i], field_ + "[" + std::to_string(i) + "]"));
+  return out;
+}
+
+std::vector<std::pair<std::string, YamlNode>> YamlNode::entries() const {
+  if (!node_.IsMap()) fail("expected a map");
+  std::vector<std::pair<std::string, YamlNode>> out;
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.as<std::string>();
+    out.emplace_back(key, YamlNode(file_, kv.second, field_.empty() ? key : field_ + "." + key));
+  }
+  return out;
+}
+
+void YamlNode::allowOnly(std::initializer_list<const char*> allowed) const {
+  if (!node_.IsMap()) fail("expected a map");
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.as<std::string>();
+    const bool known = std::any_of(allowed.begin(), allowed.end(),
+                                   [&](const char* k) { return key == k; });
+    if (!known) {
+      std::string list;
+      for (const char* k : allowed) list += (list.empty() ? "" : ", ") + std::string(k);
+      YamlNode(file_, kv.first, field_.empty() ? key : field_ + "." + key)
+          .fail("unknown field (expected one of: " + list + ")");
+    }
+  }
+}
+
+double YamlNode::asDouble() const {
+  double value = 0.0;
+  if (!node_.IsScalar() || !YAML::convert<double>::decode(node_, value))
+    fail("expected a number");
+  if (!std::isfinite(value)) fail("expected a finite number, found '" + node_.Scalar() + "'");
+  return value;
+}
+
+long long YamlNode::asInteger() const {
+  long long value = 0;
+  if (!node_.IsScalar() || !YAML::convert<long long>::decode(node_, value))
+    fail("expected a whole number");
+  return value;
+}
+
+bool YamlNode::asBool() const {
+  bool value = false;
+  if (!node_.IsScalar() || !YAML::convert<bool>::decode(node_, value))
+    fail("expected true or false");
+  return value;
+}
+
+std::string YamlNode::asString() const {
+  if (!node_.IsScalar()) fail("expected a string");
+  return node_.Scalar();
+}
+
+std::vector<double> YamlNode::asDoubles() const {
+  std::vector<double> out;
+  for (const auto& item : items()) out.push_back(item.asDouble());
+  return out;
+}
+
+std::vector<std::string> YamlNode::asStrings() const {
+  std::vector<std::string> out;
+  for (const auto& item : items()) out.push_back(item.asString());
+  return out;
+}
+
+Eigen::Vector3d YamlNode::asVector3() const {
+  const std::vector<double> v = asDoubles();
+  if (v.size() != 3) fail("expected 3 numbers [x, y, z], found " + std::to_string(v.size()));
+  return {v[0], v[1], v[2]};
+}
+
+double YamlNode::get(const std::string& key, double fallback) const {
+  const auto child = optional(key);
+  return child ? child->asDouble() : fallback;
+}
+
+std::string YamlNode::get(const std::string& key, const std::string& fallback) const {
+  const auto child = optional(key);
+  return child ? child->asString() : fallback;
+}
+
+std::filesystem::path YamlNode::asPath() const {
+  const std::filesystem::path p(asString());
+  if (p.is_absolute()) return p;
+  return (file_->parent_path() / p).lexically_normal();
+}
+
+}  // namespace privmap::yaml
