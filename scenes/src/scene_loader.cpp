@@ -106,7 +106,8 @@ Human readHuman(const YamlNode& node, std::size_t index) {
   h.name = node.get("name", "human_" + std::to_string(index));
   h.mesh = node.has("mesh") ? readMeshPath(node["mesh"]) : shippedHumanMesh();
   if (const auto pose = node.optional("pose")) h.pose = readPose(*pose);
-  if (const auto height = node.optional("height")) h.scale = positive(*height) / kShippedHumanHeight;
+  if (const auto height = node.optional("height"))
+    h.scale = positive(*height) / kShippedHumanHeight;
   h.head_local = node.has("head") ? node["head"].asVector3() : shippedHumanHead();
   if (node.has("mesh") && !node.has("head"))
     node["mesh"].fail("a human with its own mesh needs 'head' (head centre in the mesh frame)");
@@ -138,6 +139,120 @@ void allowCrowdFields(const YamlNode& node, std::initializer_list<const char*> e
     std::string list;
     for (const auto& k : allowed) list += (list.empty() ? "" : ", ") + k;
     value.fail("unknown field (expected one of: " + list + ")");
+  }
+}
+
+/// The scene's `groups:` list; each must be a group of the robot, and there must be one.
+std::vector<std::string> readSceneGroups(const YamlNode& root, const roadmap::RobotModel& robot) {
+  std::vector<std::string> groups;
+  for (const auto& g : root["groups"].items()) {
+    const std::string name = g.asString();
+    if (!robot.groups().count(name)) {
+      std::string known;
+      for (const auto& [n, grp] : robot.groups()) known += (known.empty() ? "" : ", ") + n;
+      g.fail("unknown group '" + name + "' (the robot has: " + known + ")");
+    }
+    groups.push_back(name);
+  }
+  if (groups.empty()) root["groups"].fail("list at least one planning group");
+  return groups;
+}
+
+/// Full configuration: robot defaults, then a named state, then joint values, then the base.
+Eigen::VectorXd readFixedConfiguration(const YamlNode& root, const roadmap::RobotModel& robot) {
+  Eigen::VectorXd q = robot.defaultConfiguration();
+  if (const auto state = root.optional("state")) {
+    const auto it = robot.namedStates().find(state->asString());
+    if (it == robot.namedStates().end())
+      state->fail("unknown named state '" + state->asString() + "'");
+    q = it->second;
+  }
+  auto setVariable = [&](const YamlNode& node, const std::string& name, double value) {
+    const std::int32_t var = robot.variableIndex(name);
+    if (var < 0) node.fail("unknown joint '" + name + "'");
+    const auto& spec = robot.variables()[var];
+    if (value < spec.lower || value > spec.upper)
+      node.fail("value " + std::to_string(value) + " is outside the joint's limits");
+    q[var] = value;
+  };
+  if (const auto joints = root.optional("joints"))
+    for (const auto& [name, value] : joints->entries()) setVariable(value, name, value.asDouble());
+  if (const auto base = root.optional("base_pose")) {
+    base->allowOnly({"x", "y", "yaw"});
+    for (const char* key : {"x", "y", "yaw"})
+      if (const auto v = base->optional(key))
+        setVariable(*v, std::string("base_") + key, v->asDouble());
+  }
+  return q;
+}
+
+/// A group that moves the planar base samples x and y inside the workspace (Scene::group),
+/// so such a group cannot be set up without one.
+void requireWorkspaceForBase(const YamlNode& root, const Scene& scene) {
+  for (const auto& name : scene.groups) {
+    for (const std::int32_t var : scene.robot->group(name).variables) {
+      const std::string& v = scene.robot->variables()[var].name;
+      if ((v == "base_x" || v == "base_y") && !scene.workspace)
+        root["groups"].fail("group '" + name + "' moves the base: the scene needs 'workspace'");
+    }
+  }
+}
+
+/// `camera:` overrides the defaults already in `camera` field by field.
+void readCamera(const YamlNode& node, CameraSpec& camera) {
+  node.allowOnly({"fov_deg", "range"});
+  if (const auto fov = node.optional("fov_deg")) {
+    camera.fov_deg = positive(*fov);
+    if (camera.fov_deg >= 180.0) fov->fail("must be below 180 degrees");
+  }
+  if (const auto range = node.optional("range")) camera.range = positive(*range);
+}
+
+/// Obstacles, listed humans, then the crowd, which is placed clear of both.
+void readObstaclesAndPeople(const YamlNode& root, Scene& scene) {
+  if (const auto obstacles = root.optional("obstacles")) {
+    const auto items = obstacles->items();
+    for (std::size_t i = 0; i < items.size(); ++i)
+      scene.obstacles.push_back(readObstacle(items[i], i));
+  }
+  if (const auto humans = root.optional("humans")) {
+    const auto items = humans->items();
+    for (std::size_t i = 0; i < items.size(); ++i) scene.humans.push_back(readHuman(items[i], i));
+  }
+  if (const auto crowd = root.optional("crowd")) {
+    scene.crowd = readCrowdSpec(*crowd);
+    for (Human& h : generateCrowd(*scene.crowd, scene.humans, scene.file.string() + ": crowd",
+                                  scene.obstacles))
+      scene.humans.push_back(std::move(h));
+  }
+}
+
+/// Obstacle and human names share one namespace (they name hits in the outputs); each human
+/// gets its privacy region, in the humans' order.
+void addHumanRegions(Scene& scene) {
+  const std::string file = scene.file.string();
+  std::set<std::string> names;
+  for (const auto& o : scene.obstacles)
+    if (!names.insert(o.name).second)
+      throw InputError(file + ": obstacles: the name '" + o.name + "' is used twice");
+  for (const auto& h : scene.humans) {
+    if (!names.insert(h.name).second)
+      throw InputError(file + ": humans: the name '" + h.name + "' is used twice");
+    scene.regions.push_back({h.name, h.headCenter(), h.privacy_radius,
+                             static_cast<std::int32_t>(&h - scene.humans.data())});
+  }
+}
+
+/// `privacy_regions:` spheres owned by no human, after the humans' own regions.
+void addFreeRegions(const YamlNode& node, Scene& scene) {
+  const auto items = node.items();
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    items[i].allowOnly({"name", "center", "radius"});
+    PrivacyRegion r;
+    r.name = items[i].get("name", "region_" + std::to_string(i));
+    r.center = items[i]["center"].asVector3();
+    r.radius = items[i].has("radius") ? positive(items[i]["radius"]) : 0.4;
+    scene.regions.push_back(std::move(r));
   }
 }
 
@@ -217,97 +332,16 @@ Scene loadScene(const std::filesystem::path& file) {
   scene.robot = std::make_shared<const roadmap::RobotModel>(roadmap::RobotModel::load(robot_file));
   const roadmap::RobotModel& robot = *scene.robot;
 
-  for (const auto& g : root["groups"].items()) {
-    const std::string name = g.asString();
-    if (!robot.groups().count(name)) {
-      std::string known;
-      for (const auto& [n, grp] : robot.groups()) known += (known.empty() ? "" : ", ") + n;
-      g.fail("unknown group '" + name + "' (the robot has: " + known + ")");
-    }
-    scene.groups.push_back(name);
-  }
-  if (scene.groups.empty()) root["groups"].fail("list at least one planning group");
-
-  // Full configuration: robot defaults, then a named state, then joint values, then the base.
-  Eigen::VectorXd q = robot.defaultConfiguration();
-  if (const auto state = root.optional("state")) {
-    const auto it = robot.namedStates().find(state->asString());
-    if (it == robot.namedStates().end()) state->fail("unknown named state '" + state->asString() + "'");
-    q = it->second;
-  }
-  auto setVariable = [&](const YamlNode& node, const std::string& name, double value) {
-    const std::int32_t var = robot.variableIndex(name);
-    if (var < 0) node.fail("unknown joint '" + name + "'");
-    const auto& spec = robot.variables()[var];
-    if (value < spec.lower || value > spec.upper)
-      node.fail("value " + std::to_string(value) + " is outside the joint's limits");
-    q[var] = value;
-  };
-  if (const auto joints = root.optional("joints"))
-    for (const auto& [name, value] : joints->entries()) setVariable(value, name, value.asDouble());
-  if (const auto base = root.optional("base_pose")) {
-    base->allowOnly({"x", "y", "yaw"});
-    for (const char* key : {"x", "y", "yaw"})
-      if (const auto v = base->optional(key))
-        setVariable(*v, std::string("base_") + key, v->asDouble());
-  }
-  scene.fixed_configuration = q;
-
+  // The steps below run in this order so that a broken file reports the same first error.
+  scene.groups = readSceneGroups(root, robot);
+  scene.fixed_configuration = readFixedConfiguration(root, robot);
   if (const auto ws = root.optional("workspace")) scene.workspace = readRectangle(*ws);
-  for (const auto& name : scene.groups) {
-    for (const std::int32_t var : robot.group(name).variables) {
-      const std::string& v = robot.variables()[var].name;
-      if ((v == "base_x" || v == "base_y") && !scene.workspace)
-        root["groups"].fail("group '" + name + "' moves the base: the scene needs 'workspace'");
-    }
-  }
-
+  requireWorkspaceForBase(root, scene);
   if (const auto floor = root.optional("floor")) scene.floor = floor->asBool();
-  if (const auto cam = root.optional("camera")) {
-    cam->allowOnly({"fov_deg", "range"});
-    if (const auto fov = cam->optional("fov_deg")) {
-      scene.camera.fov_deg = positive(*fov);
-      if (scene.camera.fov_deg >= 180.0) fov->fail("must be below 180 degrees");
-    }
-    if (const auto range = cam->optional("range")) scene.camera.range = positive(*range);
-  }
-
-  if (const auto obstacles = root.optional("obstacles")) {
-    const auto items = obstacles->items();
-    for (std::size_t i = 0; i < items.size(); ++i) scene.obstacles.push_back(readObstacle(items[i], i));
-  }
-  if (const auto humans = root.optional("humans")) {
-    const auto items = humans->items();
-    for (std::size_t i = 0; i < items.size(); ++i) scene.humans.push_back(readHuman(items[i], i));
-  }
-  if (const auto crowd = root.optional("crowd")) {
-    scene.crowd = readCrowdSpec(*crowd);
-    for (Human& h :
-         generateCrowd(*scene.crowd, scene.humans, file.string() + ": crowd", scene.obstacles))
-      scene.humans.push_back(std::move(h));
-  }
-
-  std::set<std::string> names;
-  for (const auto& o : scene.obstacles)
-    if (!names.insert(o.name).second)
-      throw InputError(file.string() + ": obstacles: the name '" + o.name + "' is used twice");
-  for (const auto& h : scene.humans) {
-    if (!names.insert(h.name).second)
-      throw InputError(file.string() + ": humans: the name '" + h.name + "' is used twice");
-    scene.regions.push_back({h.name, h.headCenter(), h.privacy_radius,
-                             static_cast<std::int32_t>(&h - scene.humans.data())});
-  }
-  if (const auto regions = root.optional("privacy_regions")) {
-    const auto items = regions->items();
-    for (std::size_t i = 0; i < items.size(); ++i) {
-      items[i].allowOnly({"name", "center", "radius"});
-      PrivacyRegion r;
-      r.name = items[i].get("name", "region_" + std::to_string(i));
-      r.center = items[i]["center"].asVector3();
-      r.radius = items[i].has("radius") ? positive(items[i]["radius"]) : 0.4;
-      scene.regions.push_back(std::move(r));
-    }
-  }
+  if (const auto cam = root.optional("camera")) readCamera(*cam, scene.camera);
+  readObstaclesAndPeople(root, scene);
+  addHumanRegions(scene);
+  if (const auto regions = root.optional("privacy_regions")) addFreeRegions(*regions, scene);
   return scene;
 }
 
