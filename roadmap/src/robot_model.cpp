@@ -24,10 +24,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 Eigen::Isometry3d toIsometry(const urdf::Pose& pose) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
-  t.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y,
-                                  pose.rotation.z)
-                   .normalized()
-                   .toRotationMatrix();
+  t.linear() =
+      Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
+          .normalized()
+          .toRotationMatrix();
   return t;
 }
 
@@ -57,10 +57,278 @@ class UrdfMessages : public console_bridge::OutputHandler {
 
 const char* geometryName(int type) {
   switch (type) {
-    case urdf::Geometry::BOX: return "box";
-    case urdf::Geometry::CYLINDER: return "cylinder";
-    case urdf::Geometry::MESH: return "mesh";
-    default: return "sphere";
+    case urdf::Geometry::BOX:
+      return "box";
+    case urdf::Geometry::CYLINDER:
+      return "cylinder";
+    case urdf::Geometry::MESH:
+      return "mesh";
+    default:
+      return "sphere";
+  }
+}
+
+/// urdfdom's parse of the file, or an InputError with the first reason urdfdom gave.
+urdf::ModelInterfaceSharedPtr parseUrdf(const std::filesystem::path& urdf_path) {
+  const std::string file = urdf_path.string();
+  if (!std::ifstream(urdf_path)) throw InputError(file + ": cannot read the URDF file");
+  urdf::ModelInterfaceSharedPtr urdf;
+  std::string why;
+  {
+    const UrdfMessages messages;  // only while urdfdom parses
+    urdf = urdf::parseURDFFile(file);
+    why = messages.firstError();
+  }
+  if (!urdf)
+    throw InputError(file + ": urdfdom rejected the URDF: " +
+                     (why.empty() ? "not a valid robot description" : why));
+  return urdf;
+}
+
+/// The URDF's root link; a planar base can only carry the root, as it moves the whole robot.
+urdf::LinkConstSharedPtr requireRoot(const urdf::ModelInterface& urdf, const std::string& file,
+                                     const std::string& planar_base_link) {
+  const urdf::LinkConstSharedPtr root = urdf.getRoot();
+  if (!root) throw InputError(file + ": the URDF has no root link");
+  if (!planar_base_link.empty() && planar_base_link != root->name)
+    throw InputError(file + ": planar_base: link '" + planar_base_link +
+                     "' must be the URDF's root link ('" + root->name + "')");
+  return root;
+}
+
+/// The kinematic tree with its per-link names and flags and the variables, kept in step as
+/// links are added; RobotModel::fromUrdf moves them into the model.
+struct TreeParts {
+  kernels::KinematicTree tree;
+  std::vector<std::string> link_names, joint_names;
+  std::vector<bool> link_is_virtual;
+  std::vector<Variable> variables;
+
+  /// `variable` null for a fixed joint; otherwise it becomes the next configuration variable.
+  std::int32_t addLink(std::int32_t parent, const Eigen::Isometry3d& origin, JointKind kind,
+                       const Eigen::Vector3d& axis, const std::string& link_name,
+                       const std::string& joint_name, bool is_virtual, const Variable* variable) {
+    std::int32_t var = -1;
+    if (variable) {
+      var = static_cast<std::int32_t>(variables.size());
+      variables.push_back(*variable);
+    }
+    const std::int32_t index = tree.addLink(parent, origin, kind, axis, var);
+    link_names.push_back(link_name);
+    joint_names.push_back(joint_name);
+    link_is_virtual.push_back(is_virtual);
+    return index;
+  }
+};
+
+/// Where the URDF's root link hangs and the joint that moves it.
+struct BaseJoint {
+  std::int32_t attach = -1;
+  JointKind kind = JointKind::Fixed;
+  std::optional<Variable> variable;
+};
+
+/// The world link and, for a planar base, virtual x and y slides; the root's own joint is then
+/// the base's yaw. Without a planar base the root is fixed to the world.
+BaseJoint addWorldAndBase(TreeParts& parts, bool planar_base) {
+  const Eigen::Isometry3d identity = Eigen::Isometry3d::Identity();
+  BaseJoint base;
+  base.attach = parts.addLink(-1, identity, JointKind::Fixed, Eigen::Vector3d::UnitZ(), "world", "",
+                              true, nullptr);
+  if (planar_base) {
+    const Variable bx{"base_x", -kInf, kInf, false, 0.0};
+    const Variable by{"base_y", -kInf, kInf, false, 0.0};
+    base.attach = parts.addLink(base.attach, identity, JointKind::Prismatic,
+                                Eigen::Vector3d::UnitX(), "base_x_virtual", "base_x", true, &bx);
+    base.attach = parts.addLink(base.attach, identity, JointKind::Prismatic,
+                                Eigen::Vector3d::UnitY(), "base_y_virtual", "base_y", true, &by);
+    base.kind = JointKind::Revolute;
+    base.variable = Variable{"base_yaw", -std::numbers::pi, std::numbers::pi, true, 0.0};
+  }
+  return base;
+}
+
+/// A URDF joint as the tree stores it: kind, variable (none when fixed), unit axis.
+struct JointSpec {
+  JointKind kind = JointKind::Fixed;
+  std::optional<Variable> variable;
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+};
+
+/// Validates one URDF joint; `where` prefixes every error ("file: joint 'name'").
+JointSpec readJoint(const urdf::Joint& joint, const std::string& where) {
+  JointSpec spec;
+  switch (joint.type) {
+    case urdf::Joint::FIXED:
+      break;
+    case urdf::Joint::REVOLUTE:
+    case urdf::Joint::PRISMATIC:
+      spec.kind = joint.type == urdf::Joint::REVOLUTE ? JointKind::Revolute : JointKind::Prismatic;
+      if (!joint.limits) throw InputError(where + ": limit: missing lower/upper limits");
+      if (!(joint.limits->lower <= joint.limits->upper))
+        throw InputError(where + ": limit: lower is above upper");
+      spec.variable = Variable{joint.name, joint.limits->lower, joint.limits->upper, false, 0.0};
+      break;
+    case urdf::Joint::CONTINUOUS:
+      spec.kind = JointKind::Revolute;
+      spec.variable = Variable{joint.name, -std::numbers::pi, std::numbers::pi, true, 0.0};
+      break;
+    default:
+      throw InputError(where +
+                       ": type: only fixed, revolute, continuous and prismatic joints "
+                       "are supported");
+  }
+  if (joint.mimic) throw InputError(where + ": mimic: mimic joints are not supported");
+  const Eigen::Vector3d axis(joint.axis.x, joint.axis.y, joint.axis.z);
+  if (spec.kind != JointKind::Fixed && axis.norm() < 1e-12)
+    throw InputError(where + ": axis: must not be zero");
+  if (spec.kind != JointKind::Fixed) spec.axis = axis.normalized();
+  if (spec.variable)
+    spec.variable->default_value = std::clamp(0.0, spec.variable->lower, spec.variable->upper);
+  return spec;
+}
+
+/// Adds the URDF's links under `base`, depth-first so that parents precede children (the
+/// tree's invariant). Returns the URDF link of every tree index (null for virtual links).
+std::vector<urdf::LinkConstSharedPtr> addUrdfLinks(TreeParts& parts,
+                                                   const urdf::LinkConstSharedPtr& root,
+                                                   const BaseJoint& base, const std::string& file) {
+  struct Pending {
+    urdf::LinkConstSharedPtr link;
+    std::int32_t parent;
+  };
+  std::vector<urdf::LinkConstSharedPtr> link_by_index(parts.link_names.size());
+  const std::int32_t root_index = parts.addLink(
+      base.attach, Eigen::Isometry3d::Identity(), base.kind, Eigen::Vector3d::UnitZ(), root->name,
+      base.variable ? base.variable->name : "", false, base.variable ? &*base.variable : nullptr);
+  link_by_index.push_back(root);
+  std::vector<Pending> stack;
+  for (auto it = root->child_links.rbegin(); it != root->child_links.rend(); ++it)
+    stack.push_back({*it, root_index});
+  while (!stack.empty()) {
+    const Pending p = stack.back();
+    stack.pop_back();
+    const urdf::JointConstSharedPtr joint = p.link->parent_joint;
+    const JointSpec spec = readJoint(*joint, file + ": joint '" + joint->name + "'");
+    const std::int32_t index = parts.addLink(
+        p.parent, toIsometry(joint->parent_to_joint_origin_transform), spec.kind, spec.axis,
+        p.link->name, joint->name, false, spec.variable ? &*spec.variable : nullptr);
+    link_by_index.push_back(p.link);
+    for (auto it = p.link->child_links.rbegin(); it != p.link->child_links.rend(); ++it)
+      stack.push_back({*it, index});
+  }
+  return link_by_index;
+}
+
+/// The collision spheres of every link, by tree index; any other collision shape is an error,
+/// as privmap checks collisions with spheres only.
+kernels::LinkSpheres collectSpheres(const std::vector<urdf::LinkConstSharedPtr>& link_by_index,
+                                    const std::string& file) {
+  kernels::LinkSpheres spheres;
+  for (std::size_t i = 0; i < link_by_index.size(); ++i) {
+    const auto& link = link_by_index[i];
+    if (!link) continue;
+    for (const auto& collision : link->collision_array) {
+      if (!collision || !collision->geometry) continue;
+      if (collision->geometry->type != urdf::Geometry::SPHERE)
+        throw InputError(file + ": link '" + link->name +
+                         "': collision: geometry must be spheres "
+                         "(found " +
+                         geometryName(collision->geometry->type) +
+                         "); privmap checks collisions with spheres");
+      const auto& sphere = static_cast<const urdf::Sphere&>(*collision->geometry);
+      if (!(sphere.radius > 0.0))
+        throw InputError(file + ": link '" + link->name +
+                         "': collision: sphere radius must be > 0");
+      const auto& pos = collision->origin.position;
+      spheres.link.push_back(static_cast<std::int32_t>(i));
+      spheres.center.emplace_back(pos.x, pos.y, pos.z);
+      spheres.radius.push_back(sphere.radius);
+    }
+  }
+  return spheres;
+}
+
+std::int32_t requireLink(const yaml::YamlNode& node, const RobotModel& m) {
+  const std::int32_t link = m.linkIndex(node.asString());
+  if (link < 0)
+    node.fail("unknown link '" + node.asString() + "' (not in " + m.urdfPath().string() + ")");
+  return link;
+}
+
+std::int32_t requireVariable(const yaml::YamlNode& node, const std::string& name,
+                             const RobotModel& m) {
+  const std::int32_t var = m.variableIndex(name);
+  if (var < 0) node.fail("unknown joint '" + name + "' (not a moving joint of the robot)");
+  return var;
+}
+
+/// One `groups:` entry: its joints (each once, at least one) with their limits, and its camera.
+PlanningGroup readGroup(const std::string& name, const yaml::YamlNode& node, const RobotModel& m) {
+  node.allowOnly({"joints", "camera"});
+  PlanningGroup g;
+  g.name = name;
+  for (const auto& joint : node["joints"].items()) {
+    const std::int32_t var = requireVariable(joint, joint.asString(), m);
+    if (std::find(g.variables.begin(), g.variables.end(), var) != g.variables.end())
+      joint.fail("joint '" + joint.asString() + "' is listed twice");
+    g.variables.push_back(var);
+  }
+  if (g.variables.empty()) node["joints"].fail("a group needs at least one joint");
+  g.lower.resize(g.dimension());
+  g.upper.resize(g.dimension());
+  for (std::size_t i = 0; i < g.dimension(); ++i) {
+    g.lower[i] = m.variables()[g.variables[i]].lower;
+    g.upper[i] = m.variables()[g.variables[i]].upper;
+  }
+  const yaml::YamlNode camera = node["camera"];
+  camera.allowOnly({"link", "axis"});
+  g.camera.link = requireLink(camera["link"], m);
+  const Eigen::Vector3d axis = camera["axis"].asVector3();
+  if (axis.norm() < 1e-9) camera["axis"].fail("the viewing axis must not be zero");
+  g.camera.axis = axis.normalized();
+  g.camera.camera_in_link =
+      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), g.camera.axis)
+          .toRotationMatrix();
+  return g;
+}
+
+std::map<std::string, PlanningGroup> readGroups(const yaml::YamlNode& node, const RobotModel& m) {
+  std::map<std::string, PlanningGroup> groups;
+  for (const auto& [name, entry] : node.entries()) groups.emplace(name, readGroup(name, entry, m));
+  return groups;
+}
+
+/// `named_states:` configurations: the robot's defaults with the listed joints set, each
+/// within its limits.
+std::map<std::string, Eigen::VectorXd> readNamedStates(const yaml::YamlNode& node,
+                                                       const RobotModel& m) {
+  std::map<std::string, Eigen::VectorXd> states;
+  for (const auto& [name, entry] : node.entries()) {
+    Eigen::VectorXd q = m.defaultConfiguration();
+    for (const auto& [joint, value] : entry.entries()) {
+      const std::int32_t var = requireVariable(value, joint, m);
+      const double v = value.asDouble();
+      const Variable& spec = m.variables()[var];
+      if (v < spec.lower || v > spec.upper)
+        value.fail("value " + std::to_string(v) + " is outside the joint's limits [" +
+                   std::to_string(spec.lower) + ", " + std::to_string(spec.upper) + "]");
+      q[var] = v;
+    }
+    states.emplace(name, std::move(q));
+  }
+  return states;
+}
+
+/// Appends the pairs of the allowed-collision file that `path_node` names.
+void readAllowedCollisions(const yaml::YamlNode& path_node, const RobotModel& m,
+                           std::vector<AllowedCollision>& allowed) {
+  const yaml::YamlNode list = yaml::YamlNode::loadFile(path_node.asPath());
+  list.allowOnly({"generated_by", "samples", "seed", "pairs"});
+  for (const auto& pair : list["pairs"].items()) {
+    const auto names = pair.items();
+    if (names.size() != 3) pair.fail("expected [link_a, link_b, reason]");
+    allowed.push_back({requireLink(names[0], m), requireLink(names[1], m), names[2].asString()});
   }
 }
 
@@ -69,132 +337,23 @@ const char* geometryName(int type) {
 RobotModel RobotModel::fromUrdf(const std::filesystem::path& urdf_path,
                                 const std::string& planar_base_link) {
   const std::string file = urdf_path.string();
-  if (!std::ifstream(urdf_path)) throw InputError(file + ": cannot read the URDF file");
-  urdf::ModelInterfaceSharedPtr urdf;
-  std::string why;
-  {
-    const UrdfMessages messages;
-    urdf = urdf::parseURDFFile(file);
-    why = messages.firstError();
-  }
-  if (!urdf)
-    throw InputError(file + ": urdfdom rejected the URDF: " + (why.empty() ? "not a valid robot description" : why));
-  const urdf::LinkConstSharedPtr root = urdf->getRoot();
-  if (!root) throw InputError(file + ": the URDF has no root link");
-  if (!planar_base_link.empty() && planar_base_link != root->name)
-    throw InputError(file + ": planar_base: link '" + planar_base_link +
-                     "' must be the URDF's root link ('" + root->name + "')");
+  const urdf::ModelInterfaceSharedPtr urdf = parseUrdf(urdf_path);
+  const urdf::LinkConstSharedPtr root = requireRoot(*urdf, file, planar_base_link);
 
   RobotModel m;
   m.name_ = urdf->getName();
   m.urdf_path_ = urdf_path;
 
-  auto addLink = [&m](std::int32_t parent, const Eigen::Isometry3d& origin, JointKind kind,
-                      const Eigen::Vector3d& axis, const std::string& link_name,
-                      const std::string& joint_name, bool is_virtual,
-                      const Variable* variable) -> std::int32_t {
-    std::int32_t var = -1;
-    if (variable) {
-      var = static_cast<std::int32_t>(m.variables_.size());
-      m.variables_.push_back(*variable);
-    }
-    const std::int32_t index = m.tree_.addLink(parent, origin, kind, axis, var);
-    m.link_names_.push_back(link_name);
-    m.joint_names_.push_back(joint_name);
-    m.link_is_virtual_.push_back(is_virtual);
-    return index;
-  };
+  TreeParts parts;
+  const BaseJoint base = addWorldAndBase(parts, !planar_base_link.empty());
+  const std::vector<urdf::LinkConstSharedPtr> link_by_index = addUrdfLinks(parts, root, base, file);
+  m.spheres_ = collectSpheres(link_by_index, file);
 
-  const Eigen::Isometry3d identity = Eigen::Isometry3d::Identity();
-  std::int32_t attach = addLink(-1, identity, JointKind::Fixed, Eigen::Vector3d::UnitZ(), "world",
-                                "", true, nullptr);
-  JointKind root_kind = JointKind::Fixed;
-  std::optional<Variable> root_variable;
-  if (!planar_base_link.empty()) {
-    const Variable bx{"base_x", -kInf, kInf, false, 0.0};
-    const Variable by{"base_y", -kInf, kInf, false, 0.0};
-    attach = addLink(attach, identity, JointKind::Prismatic, Eigen::Vector3d::UnitX(),
-                     "base_x_virtual", "base_x", true, &bx);
-    attach = addLink(attach, identity, JointKind::Prismatic, Eigen::Vector3d::UnitY(),
-                     "base_y_virtual", "base_y", true, &by);
-    root_kind = JointKind::Revolute;
-    root_variable = Variable{"base_yaw", -std::numbers::pi, std::numbers::pi, true, 0.0};
-  }
-
-  // Depth-first over the URDF tree, so parents precede children (the tree's invariant).
-  struct Pending {
-    urdf::LinkConstSharedPtr link;
-    std::int32_t parent;
-  };
-  std::vector<urdf::LinkConstSharedPtr> link_by_index(m.link_names_.size());
-  {
-    const std::int32_t root_index =
-        addLink(attach, identity, root_kind, Eigen::Vector3d::UnitZ(), root->name,
-                root_variable ? root_variable->name : "", false,
-                root_variable ? &*root_variable : nullptr);
-    link_by_index.push_back(root);
-    std::vector<Pending> stack;
-    for (auto it = root->child_links.rbegin(); it != root->child_links.rend(); ++it)
-      stack.push_back({*it, root_index});
-    while (!stack.empty()) {
-      const Pending p = stack.back();
-      stack.pop_back();
-      const urdf::JointConstSharedPtr joint = p.link->parent_joint;
-      const std::string where = file + ": joint '" + joint->name + "'";
-      JointKind kind = JointKind::Fixed;
-      std::optional<Variable> var;
-      switch (joint->type) {
-        case urdf::Joint::FIXED: break;
-        case urdf::Joint::REVOLUTE:
-        case urdf::Joint::PRISMATIC:
-          kind = joint->type == urdf::Joint::REVOLUTE ? JointKind::Revolute : JointKind::Prismatic;
-          if (!joint->limits) throw InputError(where + ": limit: missing lower/upper limits");
-          if (!(joint->limits->lower <= joint->limits->upper))
-            throw InputError(where + ": limit: lower is above upper");
-          var = Variable{joint->name, joint->limits->lower, joint->limits->upper, false, 0.0};
-          break;
-        case urdf::Joint::CONTINUOUS:
-          kind = JointKind::Revolute;
-          var = Variable{joint->name, -std::numbers::pi, std::numbers::pi, true, 0.0};
-          break;
-        default:
-          throw InputError(where + ": type: only fixed, revolute, continuous and prismatic joints "
-                           "are supported");
-      }
-      if (joint->mimic) throw InputError(where + ": mimic: mimic joints are not supported");
-      Eigen::Vector3d axis(joint->axis.x, joint->axis.y, joint->axis.z);
-      if (kind != JointKind::Fixed && axis.norm() < 1e-12)
-        throw InputError(where + ": axis: must not be zero");
-      if (kind == JointKind::Fixed) axis = Eigen::Vector3d::UnitZ();
-      if (var) var->default_value = std::clamp(0.0, var->lower, var->upper);
-      const std::int32_t index =
-          addLink(p.parent, toIsometry(joint->parent_to_joint_origin_transform), kind,
-                  axis.normalized(), p.link->name, joint->name, false, var ? &*var : nullptr);
-      link_by_index.push_back(p.link);
-      for (auto it = p.link->child_links.rbegin(); it != p.link->child_links.rend(); ++it)
-        stack.push_back({*it, index});
-    }
-  }
-
-  for (std::size_t i = 0; i < link_by_index.size(); ++i) {
-    const auto& link = link_by_index[i];
-    if (!link) continue;
-    for (const auto& collision : link->collision_array) {
-      if (!collision || !collision->geometry) continue;
-      if (collision->geometry->type != urdf::Geometry::SPHERE)
-        throw InputError(file + ": link '" + link->name + "': collision: geometry must be spheres "
-                         "(found " + geometryName(collision->geometry->type) +
-                         "); privmap checks collisions with spheres");
-      const auto& sphere = static_cast<const urdf::Sphere&>(*collision->geometry);
-      if (!(sphere.radius > 0.0))
-        throw InputError(file + ": link '" + link->name + "': collision: sphere radius must be > 0");
-      const auto& pos = collision->origin.position;
-      m.spheres_.link.push_back(static_cast<std::int32_t>(i));
-      m.spheres_.center.emplace_back(pos.x, pos.y, pos.z);
-      m.spheres_.radius.push_back(sphere.radius);
-    }
-  }
-
+  m.tree_ = std::move(parts.tree);
+  m.link_names_ = std::move(parts.link_names);
+  m.joint_names_ = std::move(parts.joint_names);
+  m.link_is_virtual_ = std::move(parts.link_is_virtual);
+  m.variables_ = std::move(parts.variables);
   const std::size_t n = m.link_names_.size();
   m.allowed_matrix_.assign(n, std::vector<bool>(n, false));
   m.floor_contact_.assign(n, false);
@@ -202,7 +361,7 @@ RobotModel RobotModel::fromUrdf(const std::filesystem::path& urdf_path,
 }
 
 RobotModel RobotModel::load(const std::filesystem::path& description,
-                             bool with_allowed_collisions) {
+                            bool with_allowed_collisions) {
   const yaml::YamlNode root = yaml::YamlNode::loadFile(description);
   root.allowOnly({"name", "urdf", "planar_base", "groups", "named_states", "floor_contact",
                   "allowed_collisions"});
@@ -210,78 +369,17 @@ RobotModel RobotModel::load(const std::filesystem::path& description,
   m.description_path_ = description;
   if (root.has("name")) m.name_ = root["name"].asString();
 
-  auto requireLink = [&m](const yaml::YamlNode& node) {
-    const std::int32_t link = m.linkIndex(node.asString());
-    if (link < 0) node.fail("unknown link '" + node.asString() + "' (not in " + m.urdf_path_.string() + ")");
-    return link;
-  };
-  auto requireVariable = [&m](const yaml::YamlNode& node, const std::string& name) {
-    const std::int32_t var = m.variableIndex(name);
-    if (var < 0) node.fail("unknown joint '" + name + "' (not a moving joint of the robot)");
-    return var;
-  };
-
-  if (const auto groups = root.optional("groups")) {
-    for (const auto& [name, node] : groups->entries()) {
-      node.allowOnly({"joints", "camera"});
-      PlanningGroup g;
-      g.name = name;
-      for (const auto& joint : node["joints"].items()) {
-        const std::int32_t var = requireVariable(joint, joint.asString());
-        if (std::find(g.variables.begin(), g.variables.end(), var) != g.variables.end())
-          joint.fail("joint '" + joint.asString() + "' is listed twice");
-        g.variables.push_back(var);
-      }
-      if (g.variables.empty()) node["joints"].fail("a group needs at least one joint");
-      g.lower.resize(g.dimension());
-      g.upper.resize(g.dimension());
-      for (std::size_t i = 0; i < g.dimension(); ++i) {
-        g.lower[i] = m.variables_[g.variables[i]].lower;
-        g.upper[i] = m.variables_[g.variables[i]].upper;
-      }
-      const yaml::YamlNode camera = node["camera"];
-      camera.allowOnly({"link", "axis"});
-      g.camera.link = requireLink(camera["link"]);
-      const Eigen::Vector3d axis = camera["axis"].asVector3();
-      if (axis.norm() < 1e-9) camera["axis"].fail("the viewing axis must not be zero");
-      g.camera.axis = axis.normalized();
-      g.camera.camera_in_link =
-          Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), g.camera.axis).toRotationMatrix();
-      m.groups_.emplace(name, std::move(g));
-    }
-  }
-
-  if (const auto states = root.optional("named_states")) {
-    for (const auto& [name, node] : states->entries()) {
-      Eigen::VectorXd q = m.defaultConfiguration();
-      for (const auto& [joint, value] : node.entries()) {
-        const std::int32_t var = requireVariable(value, joint);
-        const double v = value.asDouble();
-        const Variable& spec = m.variables_[var];
-        if (v < spec.lower || v > spec.upper)
-          value.fail("value " + std::to_string(v) + " is outside the joint's limits [" +
-                     std::to_string(spec.lower) + ", " + std::to_string(spec.upper) + "]");
-        q[var] = v;
-      }
-      m.named_states_.emplace(name, std::move(q));
-    }
-  }
-
+  // Sections in file order, so that a broken description reports the same first error.
+  if (const auto groups = root.optional("groups")) m.groups_ = readGroups(*groups, m);
+  if (const auto states = root.optional("named_states"))
+    m.named_states_ = readNamedStates(*states, m);
   if (const auto floor = root.optional("floor_contact"))
-    for (const auto& link : floor->items()) m.floor_contact_[requireLink(link)] = true;
+    for (const auto& link : floor->items()) m.floor_contact_[requireLink(link, m)] = true;
 
   std::vector<AllowedCollision> allowed;
   for (const auto& [a, b] : m.adjacentLinkPairs()) allowed.push_back({a, b, "adjacent"});
   const auto acm = with_allowed_collisions ? root.optional("allowed_collisions") : std::nullopt;
-  if (acm) {
-    const yaml::YamlNode list = yaml::YamlNode::loadFile(acm->asPath());
-    list.allowOnly({"generated_by", "samples", "seed", "pairs"});
-    for (const auto& pair : list["pairs"].items()) {
-      const auto names = pair.items();
-      if (names.size() != 3) pair.fail("expected [link_a, link_b, reason]");
-      allowed.push_back({requireLink(names[0]), requireLink(names[1]), names[2].asString()});
-    }
-  }
+  if (acm) readAllowedCollisions(*acm, m, allowed);
   m.setAllowedCollisions(std::move(allowed));
   return m;
 }
@@ -332,7 +430,8 @@ std::vector<std::pair<std::int32_t, std::int32_t>> RobotModel::adjacentLinkPairs
 void RobotModel::setAllowedCollisions(std::vector<AllowedCollision> allowed) {
   const std::size_t n = link_names_.size();
   allowed_matrix_.assign(n, std::vector<bool>(n, false));
-  for (const auto& a : allowed) allowed_matrix_[a.link_a][a.link_b] = allowed_matrix_[a.link_b][a.link_a] = true;
+  for (const auto& a : allowed)
+    allowed_matrix_[a.link_a][a.link_b] = allowed_matrix_[a.link_b][a.link_a] = true;
   allowed_ = std::move(allowed);
 }
 
