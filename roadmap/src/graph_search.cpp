@@ -9,6 +9,70 @@
 
 namespace privmap::roadmap {
 
+// The steps of ShortestPathSearch::search. Those that work on its node table or goal marks take
+// them as template arguments: the header keeps Node and GoalMark private to the class.
+namespace {
+
+/// Throws std::invalid_argument for a cost array of the wrong size or a link off the graph.
+void checkSearchInput(const RoadmapGraph& graph, std::span<const double> edge_costs,
+                      std::span<const SearchLink> start, std::span<const SearchLink> goal) {
+  const std::size_t n = graph.vertexCount();
+  if (edge_costs.size() != graph.edgeCount())
+    throw std::invalid_argument("edge costs: " + std::to_string(edge_costs.size()) +
+                                " values for " + std::to_string(graph.edgeCount()) + " edges");
+  for (const auto* links : {&start, &goal})
+    for (const SearchLink& link : *links)
+      if (link.vertex >= n)
+        throw std::invalid_argument("search link: vertex " + std::to_string(link.vertex) +
+                                    " is out of range (" + std::to_string(n) + " vertices)");
+}
+
+/// Stamps the cheapest finite goal link of each vertex (the first of equal ones) into `marks`
+/// for generation `gen`. False when no goal link is finite: then nothing can be found.
+template <class GoalMarks>
+bool markGoalLinks(GoalMarks& marks, std::span<const SearchLink> goal, std::uint32_t gen) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  bool any_goal = false;
+  for (std::size_t i = 0; i < goal.size(); ++i) {
+    const SearchLink& link = goal[i];
+    assert(!(link.cost < 0.0));  // a negative goal link would break the early stop
+    if (!(link.cost < kInf)) continue;
+    auto& mark = marks[link.vertex];
+    if (mark.stamp != gen || link.cost < mark.cost)
+      mark = {link.cost, gen, static_cast<std::uint32_t>(i)};
+    any_goal = true;
+  }
+  return any_goal;
+}
+
+/// Fills a found result from the settled node table: the parent chain from the virtual goal
+/// `goal_id` back to the vertex entered by a start link (parent `none`), stored start first.
+template <class Nodes>
+void tracePath(const Nodes& nodes, std::uint32_t goal_id, std::uint32_t none, PathResult& result) {
+  const auto& end = nodes[goal_id];
+  result.found = true;
+  result.cost = end.dist;
+  result.goal_link = end.via;
+  std::size_t count = 1;
+  std::uint32_t first = end.parent;
+  while (nodes[first].parent != none) {
+    first = nodes[first].parent;
+    ++count;
+  }
+  result.start_link = nodes[first].via;
+  result.vertices.resize(count);
+  result.edges.resize(count - 1);
+  std::uint32_t v = end.parent;
+  for (std::size_t k = count - 1; k > 0; --k) {
+    result.vertices[k] = v;
+    result.edges[k - 1] = nodes[v].via;
+    v = nodes[v].parent;
+  }
+  result.vertices[0] = v;
+}
+
+}  // namespace
+
 ShortestPathSearch::ShortestPathSearch(const RoadmapGraph& graph)
     : graph_(&graph), nodes_(graph.vertexCount() + 1), goals_(graph.vertexCount()) {}
 
@@ -27,14 +91,7 @@ PathResult ShortestPathSearch::search(std::span<const double> edge_costs,
                                       std::span<const SearchLink> goal) {
   const RoadmapGraph& graph = *graph_;
   const std::size_t n = graph.vertexCount();
-  if (edge_costs.size() != graph.edgeCount())
-    throw std::invalid_argument("edge costs: " + std::to_string(edge_costs.size()) +
-                                " values for " + std::to_string(graph.edgeCount()) + " edges");
-  for (const auto* links : {&start, &goal})
-    for (const SearchLink& link : *links)
-      if (link.vertex >= n)
-        throw std::invalid_argument("search link: vertex " + std::to_string(link.vertex) +
-                                    " is out of range (" + std::to_string(n) + " vertices)");
+  checkSearchInput(graph, edge_costs, start, goal);
 
   beginGeneration();
   const std::uint32_t gen = generation_;
@@ -60,17 +117,7 @@ PathResult ShortestPathSearch::search(std::span<const double> edge_costs,
   };
 
   PathResult result;
-  bool any_goal = false;
-  for (std::size_t i = 0; i < goal.size(); ++i) {
-    const SearchLink& link = goal[i];
-    assert(!(link.cost < 0.0));  // a negative goal link would break the early stop
-    if (!(link.cost < kInf)) continue;
-    GoalMark& mark = goals_[link.vertex];
-    if (mark.stamp != gen || link.cost < mark.cost)
-      mark = {link.cost, gen, static_cast<std::uint32_t>(i)};
-    any_goal = true;
-  }
-  if (!any_goal) return result;
+  if (!markGoalLinks(goals_, goal, gen)) return result;
   for (std::size_t i = 0; i < start.size(); ++i)
     relax(start[i].vertex, start[i].cost, kNone, static_cast<std::uint32_t>(i));
 
@@ -97,28 +144,7 @@ PathResult ShortestPathSearch::search(std::span<const double> edge_costs,
       relax(targets[i], d + edge_costs[edges[i]], v, edges[i]);
     }
   }
-  if (!found) return result;
-
-  const Node& end = nodes_[goal_id];
-  result.found = true;
-  result.cost = end.dist;
-  result.goal_link = end.via;
-  std::size_t count = 1;
-  std::uint32_t first = end.parent;
-  while (nodes_[first].parent != kNone) {
-    first = nodes_[first].parent;
-    ++count;
-  }
-  result.start_link = nodes_[first].via;
-  result.vertices.resize(count);
-  result.edges.resize(count - 1);
-  std::uint32_t v = end.parent;
-  for (std::size_t k = count - 1; k > 0; --k) {
-    result.vertices[k] = v;
-    result.edges[k - 1] = nodes_[v].via;
-    v = nodes_[v].parent;
-  }
-  result.vertices[0] = v;
+  if (found) tracePath(nodes_, goal_id, kNone, result);
   return result;
 }
 
