@@ -99,22 +99,10 @@ std::vector<double> sampleValidStates(const ConfigurationChecker& checker,
   return states;
 }
 
-RoadmapGraph buildParallel(const ConfigurationChecker& checker, const GroupStateSpace& space,
-                           const RoadmapSettings& s, std::size_t n, const BuildProgress& progress,
-                           BuildStats& stats) {
-  const std::size_t d = space.dimension();
-  auto t = Clock::now();
-  std::vector<double> states;
-  {
-    const Phase phase(progress, "sampling", n);
-    states = sampleValidStates(checker, space, n, s.seed, phase, stats);
-  }
-  stats.sampling_seconds = secondsSince(t);
-
-  // Candidate pairs: every vertex with its k(N) nearest others, as (low, high) keys.
-  t = Clock::now();
-  const std::size_t k = KStarRule{d}.k(n);
-  stats.k = k;
+/// Candidate pairs: every vertex with its k nearest others, as (low << 32 | high) keys, sorted
+/// and distinct. That sorted order is the canonical edge order, whatever the thread count.
+std::vector<std::uint64_t> candidatePairs(const std::vector<double>& states, std::size_t d,
+                                          std::size_t n, std::size_t k) {
   std::vector<std::uint64_t> pairs(n * k, ~std::uint64_t{0});
   {
     const NearestNeighbors nn(states, d);
@@ -133,12 +121,17 @@ RoadmapGraph buildParallel(const ConfigurationChecker& checker, const GroupState
   }
   tbb::parallel_sort(pairs.begin(), pairs.end());
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
-  if (!pairs.empty() && pairs.back() == ~std::uint64_t{0}) pairs.pop_back();
-  stats.neighbor_seconds = secondsSince(t);
-  stats.candidate_edges = pairs.size();
+  if (!pairs.empty() && pairs.back() == ~std::uint64_t{0}) pairs.pop_back();  // unfilled slots
+  return pairs;
+}
 
-  // Check each distinct pair once; keep them in their sorted (canonical) order.
-  t = Clock::now();
+/// Checks each pair's motion once, in parallel, and keeps the valid ones as edges in the pairs'
+/// (canonical) order. Sets stats.states_checked.
+std::vector<RoadmapGraph::Edge> connectPairs(const ConfigurationChecker& checker,
+                                             const std::vector<double>& states, std::size_t d,
+                                             const std::vector<std::uint64_t>& pairs,
+                                             double resolution, const BuildProgress& progress,
+                                             BuildStats& stats) {
   std::vector<std::uint8_t> ok(pairs.size(), 0);
   std::atomic<std::uint64_t> states_checked{0};
   {
@@ -151,7 +144,7 @@ RoadmapGraph buildParallel(const ConfigurationChecker& checker, const GroupState
       for (std::size_t i = r.begin(); i != r.end(); ++i) {
         const std::size_t a = pairs[i] >> 32, b = pairs[i] & 0xffffffffULL;
         ok[i] = motionValid(checker, ws, {states.data() + a * d, d}, {states.data() + b * d, d},
-                            s.resolution);
+                            resolution);
       }
       states_checked += ws.states_checked - before;
       phase.advance(r.size());
@@ -168,6 +161,31 @@ RoadmapGraph buildParallel(const ConfigurationChecker& checker, const GroupState
                      euclideanDistance({states.data() + std::size_t{a} * d, d},
                                        {states.data() + std::size_t{b} * d, d})});
   }
+  return edges;
+}
+
+RoadmapGraph buildParallel(const ConfigurationChecker& checker, const GroupStateSpace& space,
+                           const RoadmapSettings& s, std::size_t n, const BuildProgress& progress,
+                           BuildStats& stats) {
+  const std::size_t d = space.dimension();
+  auto t = Clock::now();
+  std::vector<double> states;
+  {
+    const Phase phase(progress, "sampling", n);
+    states = sampleValidStates(checker, space, n, s.seed, phase, stats);
+  }
+  stats.sampling_seconds = secondsSince(t);
+
+  t = Clock::now();
+  const std::size_t k = KStarRule{d}.k(n);
+  stats.k = k;
+  const std::vector<std::uint64_t> pairs = candidatePairs(states, d, n, k);
+  stats.neighbor_seconds = secondsSince(t);
+  stats.candidate_edges = pairs.size();
+
+  t = Clock::now();
+  std::vector<RoadmapGraph::Edge> edges =
+      connectPairs(checker, states, d, pairs, s.resolution, progress, stats);
   stats.validation_seconds = secondsSince(t);
   return RoadmapGraph::fromEdges(d, std::move(states), std::move(edges));
 }
