@@ -1,5 +1,6 @@
 #pragma once
-// How a roadmap is built: one aggregate with its defaults in place (STYLE.md, item 9).
+// How a roadmap is built: one aggregate whose members carry their defaults, so that
+// RoadmapSettings{} is a complete request and a caller sets only the fields it changes.
 
 #include <cstddef>
 #include <cstdint>
