@@ -2,6 +2,7 @@
 # holds everything but main() so the tests can call the commands; neither is installed as a
 # library.
 privmap_add_library(cli PRIVATE_TARGET
+  src/interrupt.cpp
   src/progress_bar.cpp
   src/json_output.cpp
   src/config_csv.cpp
@@ -13,8 +14,11 @@ privmap_add_library(cli PRIVATE_TARGET
   src/label_command.cpp
   src/sweep_command.cpp
   src/allowed_collisions_io.cpp
+  src/inspect_command.cpp
+  src/run_command.cpp
+  src/bench_command.cpp
 )
-target_link_libraries(privmap_cli PUBLIC privmap::experiment privmap::bench)
+target_link_libraries(privmap_cli PUBLIC privmap::experiment privmap::bench PRIVATE CLI11::CLI11)
 
 add_executable(privmap src/main.cpp)
 target_link_libraries(privmap PRIVATE privmap_cli CLI11::CLI11 privmap_warnings)

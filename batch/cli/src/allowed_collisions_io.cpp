@@ -1,5 +1,10 @@
 #include "privmap/cli/allowed_collisions_io.hpp"
 
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "privmap/cli/commands.hpp"
+
 #include <sstream>
 
 #include "privmap/foundation/atomic_file.hpp"
@@ -26,6 +31,26 @@ std::size_t writeAllowedCollisions(const std::filesystem::path& robot_descriptio
          << a.reason << "]\n";
   writeFileAtomically(output, yaml.str());
   return allowed.size();
+}
+
+void addRobotCommand(CLI::App& app) {
+  auto* robot = app.add_subcommand("robot", "Tools for robot descriptions");
+  robot->require_subcommand(1);
+  auto* acm = robot->add_subcommand(
+      "allowed-collisions", "Sample the robot and write the link pairs exempt from self-collision");
+  struct Args {
+    std::string robot, output;
+    roadmap::SelfCollisionSampling settings;
+  };
+  auto args = std::make_shared<Args>();
+  acm->add_option("--robot", args->robot, "Robot description YAML")->required();
+  acm->add_option("--samples", args->settings.samples, "Random configurations")->capture_default_str();
+  acm->add_option("--seed", args->settings.seed, "Random seed")->capture_default_str();
+  acm->add_option("-o,--output", args->output, "Output YAML")->required();
+  acm->callback([args] {
+    const std::size_t n = writeAllowedCollisions(args->robot, args->settings, args->output);
+    std::cerr << "wrote " << n << " allowed pairs to " << args->output << '\n';
+  });
 }
 
 }  // namespace privmap::batch

@@ -1,5 +1,10 @@
 #include "privmap/cli/export_command.hpp"
 
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "privmap/cli/commands.hpp"
+
 #include <sstream>
 
 #include "privmap/foundation/atomic_file.hpp"
@@ -169,4 +174,16 @@ void exportCommand(const ExportOptions& options) {
     text << roadmapJson(r, l).dump() << '\n';
   writeFileAtomically(options.output, text.str());
 }
+void addExportCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("export", "Write a roadmap as GraphML (networkx, OMPL layout) or JSON");
+  auto options = std::make_shared<ExportOptions>();
+  cmd->add_option("--roadmap", options->roadmap, "Roadmap file")->required();
+  cmd->add_option("--labels", options->labels, "Label file of the roadmap (adds V, exposure, seen lengths)");
+  cmd->add_option("--format", options->format, "graphml or json")
+      ->check(CLI::IsMember({"graphml", "json"}))
+      ->required();
+  cmd->add_option("-o,--output", options->output, "Output file")->required();
+  cmd->callback([options] { exportCommand(*options); });
+}
+
 }  // namespace privmap::batch

@@ -1,5 +1,10 @@
 #include "privmap/cli/label_command.hpp"
 
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "privmap/cli/commands.hpp"
+
 #include "privmap/cli/progress_bar.hpp"
 #include "privmap/foundation/input_error.hpp"
 
@@ -31,6 +36,36 @@ LabelSummary labelCommand(const LabelCommandOptions& options, std::ostream& out)
   summary.output = options.output;
   out << summary.line() << '\n';
   return summary;
+}
+
+void addLabelCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("label", "Label every roadmap edge with what the camera sees");
+  struct Args {
+    LabelCommandOptions options;
+    std::string model = "rays", occlusion = "on";
+    std::size_t rays = kernels::kDefaultRayCount;
+    double resolution = 0.0;
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("--scene", args->options.scene, "Scene YAML")->required();
+  cmd->add_option("--roadmap", args->options.roadmap, "Roadmap file of a group of the scene")->required();
+  cmd->add_option("--model", args->model, "rays (Embree bundle) or analytic (exact cone)")
+      ->check(CLI::IsMember({"rays", "analytic"}))
+      ->capture_default_str();
+  cmd->add_option("--occlusion", args->occlusion, "Humans and obstacles hide what is behind them")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
+  cmd->add_option("--rays", args->rays, "Rays in the bundle")->capture_default_str();
+  cmd->add_option("--resolution", args->resolution,
+                  "Longest segment (default: the roadmap's motion-check resolution)");
+  cmd->add_option("--threads", args->options.threads, "Threads (0: all cores)")->capture_default_str();
+  cmd->add_flag("--quiet", args->options.quiet, "No progress bar");
+  cmd->add_option("-o,--output", args->options.output, "Label file to write")->required();
+  cmd->callback([args, cmd] {
+    args->options.visibility = visibilitySettings(args->model, args->occlusion, args->rays);
+    if (cmd->count("--resolution")) args->options.resolution = args->resolution;
+    labelCommand(args->options, std::cout);
+  });
 }
 
 }  // namespace privmap::batch

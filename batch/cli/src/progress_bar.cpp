@@ -1,5 +1,7 @@
 #include "privmap/cli/progress_bar.hpp"
 
+#include "privmap/cli/interrupt.hpp"
+
 #include <unistd.h>
 
 #include <cstdio>
@@ -107,9 +109,10 @@ void ProgressBar::draw(std::uint64_t done) noexcept {
 }
 
 Progress progressBars(bool quiet, ProgressBar::Options options) {
-  if (quiet) return {};
-  auto current = std::make_shared<std::unique_ptr<ProgressBar>>();
   Progress p;
+  p.cancelled = interrupted;
+  if (quiet) return p;
+  auto current = std::make_shared<std::unique_ptr<ProgressBar>>();
   p.begin = [current, options](std::string_view phase, std::uint64_t total) {
     *current = std::make_unique<ProgressBar>(std::string(phase), total, options);
   };

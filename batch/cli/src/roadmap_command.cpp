@@ -1,5 +1,10 @@
 #include "privmap/cli/roadmap_command.hpp"
 
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "privmap/cli/commands.hpp"
+
 #include <chrono>
 #include <sstream>
 
@@ -66,5 +71,28 @@ RoadmapSummary buildRoadmapCommand(const RoadmapCommandOptions& options, std::os
   return summary;
 }
 
+
+void addRoadmapCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("roadmap", "Build a PRM* roadmap of a group in a scene");
+  struct Args {
+    RoadmapCommandOptions options;
+    std::size_t vertices = 0;
+  };
+  auto args = std::make_shared<Args>();
+  cmd->add_option("--scene", args->options.scene, "Scene YAML")->required();
+  cmd->add_option("--group", args->options.group, "Planning group")->required();
+  cmd->add_option("--vertices", args->vertices, "Milestones (default: per group, see README)");
+  cmd->add_option("--seed", args->options.seed, "Random seed")->capture_default_str();
+  cmd->add_option("--builder", args->options.builder, "parallel (TBB) or ompl (PRMstar)")
+      ->check(CLI::IsMember({"parallel", "ompl"}))
+      ->capture_default_str();
+  cmd->add_option("--threads", args->options.threads, "Threads (0: all cores)")->capture_default_str();
+  cmd->add_flag("--quiet", args->options.quiet, "No progress bar");
+  cmd->add_option("-o,--output", args->options.output, "Roadmap file to write")->required();
+  cmd->callback([args, cmd] {
+    if (cmd->count("--vertices")) args->options.vertices = args->vertices;
+    buildRoadmapCommand(args->options, std::cout);
+  });
+}
 
 }  // namespace privmap::batch

@@ -79,10 +79,11 @@ CrowdStudySummary writeCrowdStudy(const scenes::LoadedScene& environment,
                                   const roadmap::Roadmap& roadmap,
                                   const CrowdStudySettings& settings,
                                   const std::filesystem::path& folder, const json& manifest,
-                                  const std::function<void(const std::string&)>& log) {
+                                  const std::function<void(const std::string&)>& log,
+                                  const Progress& progress) {
   const ContentHash inputs = crowdStudyInputsHash(environment_file, roadmap.checksum, settings);
   OutputFolder out(folder, inputs);
-  const CrowdStudyResult study = runCrowdStudy(environment, group, roadmap, settings, log);
+  const CrowdStudyResult study = runCrowdStudy(environment, group, roadmap, settings, log, progress);
   for (const CrowdInstanceResult& i : study.instances)
     for (const CrowdLabelFile& f : i.labels)
       out.write(labelFileName(i, f), serializeLabels(f.info, f.labels));

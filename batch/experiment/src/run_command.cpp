@@ -73,7 +73,7 @@ class ExperimentRun {
       : options_(options),
         experiment_(loadExperiment(options.experiment)),
         root_(options.output.empty() ? fs::path("out") / experiment_.name : options.output),
-        log_(log) {
+        log_(log, options.cancelled) {
     claimOutputFolder(root_, experiment_.name);
     for (const char* sub :
          {"cache/roadmaps", "cache/labels", "cache/sweeps", "cache/crowds", "studies", "figures"})
@@ -382,7 +382,7 @@ class ExperimentRun {
   const RunOptions& options_;
   const Experiment experiment_;
   const fs::path root_;
-  StageLog log_;
+  StageContext log_;
   std::map<fs::path, SceneEntry> scenes_;
   std::map<std::string, RoadmapJob> roadmaps_;  // by key
   std::map<std::string, LabelJob> labels_;      // by key

@@ -29,7 +29,7 @@ std::string readFileOr(const fs::path& file, const std::string& fallback) {
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
-void runJob(RoadmapJob& job, StageLog& log) {
+void runJob(RoadmapJob& job, StageContext& log) {
   const auto t0 = Clock::now();
   const std::string what = job.scene->stem + " " + job.group;
   const auto keep = [&](roadmap::Roadmap r) {
@@ -50,7 +50,8 @@ void runJob(RoadmapJob& job, StageLog& log) {
   }
   const auto checker = job.scene->loaded.checker(job.group);
   const auto built = roadmap::buildRoadmap(
-      checker, job.settings, scenes::validityHash(job.scene->loaded.scene, job.group));
+      checker, job.settings, scenes::validityHash(job.scene->loaded.scene, job.group),
+      log.progress);
   const std::string bytes = roadmap::serializeRoadmap(built.info, built.graph);
   writeFileAtomically(job.file, bytes);
   keep(roadmap::parseRoadmap(bytes, job.file.string()));  // what the file holds, checksum too
@@ -59,7 +60,7 @@ void runJob(RoadmapJob& job, StageLog& log) {
            std::to_string(job.edges) + " edges in " + fixed(job.seconds, 1) + " s");
 }
 
-void runJob(LabelJob& job, StageLog& log) {
+void runJob(LabelJob& job, StageContext& log) {
   const auto t0 = Clock::now();
   const RoadmapJob& r = *job.roadmap;
   const scenes::LoadedScene& scene = r.scene->loaded;
@@ -89,7 +90,8 @@ void runJob(LabelJob& job, StageLog& log) {
   settings.resolution = job.resolution;
   settings.threads = r.settings.threads;
   const LabelResult result =
-      computeLabels(scene, *r.roadmap, settings, {}, scene.scene.file.string(), r.file.string());
+      computeLabels(scene, *r.roadmap, settings, log.progress, scene.scene.file.string(),
+                    r.file.string());
   const std::string bytes = serializeLabels(result.info, result.labels);
   writeFileAtomically(job.file, bytes);
   keep(parseLabels(bytes, job.file.string()));
@@ -99,7 +101,7 @@ void runJob(LabelJob& job, StageLog& log) {
            job.file.string());
 }
 
-void runJob(SweepJob& job, const SceneEntry& scene, StageLog& log) {
+void runJob(SweepJob& job, const SceneEntry& scene, StageContext& log) {
   const auto t0 = Clock::now();
   if (recordedInputsHash(job.options.output) == job.key.hex()) {
     job.cached = true;
@@ -113,7 +115,7 @@ void runJob(SweepJob& job, const SceneEntry& scene, StageLog& log) {
   const SweepInputNames names{job.options.scene.string(), r.file.string(),
                               job.labels->file.string()};
   const SweepRun run =
-      runSweepStage(scene.loaded, *r.roadmap, *job.labels->labels, job.options, {}, names);
+      runSweepStage(scene.loaded, *r.roadmap, *job.labels->labels, job.options, log.progress, names);
   writeSweepFolder(folder, run, inputs);
   folder.commit();
   job.seconds = secondsSince(t0);
@@ -121,7 +123,7 @@ void runJob(SweepJob& job, const SceneEntry& scene, StageLog& log) {
            job.options.output.string());
 }
 
-void runJob(CrowdJob& job, StageLog& log) {
+void runJob(CrowdJob& job, StageContext& log) {
   const auto t0 = Clock::now();
   const std::string name = job.study->name;
   if (recordedInputsHash(job.folder) == job.key.hex()) {
@@ -136,14 +138,15 @@ void runJob(CrowdJob& job, StageLog& log) {
   const CrowdStudySummary summary = writeCrowdStudy(
       job.scene->loaded, job.scene->file_hash, job.study->group, *job.roadmap->roadmap,
       job.settings, job.folder, manifest,
-      [&](const std::string& line) { log.line("[crowd] " + name + ": " + line); });
+      [&](const std::string& line) { log.line("[crowd] " + name + ": " + line); },
+      log.progress);
   job.seconds = secondsSince(t0);
   log.line("[crowd] " + name + ": " + std::to_string(summary.instances) + " crowds, " +
            std::to_string(summary.solved) + "/" + std::to_string(summary.runs) + " solved in " +
            fixed(job.seconds, 1) + " s");
 }
 
-void runJob(FigureJob& f, const fs::path& figures, StageLog& log) {
+void runJob(FigureJob& f, const fs::path& figures, StageContext& log) {
   const fs::path prefix = figures / f.name;
   const fs::path stamp = figures / ("." + f.name + ".key");
   if (fs::exists(prefix.string() + ".png") && fs::exists(prefix.string() + ".pdf") &&

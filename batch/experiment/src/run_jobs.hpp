@@ -5,6 +5,7 @@
 // ones as TBB tasks.
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -17,19 +18,24 @@
 #include "privmap/experiment/experiment.hpp"
 #include "privmap/experiment/sweep_folder.hpp"
 #include "privmap/foundation/content_hash.hpp"
+#include "privmap/foundation/progress.hpp"
 #include "privmap/roadmap/roadmap_settings.hpp"
 #include "privmap/scenes/loaded_scene.hpp"
 
 namespace privmap::batch::run {
 
-/// Stage lines from concurrent tasks, one whole line at a time.
-class StageLog {
+/// What every job shares: stage lines from concurrent tasks, one whole line at a time, and the
+/// run's cancellation (polled by every stage).
+class StageContext {
  public:
-  explicit StageLog(std::ostream& out) : out_(out) {}
+  StageContext(std::ostream& out, std::function<bool()> cancelled) : out_(out) {
+    progress.cancelled = std::move(cancelled);
+  }
   void line(const std::string& text) {
     const std::lock_guard lock(mutex_);
     out_ << text << '\n' << std::flush;
   }
+  Progress progress;  ///< no bars (stage lines instead); cancellation only
 
  private:
   std::ostream& out_;
@@ -102,12 +108,12 @@ struct FigureJob {
 };
 
 /// Each finds its output cached (checked, not just present) or computes it.
-void runJob(RoadmapJob& job, StageLog& log);
-void runJob(LabelJob& job, StageLog& log);
-void runJob(SweepJob& job, const SceneEntry& scene, StageLog& log);
-void runJob(CrowdJob& job, StageLog& log);
+void runJob(RoadmapJob& job, StageContext& log);
+void runJob(LabelJob& job, StageContext& log);
+void runJob(SweepJob& job, const SceneEntry& scene, StageContext& log);
+void runJob(CrowdJob& job, StageContext& log);
 /// `figures`: the run's figures folder (the key is stamped beside the files).
-void runJob(FigureJob& job, const std::filesystem::path& figures, StageLog& log);
+void runJob(FigureJob& job, const std::filesystem::path& figures, StageContext& log);
 
 /// The first 16 hex digits of a key: the name part of a cached output.
 std::string key16(const ContentHash& h);

@@ -54,7 +54,8 @@ class ProgressBar {
   bool finished_ = false;
 };
 
-/// Build callbacks that show one ProgressBar per phase (a no-op set when quiet).
+/// Stage callbacks that show one ProgressBar per phase (none when quiet) and cancel the stage
+/// after Ctrl-C (interrupt.hpp).
 Progress progressBars(bool quiet, ProgressBar::Options options = {});
 
 }  // namespace privmap::batch

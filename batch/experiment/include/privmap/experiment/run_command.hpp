@@ -17,6 +17,7 @@
 // tasks that share the same thread pool (no oversubscription).
 
 #include <filesystem>
+#include <functional>
 #include <ostream>
 #include <string>
 
@@ -28,6 +29,9 @@ struct RunOptions {
   std::size_t threads = 0;       ///< 0: all cores
   bool plots = true;             ///< draw figures when Python can
   std::string command;           ///< the command line, for run.json
+  /// Polled between chunks of work by every stage: true stops the run (Cancelled); every
+  /// finished stage stays cached.
+  std::function<bool()> cancelled;
 };
 
 struct RunSummary {

@@ -1,0 +1,23 @@
+#pragma once
+// The subcommands of the privmap executable, one per file in batch/cli/src: each adds its
+// options to the application and, when chosen, calls the library. `command_line` is the whole
+// invocation, recorded in the manifests of the outputs it writes.
+
+#include <string>
+
+namespace CLI {
+class App;
+}
+
+namespace privmap::batch {
+
+void addInspectCommand(CLI::App& app);  ///< inspect scene|fk|collision|visibility
+void addRoadmapCommand(CLI::App& app);  ///< roadmap
+void addLabelCommand(CLI::App& app);    ///< label
+void addExportCommand(CLI::App& app);   ///< export
+void addSweepCommand(CLI::App& app, const std::string& command_line);  ///< sweep
+void addRunCommand(CLI::App& app, const std::string& command_line);    ///< run
+void addRobotCommand(CLI::App& app);    ///< robot allowed-collisions
+void addBenchCommand(CLI::App& app);    ///< bench
+
+}  // namespace privmap::batch

@@ -1,0 +1,23 @@
+#include "privmap/cli/commands.hpp"
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "privmap/bench/bench.hpp"
+
+namespace privmap::batch {
+
+void addBenchCommand(CLI::App& app) {
+  auto* bench = app.add_subcommand("bench", "Measure the real code paths; JSON report on stdout");
+  auto name = std::make_shared<std::string>();
+  auto options = std::make_shared<BenchOptions>();
+  bench->add_option("name", *name, "Benchmark to run (default: all)")
+      ->check(CLI::IsMember(benchmarkNames()));
+  bench->add_flag("--quick", options->quick, "Short runs (smoke test)");
+  bench->add_option("--threads", options->threads, "Threads for the parallel measurements")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  bench->callback([name, options] { runBenchmarks(*name, *options, std::cout); });
+}
+
+}  // namespace privmap::batch

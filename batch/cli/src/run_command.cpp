@@ -1,0 +1,23 @@
+#include "privmap/cli/commands.hpp"
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "privmap/cli/interrupt.hpp"
+#include "privmap/experiment/run_command.hpp"
+
+namespace privmap::batch {
+
+void addRunCommand(CLI::App& app, const std::string& command_line) {
+  auto* cmd = app.add_subcommand("run", "Run every stage of an experiment, cached by the hashes of their inputs");
+  auto options = std::make_shared<RunOptions>();
+  options->command = command_line;
+  options->cancelled = interrupted;
+  cmd->add_option("experiment", options->experiment, "Experiment YAML")->required();
+  cmd->add_option("-o,--output", options->output, "Output folder (default: out/<experiment name>)");
+  cmd->add_option("--threads", options->threads, "Threads (0: all cores)")->capture_default_str();
+  cmd->add_flag("!--no-plots", options->plots, "Do not draw figures");
+  cmd->callback([options] { runExperiment(*options, std::cout, std::cerr); });
+}
+
+}  // namespace privmap::batch
