@@ -1,7 +1,7 @@
 #pragma once
 // Which privacy regions a camera pose sees.
 //
-// Two models (DESIGN.md, "Models"):
+// Two models:
 //  - analytic: region r is seen iff its sphere meets the camera's spherical sector (cone.hpp).
 //    Exact, no occlusion, no rays.
 //  - rays: a RayBundle of N directions over the cone; ray i sees region r iff it enters r's
@@ -104,7 +104,7 @@ struct RayBatch {
 std::size_t traceRayBatch(const OccluderScene& scene, const RayBatch& batch, RayTracing tracing);
 
 namespace detail {
-struct VisibilityBuffers;  // per-thread arrays and Embree packets, defined in visibility.cpp
+struct VisibilityBuffers;  // per-thread arrays and Embree packets (kernels/src/visibility/)
 struct VisibilityBuffersDeleter {
   void operator()(VisibilityBuffers* buffers) const noexcept;
 };
