@@ -58,30 +58,14 @@ from pathlib import Path
 
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
 
-try:
-    # Weight kinds, colours, the manifest and the atomic PNG+PDF writer are shared with the
-    # sweep figure so that both figures classify, colour and write the same way. Importing
-    # plot_sweep also selects the Agg backend.
-    from plot_sweep import (  # noqa: E402
-        AGNOSTIC,
-        KIND_COLOURS,
-        PRESERVING,
-        VIOLATING,
-        WEIGHT_TOLERANCE,
-        SweepError,
-        format_value,
-        format_weight,
-        manifest_title,
-        ordered_weights,
-        output_prefix,
-        read_manifest,
-        save_figure,
-        weight_kind,
-    )
-except ImportError as _error:  # pragma: no cover - only when the scripts folder is broken
-    print(f"plot_crowds.py: error: cannot import plot_sweep.py beside this script: {_error}",
-          file=sys.stderr)
-    sys.exit(1)
+# Weight kinds, colours, the manifest and the atomic PNG+PDF writer are shared with the sweep
+# figure (the plotting package beside this script), so both classify, colour and write the same
+# way. Importing the package also selects the Agg backend.
+from plotting.errors import PlotError as SweepError  # noqa: E402
+from plotting.io import manifest_title, output_prefix, read_manifest, save_figure  # noqa: E402
+from plotting.tables import format_value  # noqa: E402
+from plotting.weights import (AGNOSTIC, KIND_COLOURS, PRESERVING, VIOLATING,  # noqa: E402
+                              WEIGHT_TOLERANCE, format_weight, ordered_weights, weight_kind)
 
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402

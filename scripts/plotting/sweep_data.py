@@ -1,0 +1,83 @@
+"""Reading a privacy-weight sweep folder (runs.csv, manifest.json) for plot_sweep.py.
+
+Everything the figure and the table show is computed from runs.csv, so they always agree with
+the raw runs; summary.json is not read.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from .errors import PlotError
+from .io import manifest_title, open_csv, read_manifest
+from .tables import finite_values
+from .weights import ordered_weights, too_small
+
+RUNS_FILE = "runs.csv"
+REQUIRED_COLUMNS = ("query", "weight", "solved", "violation_fraction", "length")
+TABLE_COLUMNS = ("length_ratio",)
+NUMERIC_COLUMNS = ("weight", "solved", "violation_fraction", "length", "length_ratio")
+
+
+@dataclass
+class Study:
+    """One sweep folder: its runs and the title of its figure column."""
+
+    folder: Path
+    title: str
+    runs: pd.DataFrame
+    weights: list[float] = field(default_factory=list)
+
+
+def read_runs(folder: Path, need_table: bool) -> pd.DataFrame:
+    """Load and check runs.csv: required columns present, numbers numeric, |w| >= 1."""
+    path = folder / RUNS_FILE
+    runs = open_csv(path)
+    required = REQUIRED_COLUMNS + (TABLE_COLUMNS if need_table else ())
+    missing = [column for column in required if column not in runs.columns]
+    if missing:
+        raise PlotError(f"{path}: missing column(s): {', '.join(missing)}")
+    if runs.empty:
+        raise PlotError(f"{path}: no rows")
+    for column in NUMERIC_COLUMNS:
+        if column in runs.columns:
+            numbers = pd.to_numeric(runs[column], errors="coerce")
+            bad = numbers.isna() & runs[column].notna()
+            if bad.any():
+                row = int(np.flatnonzero(bad.to_numpy())[0])
+                raise PlotError(f"{path}:{row + 2}: column {column}: "
+                                f"'{runs[column].iloc[row]}' is not a number")
+            runs[column] = numbers
+    if runs["weight"].isna().any():
+        raise PlotError(f"{path}: empty weight in {int(runs['weight'].isna().sum())} row(s)")
+    small = runs.loc[too_small(runs["weight"]), "weight"]
+    if not small.empty:
+        raise PlotError(f"{path}: weight {small.iloc[0]:g} has |w| < 1")
+    runs["solved"] = runs["solved"].fillna(0).astype(bool)
+    return runs
+
+
+def load_study(folder: str, label: str | None, need_table: bool) -> Study:
+    """Read one sweep folder into a Study, titled by label, the manifest or the folder name."""
+    path = Path(folder)
+    if not path.is_dir():
+        raise PlotError(f"no such sweep folder: {path}")
+    runs = read_runs(path, need_table)
+    title = label or manifest_title(read_manifest(path)) or path.resolve().name
+    return Study(folder=path, title=title, runs=runs, weights=ordered_weights(runs["weight"]))
+
+
+def solved_values(runs: pd.DataFrame, weight: float, column: str) -> np.ndarray:
+    """The finite values of a column over the solved rows of one weight."""
+    rows = runs[(runs["weight"] == weight) & runs["solved"]]
+    return finite_values(rows[column])
+
+
+def solved_counts(runs: pd.DataFrame, weight: float) -> tuple[int, int]:
+    """(solved queries, all queries) of one weight."""
+    rows = runs[runs["weight"] == weight]
+    return int(rows["solved"].sum()), len(rows)
