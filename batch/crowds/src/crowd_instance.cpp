@@ -205,8 +205,92 @@ std::vector<std::uint8_t> edgesInReach(const EdgeEnvelopes& envelopes, const Cro
   return active;
 }
 
-std::vector<CrowdRun> runCrowdInstance(const scenes::LoadedScene& environment, const std::string& group,
-                                       const roadmap::Roadmap& roadmap,
+namespace {
+
+/// The instance's two label files (with occlusion, then without), its blocked edges with them.
+void keepLabelFiles(const scenes::Scene& crowd, const roadmap::Roadmap& roadmap,
+                    const CrowdLabels& labels, const CrowdMask& mask,
+                    const kernels::VisibilitySettings& with,
+                    const kernels::VisibilitySettings& without, double resolution,
+                    std::vector<CrowdLabelFile>& keep) {
+  for (const auto* v : {&with, &without}) {
+    CrowdLabelFile f;
+    f.info.roadmap_checksum = roadmap.checksum;
+    f.info.visibility_hash = scenes::visibilityHash(crowd, *v);
+    f.info.visibility = *v;
+    f.info.resolution = resolution;
+    for (const scenes::PrivacyRegion& r : crowd.regions) f.info.regions.push_back(r.name);
+    f.labels = v == &with ? labels.with_occlusion : labels.without_occlusion;
+    f.labels.blocked = mask.edge_blocked;
+    keep.push_back(std::move(f));
+  }
+}
+
+/// Share of the open (unblocked) roadmap length that each model labels violating.
+void recordViolatingShares(const roadmap::RoadmapGraph& graph, const CrowdMask& mask,
+                           const EdgeMeasures& on, const EdgeMeasures& off,
+                           CrowdInstanceStats& stats) {
+  double open_length = 0.0, v_on = 0.0, v_off = 0.0;
+  for (std::size_t e = 0; e < graph.edgeCount(); ++e) {
+    if (mask.edge_blocked[e]) continue;
+    open_length += on.length[e];
+    v_on += on.violation[e];
+    v_off += off.violation[e];
+  }
+  stats.violating_length_fraction = open_length > 0 ? v_on / open_length : 0.0;
+  stats.violating_length_fraction_unoccluded = open_length > 0 ? v_off / open_length : 0.0;
+}
+
+/// Both camera models of one instance: their edge lengths and the same queries labelled by each.
+struct ModelPair {
+  const EdgeMeasures &on, &off;
+  const std::vector<SweepQuery>&queries_on, &queries_off;
+};
+
+/// One answered (query, weight) as a crowd run, the path measured with both models.
+CrowdRun crowdRun(const SweepResult& result, std::size_t qi, std::size_t w, double weight,
+                  bool occlusion, const ModelPair& m) {
+  const PathRecord& r = result.at(qi, w);
+  CrowdRun run;
+  run.query = qi;
+  run.weight = weight;
+  run.planned_with_occlusion = occlusion;
+  run.solved = r.solved;
+  run.ends_in_view =
+      static_cast<std::uint8_t>(m.queries_on[qi].start.in_view + m.queries_on[qi].goal.in_view);
+  if (!r.solved) return run;
+  const PathMeasure planned{r.length, r.violation, r.exposure};
+  const PathMeasure seen = occlusion ? planned : measurePath(r, m.on, m.queries_on[qi]);
+  const PathMeasure unoccluded = occlusion ? measurePath(r, m.off, m.queries_off[qi]) : planned;
+  run.length = r.length;
+  run.length_ratio = result.lengthRatio(qi, w);
+  run.violation_fraction = r.length > 0 ? seen.violation / r.length : 0.0;
+  run.violation_fraction_unoccluded = r.length > 0 ? unoccluded.violation / r.length : 0.0;
+  run.exposure = seen.exposure;
+  run.path_vertices = r.vertices.size();
+  return run;
+}
+
+/// Every query at every weight, planned on each model's labels in turn (occlusion first).
+std::vector<CrowdRun> answerOnBothModels(const roadmap::RoadmapGraph& graph, std::size_t regions,
+                                         const ModelPair& m, const CrowdMask& mask,
+                                         const CrowdInstanceSettings& settings) {
+  std::vector<CrowdRun> runs;
+  for (const bool occlusion : {true, false}) {
+    const auto& queries = occlusion ? m.queries_on : m.queries_off;
+    const SweepResult result = runSweep(graph, occlusion ? m.on : m.off, regions, queries,
+                                        settings.weights, settings.threads, mask.edge_blocked);
+    for (std::size_t qi = 0; qi < queries.size(); ++qi)
+      for (std::size_t w = 0; w < settings.weights.size(); ++w)
+        runs.push_back(crowdRun(result, qi, w, settings.weights[w], occlusion, m));
+  }
+  return runs;
+}
+
+}  // namespace
+
+std::vector<CrowdRun> runCrowdInstance(const scenes::LoadedScene& environment,
+                                       const std::string& group, const roadmap::Roadmap& roadmap,
                                        const EdgeEnvelopes& envelopes,
                                        const scenes::CrowdSpec& spec,
                                        const CrowdInstanceSettings& settings,
@@ -241,38 +325,18 @@ std::vector<CrowdRun> runCrowdInstance(const scenes::LoadedScene& environment, c
   const EdgeLabeller on(checker, kernel_on, settings.label_resolution);
   const EdgeLabeller off(checker, kernel_off, settings.label_resolution);
   const CrowdLabels labels = labelCrowd(graph, envelopes, active, on, off, settings.threads);
-  const EdgeLabels& labels_on = labels.with_occlusion;
-  const EdgeLabels& labels_off = labels.without_occlusion;
   stats.label_seconds = secondsSince(t);
   for (std::size_t e = 0; e < active.size(); ++e) {
     stats.labelled_edges += active[e];
-    if (active[e]) stats.segments += labels_on.segments[e];
+    if (active[e]) stats.segments += labels.with_occlusion.segments[e];
   }
   stats.rays_traced = labels.stats_with.rays_traced + labels.stats_without.rays_traced;
-  if (keep) {
-    for (const auto* v : {&with, &without}) {
-      CrowdLabelFile f;
-      f.info.roadmap_checksum = roadmap.checksum;
-      f.info.visibility_hash = scenes::visibilityHash(crowd.scene, *v);
-      f.info.visibility = *v;
-      f.info.resolution = settings.label_resolution;
-      for (const scenes::PrivacyRegion& r : crowd.scene.regions) f.info.regions.push_back(r.name);
-      f.labels = v == &with ? labels_on : labels_off;
-      f.labels.blocked = mask.edge_blocked;
-      keep->push_back(std::move(f));
-    }
-  }
-  const EdgeMeasures m_on(graph, labels_on, on.bundleRays());
-  const EdgeMeasures m_off(graph, labels_off, off.bundleRays());
-  double open_length = 0.0, v_on = 0.0, v_off = 0.0;
-  for (std::size_t e = 0; e < graph.edgeCount(); ++e) {
-    if (mask.edge_blocked[e]) continue;
-    open_length += m_on.length[e];
-    v_on += m_on.violation[e];
-    v_off += m_off.violation[e];
-  }
-  stats.violating_length_fraction = open_length > 0 ? v_on / open_length : 0.0;
-  stats.violating_length_fraction_unoccluded = open_length > 0 ? v_off / open_length : 0.0;
+  if (keep)
+    keepLabelFiles(crowd.scene, roadmap, labels, mask, with, without, settings.label_resolution,
+                   *keep);
+  const EdgeMeasures m_on(graph, labels.with_occlusion, on.bundleRays());
+  const EdgeMeasures m_off(graph, labels.without_occlusion, off.bundleRays());
+  recordViolatingShares(graph, mask, m_on, m_off, stats);
 
   // The same queries for both models: drawn and connected among this crowd, labelled twice.
   t = Clock::now();
@@ -286,38 +350,9 @@ std::vector<CrowdRun> runCrowdInstance(const scenes::LoadedScene& environment, c
   stats.query_seconds = secondsSince(t);
 
   t = Clock::now();
-  std::vector<CrowdRun> runs;
-  const std::size_t regions = crowd.scene.regions.size();
-  for (const bool occlusion : {true, false}) {
-    const EdgeMeasures& planned = occlusion ? m_on : m_off;
-    const auto& queries = occlusion ? queries_on : queries_off;
-    const SweepResult result = runSweep(graph, planned, regions, queries, settings.weights,
-                                        settings.threads, mask.edge_blocked);
-    for (std::size_t qi = 0; qi < queries.size(); ++qi)
-      for (std::size_t w = 0; w < settings.weights.size(); ++w) {
-        const PathRecord& r = result.at(qi, w);
-        CrowdRun run;
-        run.query = qi;
-        run.weight = settings.weights[w];
-        run.planned_with_occlusion = occlusion;
-        run.solved = r.solved;
-        run.ends_in_view =
-            static_cast<std::uint8_t>(queries_on[qi].start.in_view + queries_on[qi].goal.in_view);
-        if (r.solved) {
-          const PathMeasure seen = occlusion ? PathMeasure{r.length, r.violation, r.exposure}
-                                             : measurePath(r, m_on, queries_on[qi]);
-          const PathMeasure unoccluded = occlusion ? measurePath(r, m_off, queries_off[qi])
-                                                   : PathMeasure{r.length, r.violation, r.exposure};
-          run.length = r.length;
-          run.length_ratio = result.lengthRatio(qi, w);
-          run.violation_fraction = r.length > 0 ? seen.violation / r.length : 0.0;
-          run.violation_fraction_unoccluded = r.length > 0 ? unoccluded.violation / r.length : 0.0;
-          run.exposure = seen.exposure;
-          run.path_vertices = r.vertices.size();
-        }
-        runs.push_back(run);
-      }
-  }
+  const ModelPair models{m_on, m_off, queries_on, queries_off};
+  std::vector<CrowdRun> runs =
+      answerOnBothModels(graph, crowd.scene.regions.size(), models, mask, settings);
   stats.search_seconds = secondsSince(t);
   return runs;
 }

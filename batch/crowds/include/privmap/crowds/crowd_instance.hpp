@@ -1,5 +1,5 @@
 #pragma once
-// One crowd instance on a roadmap built without the crowd (DESIGN.md; issue "crowd studies"):
+// One crowd instance on a roadmap built without the crowd (docs/architecture.md):
 // the people are placed, the roadmap edges they stand on are masked as blocked, the rest are
 // labelled with occlusion on and off, and the same queries (valid among this crowd) are
 // answered on both labels. The roadmap is never rebuilt.

@@ -1,5 +1,5 @@
 #pragma once
-// Labels straight motions with what the camera sees (DESIGN.md, "Edge label"): the serial
+// Labels straight motions with what the camera sees (edge_labels.hpp): the serial
 // per-motion labeller, and the whole roadmap labelled once by TBB running that same labeller
 // over ranges of edges, with one workspace per thread.
 //

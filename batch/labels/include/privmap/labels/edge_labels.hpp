@@ -1,5 +1,5 @@
 #pragma once
-// What the camera sees along each roadmap edge, as exact counts (DESIGN.md, "Edge label").
+// What the camera sees along each roadmap edge, as exact counts (docs/architecture.md).
 //
 // An edge of length L is cut into n = ceil(L / resolution) equal segments and visibility is
 // evaluated at each segment's midpoint. The label keeps counts, not lengths: the number of

@@ -1,5 +1,5 @@
 #pragma once
-// The queries of a weight sweep (DESIGN.md, "Query"): start/goal pairs drawn once by seed and
+// The queries of a weight sweep (docs/architecture.md): start/goal pairs drawn once by seed and
 // answered for every weight, so comparisons between weights are paired.
 //
 // Each end is a random valid configuration joined to the roadmap by the PRM* neighbour rule
