@@ -1,8 +1,11 @@
 # The boilerplate every privmap library shares.
 
+# Our warning flags, for our own code only (the tests and the executable link this target).
+# The libraries take the flags as private compile options rather than linking the target: a
+# static library's PRIVATE links appear in its exported interface ($<LINK_ONLY:…>), and the
+# installed package would have to carry privmap_warnings for nothing.
 add_library(privmap_warnings INTERFACE)
-target_compile_options(privmap_warnings INTERFACE
-  $<BUILD_INTERFACE:-Wall -Wextra -Wpedantic -Wno-unused-parameter>)
+target_compile_options(privmap_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-unused-parameter)
 
 # privmap_add_library(<name> [PRIVATE_TARGET] <sources...>): the library privmap_<name> with the
 # alias privmap::<name>, its folder's include/ public (installed under include/), C++20,
@@ -24,10 +27,13 @@ function(privmap_add_library name)
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_compile_features(privmap_${name} PUBLIC cxx_std_20)
-  target_link_libraries(privmap_${name} PRIVATE privmap_warnings)
+  target_compile_options(privmap_${name} PRIVATE
+    $<TARGET_PROPERTY:privmap_warnings,INTERFACE_COMPILE_OPTIONS>)
   if(installed)
     set(PRIVMAP_INSTALLED_TARGETS ${PRIVMAP_INSTALLED_TARGETS} privmap_${name}
         CACHE INTERNAL "")
-    install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+    # include/privmap/<name>/*.hpp, installed as <prefix>/include/privmap/<name>/*.hpp.
+    install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+            FILES_MATCHING PATTERN "*.hpp")
   endif()
 endfunction()

@@ -14,4 +14,4 @@ find_path(PRIVMAP_XXHASH_INCLUDE_DIR xxhash.h REQUIRED)
 find_library(PRIVMAP_XXHASH_LIBRARY xxhash REQUIRED)
 target_link_libraries(privmap_foundation
   PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json TBB::tbb
-  PRIVATE ${PRIVMAP_XXHASH_LIBRARY})
+  PRIVATE privmap::xxhash)  # cmake/privmap_dependencies.cmake
