@@ -63,3 +63,19 @@ privmap_test_suite(batch_tests
 target_link_libraries(batch_tests PRIVATE privmap_cli privmap_bench TBB::tbb)
 target_compile_definitions(batch_tests PRIVATE PRIVMAP_EXE="$<TARGET_FILE:privmap>")
 add_dependencies(batch_tests privmap)
+
+# The installed package, as a program outside this repository uses it: installs this build
+# into a fresh prefix under the build tree, builds docs/examples against that prefix alone and
+# runs both examples on a shipped scene (tests/package/consumer_test.cmake). About a minute on
+# 2 cores, most of it compiling the examples: `ctest -L package` runs it alone.
+add_test(NAME package.consumer
+  COMMAND ${CMAKE_COMMAND}
+          -DPRIVMAP_BUILD_DIR=${PROJECT_BINARY_DIR}
+          -DPRIVMAP_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package
+          -DGENERATOR=${CMAKE_GENERATOR}
+          -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}
+          -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+          -DCONFIG=$<CONFIG>
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/package/consumer_test.cmake)
+set_tests_properties(package.consumer PROPERTIES LABELS package TIMEOUT 300 PROCESSORS 2)
