@@ -6,6 +6,7 @@
 #include <string>
 
 #include "privmap/labels/privacy_cost.hpp"
+#include "privmap/roadmap/ompl_adapters.hpp"
 
 namespace privmap::batch {
 
