@@ -8,6 +8,8 @@ privmap_add_library(experiment
   src/crowd_study_folder.cpp
   src/run_report.cpp
   src/run_jobs.cpp
+  src/run_stages.cpp
+  src/run_record.cpp
   src/run_command.cpp
 )
 # The git revision, for the manifests outputs carry: regenerated on every build (the file only

@@ -51,7 +51,10 @@ std::string listHint() {
 
 std::string formatPrivacyWeights(std::span<const double> weights) {
   std::string out;
-  for (const double w : weights) out += (out.empty() ? "" : ",") + shortest(w);
+  for (const double w : weights) {
+    if (!out.empty()) out += ',';
+    out += shortest(w);
+  }
   return out;
 }
 

@@ -1,0 +1,208 @@
+// The stages of `privmap run`, in order: each plans its jobs (sharing equal ones between
+// studies, keyed by the hashes of their inputs) and runs them as concurrent TBB tasks.
+
+#include <tbb/task_group.h>
+
+#include "privmap/experiment/python_scripts.hpp"
+#include "privmap/labels/label_settings.hpp"
+#include "privmap/scenes/scene_hash.hpp"
+#include "run_state.hpp"
+
+namespace privmap::batch::run {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Points studies/<name> at its current result folder (relative link, replaced atomically).
+void linkStudy(const fs::path& root, const std::string& name, const fs::path& folder) {
+  const fs::path link = root / "studies" / name;
+  const fs::path temp = root / "studies" / ("." + name + ".link");
+  std::error_code ec;
+  fs::remove(temp, ec);
+  fs::create_directory_symlink(fs::path("..") / fs::relative(folder, root), temp);
+  fs::rename(temp, link);
+}
+
+/// Runs the jobs concurrently as TBB tasks (they share the pool with their own inner loops).
+template <class Jobs, class Run>
+void runAll(Jobs& jobs, Run&& run) {
+  tbb::task_group tasks;
+  for (auto& job : jobs) tasks.run([&job, &run] { run(job); });
+  tasks.wait();
+}
+
+
+}  // namespace
+
+void loadScenes(RunState& st) {
+  for (const Study& s : st.experiment.studies) {
+    if (st.scenes.count(s.scene)) continue;
+    SceneEntry e{scenes::LoadedScene::load(s.scene), {}, s.scene.stem().string()};
+    Hasher h;
+    h.fileBytes(s.scene);
+    e.file_hash = h.digest();
+    st.scenes.emplace(s.scene, std::move(e));
+  }
+}
+
+bool hasCrowdStudies(const RunState& st) {
+  for (const Study& s : st.experiment.studies)
+    if (s.crowd) return true;
+  return false;
+}
+
+/// One roadmap per distinct (scene validity, group, settings).
+void runRoadmapStage(RunState& st) {
+  for (const Study& s : st.experiment.studies) {
+    const SceneEntry& scene = st.scenes.at(s.scene);
+    roadmap::RoadmapSettings settings;
+    settings.vertices = s.roadmap.vertices.value_or(roadmap::defaultVertexCount(s.group));
+    settings.seed = s.roadmap.seed;
+    settings.threads = st.options.threads;
+    Hasher h;
+    h.string("privmap run roadmap v1").hash(scenes::validityHash(scene.loaded.scene, s.group));
+    h.string(s.group).u64(settings.vertices).u64(settings.seed);
+    h.u64(static_cast<std::uint64_t>(settings.builder)).f64(settings.resolution);
+    const ContentHash key = h.digest();
+    auto [it, fresh] = st.roadmaps.try_emplace(key.hex());
+    if (fresh) {
+      RoadmapJob& job = it->second;
+      job.scene = &scene;
+      job.group = s.group;
+      job.settings = settings;
+      job.key = key;
+      job.file =
+          st.root / "cache/roadmaps" / (scene.stem + "_" + s.group + "_" + key16(key) + ".roadmap");
+    }
+    st.study_roadmap.push_back(&it->second);
+  }
+  runAll(st.roadmaps, [&](auto& entry) { runJob(entry.second, st.log); });
+}
+
+/// One label file per distinct (roadmap, visibility, resolution); crowd studies label per
+/// crowd instead.
+void runLabelStage(RunState& st) {
+  for (std::size_t i = 0; i < st.experiment.studies.size(); ++i) {
+    const Study& s = st.experiment.studies[i];
+    if (s.crowd) {
+      st.study_labels.push_back(nullptr);
+      continue;
+    }
+    const RoadmapJob& r = *st.study_roadmap[i];
+    const double resolution = s.labels.resolution.value_or(r.settings.resolution);
+    Hasher h;
+    h.string("privmap run labels v1").hash(r.checksum);
+    h.hash(scenes::visibilityHash(r.scene->loaded.scene, s.labels.visibility)).f64(resolution);
+    const ContentHash key = h.digest();
+    auto [it, fresh] = st.labels.try_emplace(key.hex());
+    if (fresh) {
+      LabelJob& job = it->second;
+      job.roadmap = &r;
+      job.visibility = s.labels.visibility;
+      job.resolution = s.labels.resolution;
+      job.key = key;
+      job.file = st.root / "cache/labels" /
+                 (r.scene->stem + "_" + r.group + "_" + visibilityModelName(s.labels.visibility.model) + "_" +
+                  key16(key) + ".labels");
+    }
+    st.study_labels.push_back(&it->second);
+  }
+  runAll(st.labels, [&](auto& entry) { runJob(entry.second, st.log); });
+}
+
+/// A sweep per weight study, a crowd study per crowd study, all concurrently.
+void runStudyStage(RunState& st) {
+  for (std::size_t i = 0; i < st.experiment.studies.size(); ++i) {
+    const Study& s = st.experiment.studies[i];
+    const std::string command = st.options.command + "  # study " + s.name;
+    if (s.crowd) {
+      CrowdJob& job = st.crowds.emplace_back();
+      job.study = &s;
+      job.scene = &st.scenes.at(s.scene);
+      job.roadmap = st.study_roadmap[i];
+      job.command = command;
+      job.settings.spec = s.crowd->spec;
+      job.settings.sizes = s.crowd->sizes;
+      job.settings.seeds = s.crowd->seeds;
+      CrowdInstanceSettings& c = job.settings.instance;
+      c.rays = s.labels.visibility.rays;
+      c.label_resolution = s.labels.resolution.value_or(job.roadmap->settings.resolution);
+      c.weights = s.weights;
+      c.queries = s.queries;
+      c.query_seed = s.seed;
+      c.threads = st.options.threads;
+      job.key = crowdStudyInputsHash(job.scene->file_hash, job.roadmap->checksum, job.settings);
+      job.folder = st.root / "cache/crowds" / (s.name + "_" + key16(job.key));
+      continue;
+    }
+    SweepJob& job = st.sweeps.emplace_back();
+    job.study = &s;
+    job.labels = st.study_labels[i];
+    SweepOptions& o = job.options;
+    o.scene = s.scene;
+    o.roadmap = job.labels->roadmap->file;
+    o.labels = job.labels->file;
+    o.weights = s.weights;
+    o.queries = s.queries;
+    o.seed = s.seed;
+    o.threads = st.options.threads;
+    o.command = command;
+    job.key = sweepInputsHash(st.scenes.at(s.scene).file_hash, job.labels->roadmap->checksum,
+                              job.labels->checksum, o);
+    o.output = st.root / "cache/sweeps" / (s.name + "_" + key16(job.key));
+  }
+  tbb::task_group tasks;
+  for (SweepJob& job : st.sweeps)
+    tasks.run([&] { runJob(job, st.scenes.at(job.study->scene), st.log); });
+  for (CrowdJob& job : st.crowds) tasks.run([&] { runJob(job, st.log); });
+  tasks.wait();
+  for (const SweepJob& job : st.sweeps) linkStudy(st.root, job.study->name, job.options.output);
+  for (const CrowdJob& job : st.crowds) linkStudy(st.root, job.study->name, job.folder);
+}
+
+/// A figure per study and an overview of the weight studies, when Python can draw them.
+void runFigureStage(RunState& st) {
+  st.plotting = st.options.plots && plottingAvailable();
+  if (!st.plotting) {
+    st.log.line(st.options.plots ? "[figure] skipped: " + pythonInterpreter().string() +
+                                   " with matplotlib and pandas not found (scripts/setup "
+                                   "installs them)"
+                             : "[figure] skipped (--no-plots)");
+    return;
+  }
+  const auto folderOf = [&](const Study& s) { return (st.root / "studies" / s.name).string(); };
+  Hasher overview;
+  overview.string("privmap run overview v1");
+  FigureJob all{"overview", "plot_sweep.py", {}, {}};
+  std::vector<std::string> names;
+  for (const SweepJob& job : st.sweeps) {
+    Hasher h;
+    h.string("privmap run figure v1").hash(job.key).string(titleOf(*job.study));
+    st.figures.push_back({job.study->name,
+                        "plot_sweep.py",
+                        {folderOf(*job.study), "--labels", titleOf(*job.study)},
+                        h.digest()});
+    all.args.push_back(folderOf(*job.study));
+    names.push_back(job.study->name);
+    overview.hash(job.key).string(job.study->name);
+  }
+  all.args.push_back("--labels");
+  all.args.insert(all.args.end(), names.begin(), names.end());
+  all.key = overview.digest();
+  if (!st.sweeps.empty()) st.figures.push_back(std::move(all));
+  for (const CrowdJob& job : st.crowds) {
+    Hasher h;
+    h.string("privmap run crowd figure v1").hash(job.key).string(titleOf(*job.study));
+    st.figures.push_back({job.study->name,
+                        "plot_crowds.py",
+                        {folderOf(*job.study), "--title", titleOf(*job.study)},
+                        h.digest()});
+  }
+  runAll(st.figures, [&](FigureJob& f) { runJob(f, st.root / "figures", st.log); });
+  std::size_t cached = 0;
+  for (const FigureJob& f : st.figures) cached += f.cached;
+  if (cached) st.log.line("[figure] " + std::to_string(cached) + " figures cached");
+}
+
+}  // namespace privmap::batch::run

@@ -1,0 +1,59 @@
+#pragma once
+// One run of `privmap run` as data: the experiment, its output folder, and the jobs of every
+// stage, shared between studies (by key) and filled in as the stages run. The stages
+// (run_stages.cpp) plan and run jobs into it; the record (run_record.cpp) describes it.
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "privmap/experiment/run_command.hpp"
+#include "privmap/foundation/stopwatch.hpp"
+#include "run_jobs.hpp"
+
+namespace privmap::batch::run {
+
+struct RunState {
+  RunState(const RunOptions& options, Experiment experiment, std::filesystem::path root,
+           std::ostream& log)
+      : options(options),
+        experiment(std::move(experiment)),
+        root(std::move(root)),
+        log(log, options.cancelled) {}
+
+  const RunOptions& options;
+  const Experiment experiment;
+  const std::filesystem::path root;
+  StageContext log;
+  std::map<std::filesystem::path, SceneEntry> scenes;
+  std::map<std::string, RoadmapJob> roadmaps;  ///< by key
+  std::map<std::string, LabelJob> labels;      ///< by key
+  std::vector<RoadmapJob*> study_roadmap;      ///< per study
+  std::vector<LabelJob*> study_labels;         ///< per study; null for crowd studies
+  std::vector<SweepJob> sweeps;
+  std::vector<CrowdJob> crowds;
+  std::vector<FigureJob> figures;
+  bool plotting = false;
+  std::vector<std::pair<std::string, double>> stage_seconds;  ///< stage name, seconds
+};
+
+/// A study's title for figures and the report (its name when it has none).
+inline std::string titleOf(const Study& s) { return s.title.empty() ? s.name : s.title; }
+
+/// Every scene the experiment names, loaded once, with the hash of its file.
+void loadScenes(RunState& st);
+bool hasCrowdStudies(const RunState& st);
+/// One roadmap per distinct (scene validity, group, settings).
+void runRoadmapStage(RunState& st);
+/// One label file per distinct (roadmap, visibility, resolution); crowd studies label per crowd.
+void runLabelStage(RunState& st);
+/// A sweep per weight study, a crowd study per crowd study, all concurrently.
+void runStudyStage(RunState& st);
+/// A figure per study and an overview of the weight studies, when Python can draw them.
+void runFigureStage(RunState& st);
+/// Writes report.md and run.json; returns the run's summary.
+RunSummary writeRunRecord(const RunState& st, Clock::time_point start);
+
+}  // namespace privmap::batch::run
