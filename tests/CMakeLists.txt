@@ -79,3 +79,11 @@ add_test(NAME package.consumer
           -DCONFIG=$<CONFIG>
           -P ${CMAKE_CURRENT_SOURCE_DIR}/package/consumer_test.cmake)
 set_tests_properties(package.consumer PROPERTIES LABELS package TIMEOUT 300 PROCESSORS 2)
+
+# Every C++ file as the committed .clang-format lays it out (scripts/check-format --fix
+# reformats). Needs the git checkout and clang-format-14, both there when scripts/test runs.
+find_program(PRIVMAP_CLANG_FORMAT clang-format-14)
+if(PRIVMAP_CLANG_FORMAT AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
+  add_test(NAME format.clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format)
+  set_tests_properties(format.clang_format PROPERTIES LABELS format)
+endif()

@@ -103,13 +103,12 @@ int run(int argc, char** argv) {
       length += path.length;
     }
     if (solved == 0) {
-      throw std::runtime_error("weight " + std::to_string(result.weights[w]) +
-                               ": no query solved");
+      throw std::runtime_error("weight " + std::to_string(result.weights[w]) + ": no query solved");
     }
-    std::cout << "weight " << result.weights[w] << ": solved " << solved << "/"
-              << result.queries << ", mean violation fraction " << std::fixed
-              << std::setprecision(4) << fraction / static_cast<double>(solved)
-              << ", mean length " << length / static_cast<double>(solved) << "\n"
+    std::cout << "weight " << result.weights[w] << ": solved " << solved << "/" << result.queries
+              << ", mean violation fraction " << std::fixed << std::setprecision(4)
+              << fraction / static_cast<double>(solved) << ", mean length "
+              << length / static_cast<double>(solved) << "\n"
               << std::defaultfloat;
   }
   return 0;

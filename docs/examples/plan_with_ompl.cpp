@@ -12,6 +12,13 @@
 // and whether every state and every motion along it is valid. Exit status 0 only when solved
 // and valid; errors come out as one line on stderr.
 
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/RandomNumbers.h>
+
 #include <cstdint>
 #include <exception>
 #include <iostream>
@@ -20,13 +27,6 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <ompl/base/PlannerTerminationCondition.h>
-#include <ompl/base/ProblemDefinition.h>
-#include <ompl/base/ScopedState.h>
-#include <ompl/geometric/PathGeometric.h>
-#include <ompl/geometric/planners/rrt/RRTConnect.h>
-#include <ompl/util/RandomNumbers.h>
 
 #include "privmap/roadmap/motion_validation.hpp"
 #include "privmap/roadmap/ompl_adapters.hpp"
@@ -75,8 +75,8 @@ int run(int argc, char** argv) {
   planner->setup();
   const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(seconds));
   const bool solved = status == ob::PlannerStatus::EXACT_SOLUTION;
-  std::cout << "planner: " << planner->getName() << ", group " << group << " ("
-            << space.dimension() << " variables)\n"
+  std::cout << "planner: " << planner->getName() << ", group " << group << " (" << space.dimension()
+            << " variables)\n"
             << "solved: " << (solved ? "yes" : "no") << " (" << status.asString() << ")\n";
   if (!solved) return 1;
 

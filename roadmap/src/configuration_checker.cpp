@@ -16,7 +16,8 @@ std::vector<std::vector<bool>> groupVariablesAbove(const RobotModel& robot,
   std::vector<std::int32_t> group_slot(robot.variableCount(), -1);
   for (std::size_t i = 0; i < group.dimension(); ++i)
     group_slot[group.variables[i]] = static_cast<std::int32_t>(i);
-  std::vector<std::vector<bool>> above(tree.linkCount(), std::vector<bool>(group.dimension(), false));
+  std::vector<std::vector<bool>> above(tree.linkCount(),
+                                       std::vector<bool>(group.dimension(), false));
   for (std::size_t link = 0; link < tree.linkCount(); ++link) {
     if (tree.parent[link] >= 0) above[link] = above[tree.parent[link]];
     const std::int32_t var = tree.variable[link];
@@ -41,7 +42,9 @@ ConfigurationChecker::ConfigurationChecker(std::shared_ptr<const RobotModel> rob
                                            PlanningGroup group,
                                            std::shared_ptr<const kernels::CollisionWorld> world,
                                            Eigen::VectorXd fixed)
-    : robot_(std::move(robot)), group_(std::move(group)), world_(std::move(world)),
+    : robot_(std::move(robot)),
+      group_(std::move(group)),
+      world_(std::move(world)),
       fixed_(std::move(fixed)) {
   const auto& spheres = robot_->spheres();
   const auto above = groupVariablesAbove(*robot_, group_);
@@ -54,7 +57,8 @@ ConfigurationChecker::ConfigurationChecker(std::shared_ptr<const RobotModel> rob
   };
   std::vector<Range> ranges;
   for (std::uint32_t i = 0; i < spheres.size(); ++i) {
-    if (ranges.empty() || ranges.back().link != spheres.link[i]) ranges.push_back({spheres.link[i], i, i});
+    if (ranges.empty() || ranges.back().link != spheres.link[i])
+      ranges.push_back({spheres.link[i], i, i});
     ranges.back().end = i + 1;
   }
   for (const Range& r : ranges) {
@@ -81,7 +85,8 @@ ConfigurationChecker::ConfigurationChecker(std::shared_ptr<const RobotModel> rob
       continue;
     }
     for (std::uint32_t i = r.begin; i < r.end && static_contact_.valid(); ++i) {
-      const auto hit = kernels::firstObstacleHit(*world_, centre(ws.spheres, i), ws.spheres.r[i], check_floor);
+      const auto hit =
+          kernels::firstObstacleHit(*world_, centre(ws.spheres, i), ws.spheres.r[i], check_floor);
       if (hit) static_contact_ = {Contact::Kind::Obstacle, -1, r.link, -1, hit};
     }
   }
@@ -93,7 +98,8 @@ ConfigurationChecker::ConfigurationChecker(std::shared_ptr<const RobotModel> rob
       if (robot_->isCollisionAllowed(la, lb) || above[la] == above[lb]) continue;
       const auto begin = static_cast<std::uint32_t>(self_pairs_.size());
       for (std::uint32_t i = ranges[a].begin; i < ranges[a].end; ++i)
-        for (std::uint32_t j = ranges[b].begin; j < ranges[b].end; ++j) self_pairs_.push_back({i, j});
+        for (std::uint32_t j = ranges[b].begin; j < ranges[b].end; ++j)
+          self_pairs_.push_back({i, j});
       link_pairs_.push_back({{a, b}, begin, static_cast<std::uint32_t>(self_pairs_.size())});
     }
   }
@@ -133,11 +139,12 @@ Contact ConfigurationChecker::check(std::span<const double> q, Workspace& ws) co
 
   const auto& links = robot_->spheres().link;
   for (const MovingLink& l : moving_links_) {
-    if (!kernels::firstObstacleHit(*world_, centre(ws.link_bounds, l.bound), ws.link_bounds.r[l.bound],
-                                   l.check_floor))
+    if (!kernels::firstObstacleHit(*world_, centre(ws.link_bounds, l.bound),
+                                   ws.link_bounds.r[l.bound], l.check_floor))
       continue;
     for (std::uint32_t i = l.sphere_begin; i < l.sphere_end; ++i) {
-      const auto hit = kernels::firstObstacleHit(*world_, centre(ws.spheres, i), ws.spheres.r[i], l.check_floor);
+      const auto hit =
+          kernels::firstObstacleHit(*world_, centre(ws.spheres, i), ws.spheres.r[i], l.check_floor);
       if (hit) return {Contact::Kind::Obstacle, -1, links[i], -1, hit};
     }
   }
@@ -146,19 +153,20 @@ Contact ConfigurationChecker::check(std::span<const double> q, Workspace& ws) co
     const std::span<const kernels::SpherePair> pairs(self_pairs_.data() + p.pair_begin,
                                                      p.pair_end - p.pair_begin);
     const std::int64_t k = kernels::firstOverlappingPair(ws.spheres, pairs);
-    if (k >= 0)
-      return {Contact::Kind::SelfCollision, -1, links[pairs[k].a], links[pairs[k].b], {}};
+    if (k >= 0) return {Contact::Kind::SelfCollision, -1, links[pairs[k].a], links[pairs[k].b], {}};
   }
   return {};
 }
 
-std::string describeContact(const Contact& contact, const ConfigurationChecker& checker,
-                            const std::function<std::string(const kernels::ObstacleHit&)>& obstacle_name) {
+std::string describeContact(
+    const Contact& contact, const ConfigurationChecker& checker,
+    const std::function<std::string(const kernels::ObstacleHit&)>& obstacle_name) {
   const RobotModel& robot = checker.robot();
   const PlanningGroup& group = checker.group();
   std::ostringstream out;
   switch (contact.kind) {
-    case Contact::Kind::None: return "valid";
+    case Contact::Kind::None:
+      return "valid";
     case Contact::Kind::NotFinite:
       out << "joint '" << robot.variables()[group.variables[contact.variable]].name
           << "' is not a finite number";

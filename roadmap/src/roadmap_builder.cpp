@@ -17,8 +17,8 @@
 #include <cmath>
 #include <mutex>
 
-#include "privmap/roadmap/connection_strategy.hpp"
 #include "privmap/foundation/input_error.hpp"
+#include "privmap/roadmap/connection_strategy.hpp"
 #include "privmap/roadmap/nearest_neighbors.hpp"
 #include "privmap/roadmap/ompl_adapters.hpp"
 #include "privmap/roadmap/sampling.hpp"

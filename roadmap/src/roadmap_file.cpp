@@ -1,10 +1,9 @@
 #include "privmap/roadmap/roadmap_file.hpp"
 
-#include "privmap/foundation/atomic_file.hpp"
-
 #include <span>
 #include <stdexcept>
 
+#include "privmap/foundation/atomic_file.hpp"
 #include "privmap/foundation/binary_io.hpp"
 
 namespace privmap::roadmap {

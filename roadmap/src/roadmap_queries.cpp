@@ -21,8 +21,8 @@ std::vector<QueryLink> connectToRoadmap(const RoadmapGraph& graph, const Nearest
 }
 
 std::vector<std::vector<double>> sampleValidStates(const ConfigurationChecker& checker,
-                                                   const IndexedSampler& sampler,
-                                                   std::size_t count, std::uint64_t max_samples) {
+                                                   const IndexedSampler& sampler, std::size_t count,
+                                                   std::uint64_t max_samples) {
   std::vector<std::vector<double>> out;
   auto ws = checker.makeWorkspace();
   std::vector<double> q(checker.group().dimension());

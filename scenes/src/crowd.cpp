@@ -73,7 +73,8 @@ std::vector<Human> generateCrowd(const CrowdSpec& spec, const std::vector<Human>
     Human h;
     h.name = "crowd_" + std::to_string(crowd.size());
     h.mesh = spec.mesh;
-    h.pose = Eigen::Translation3d(p.x(), p.y(), 0.0) * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ());
+    h.pose =
+        Eigen::Translation3d(p.x(), p.y(), 0.0) * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ());
     h.scale = height / kShippedHumanHeight;
     h.head_local = shippedHumanHead();
     h.privacy_radius = spec.privacy_radius;

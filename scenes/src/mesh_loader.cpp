@@ -1,10 +1,10 @@
 #include "privmap/scenes/mesh_loader.hpp"
 
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <assimp/version.h>
 
+#include <assimp/Importer.hpp>
 #include <map>
 #include <mutex>
 
@@ -27,17 +27,19 @@ void appendNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& par
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
       const aiFace& face = mesh.mFaces[f];
       if (face.mNumIndices != 3) continue;  // points and lines left by triangulation
-      out.triangles.push_back({base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]});
+      out.triangles.push_back(
+          {base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]});
     }
   }
-  for (unsigned c = 0; c < node.mNumChildren; ++c) appendNode(scene, *node.mChildren[c], transform, out);
+  for (unsigned c = 0; c < node.mNumChildren; ++c)
+    appendNode(scene, *node.mChildren[c], transform, out);
 }
 
 kernels::TriangleMesh readMesh(const std::filesystem::path& file) {
   Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(
-      file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                         aiProcess_SortByPType | aiProcess_DropNormals);
+  const aiScene* scene =
+      importer.ReadFile(file.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                           aiProcess_SortByPType | aiProcess_DropNormals);
   if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
     throw InputError(file.string() + ": assimp cannot read the mesh: " + importer.GetErrorString());
   kernels::TriangleMesh mesh;

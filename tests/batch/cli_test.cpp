@@ -2,13 +2,13 @@
 // stderr, a non-zero exit and nothing on stdout.
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
+#include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
-#include <sys/wait.h>
 
 #include "../test_support.hpp"
 
@@ -35,7 +35,8 @@ CommandRun privmap(const std::string& args) {
   CommandRun run;
   FILE* pipe = ::popen(command.c_str(), "r");
   std::array<char, 4096> buffer{};
-  while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe)) run.out.append(buffer.data(), n);
+  while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe))
+    run.out.append(buffer.data(), n);
   run.status = WEXITSTATUS(::pclose(pipe));
   std::ifstream err(err_file);
   run.err.assign(std::istreambuf_iterator<char>(err), {});
@@ -79,7 +80,8 @@ TEST(Cli, InspectFkAndCollisionAnswerEveryRow) {
                              "base_x,base_y,base_yaw,head_pan_joint,head_tilt_joint\n"
                              "3.3,-1.0,0.0,0.0,0.0\n"
                              "-2.8,-2.0,0.0,0.0,0.0\n");
-  CommandRun run = privmap("inspect fk --scene " + scene("navigation_9.yaml") + " --group base_head --configs " + csv.string());
+  CommandRun run = privmap("inspect fk --scene " + scene("navigation_9.yaml") +
+                           " --group base_head --configs " + csv.string());
   ASSERT_EQ(run.status, 0) << run.err;
   auto lines = run.lines();
   ASSERT_EQ(lines.size(), 2u);
@@ -88,7 +90,8 @@ TEST(Cli, InspectFkAndCollisionAnswerEveryRow) {
   EXPECT_NEAR(lines[0]["camera"]["axis"][0].get<double>(), 1.0, 1e-9);
   EXPECT_EQ(lines[0]["links"].count("world"), 0u) << "virtual links are not reported";
 
-  run = privmap("inspect collision --scene " + scene("navigation_9.yaml") + " --group base_head --configs " + csv.string());
+  run = privmap("inspect collision --scene " + scene("navigation_9.yaml") +
+                " --group base_head --configs " + csv.string());
   ASSERT_EQ(run.status, 0) << run.err;
   lines = run.lines();
   ASSERT_EQ(lines.size(), 2u);
@@ -103,13 +106,15 @@ TEST(Cli, BadInputFailsCleanly) {
   expectCleanFailure(privmap("inspect scene --scene " + (dir / "none.yaml").string()), "none.yaml");
   const auto bad_scene = dir.write("bad.yaml", "groups: [arm_torso]\nwings: 2\n");
   expectCleanFailure(privmap("inspect scene --scene " + bad_scene.string()), "bad.yaml:2: wings");
-  const auto rows = dir.write("rows.csv", "base_x,base_y,base_yaw,head_pan_joint,head_tilt_joint\n"
-                                          "0,0,0,0,0\n1,2,3\n");
+  const auto rows = dir.write("rows.csv",
+                              "base_x,base_y,base_yaw,head_pan_joint,head_tilt_joint\n"
+                              "0,0,0,0,0\n1,2,3\n");
   expectCleanFailure(privmap("inspect collision --scene " + scene("navigation_9.yaml") +
                              " --group base_head --configs " + rows.string()),
                      "rows.csv:3: expected 5 values, found 3");
-  const auto nan = dir.write("nan.csv", "base_x,base_y,base_yaw,head_pan_joint,head_tilt_joint\n"
-                                        "0,0,0,0,0\nnan,0,0,0,0\n");
+  const auto nan = dir.write("nan.csv",
+                             "base_x,base_y,base_yaw,head_pan_joint,head_tilt_joint\n"
+                             "0,0,0,0,0\nnan,0,0,0,0\n");
   expectCleanFailure(privmap("inspect fk --scene " + scene("navigation_9.yaml") +
                              " --group base_head --configs " + nan.string()),
                      "nan.csv:3: column 'base_x'");

@@ -25,7 +25,8 @@ TEST_F(ConfigCsv, ReadsRowsInGroupOrderWhateverTheColumnOrder) {
 }
 
 TEST_F(ConfigCsv, BadFilesNameTheLineAndColumn) {
-  expectInputError([&] { readConfigurations(dir_ / "none.csv", robot_, arm()); }, {"none.csv", "cannot read"});
+  expectInputError([&] { readConfigurations(dir_ / "none.csv", robot_, arm()); },
+                   {"none.csv", "cannot read"});
   dir_.write("unknown.csv", "shoulder,knee\n0,0\n");
   expectInputError([&] { readConfigurations(dir_ / "unknown.csv", robot_, arm()); },
                    {"unknown.csv:1", "'knee'", "not a joint of group 'arm'"});
@@ -33,7 +34,8 @@ TEST_F(ConfigCsv, BadFilesNameTheLineAndColumn) {
   expectInputError([&] { readConfigurations(dir_ / "missing.csv", robot_, arm()); },
                    {"missing.csv:1", "'elbow'", "missing"});
   dir_.write("twice.csv", "shoulder,elbow,shoulder\n0,0,0\n");
-  expectInputError([&] { readConfigurations(dir_ / "twice.csv", robot_, arm()); }, {"twice.csv:1", "twice"});
+  expectInputError([&] { readConfigurations(dir_ / "twice.csv", robot_, arm()); },
+                   {"twice.csv:1", "twice"});
   dir_.write("count.csv", "shoulder,elbow\n0,0\n0.1\n");
   expectInputError([&] { readConfigurations(dir_ / "count.csv", robot_, arm()); },
                    {"count.csv:3", "expected 2 values, found 1"});
@@ -44,7 +46,8 @@ TEST_F(ConfigCsv, BadFilesNameTheLineAndColumn) {
   expectInputError([&] { readConfigurations(dir_ / "text.csv", robot_, arm()); },
                    {"text.csv:2", "column 'elbow'", "'abc' is not a number"});
   dir_.write("empty.csv", "");
-  expectInputError([&] { readConfigurations(dir_ / "empty.csv", robot_, arm()); }, {"empty.csv", "empty"});
+  expectInputError([&] { readConfigurations(dir_ / "empty.csv", robot_, arm()); },
+                   {"empty.csv", "empty"});
 }
 
 }  // namespace

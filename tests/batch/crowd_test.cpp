@@ -26,12 +26,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-scenes::LoadedScene withCrowd(const scenes::LoadedScene& environment, const scenes::CrowdSpec& spec) {
-  return scenes::LoadedScene::fromScene(sceneWithCrowd(environment.scene, spec), environment.device);
+scenes::LoadedScene withCrowd(const scenes::LoadedScene& environment,
+                              const scenes::CrowdSpec& spec) {
+  return scenes::LoadedScene::fromScene(sceneWithCrowd(environment.scene, spec),
+                                        environment.device);
 }
 
-scenes::CrowdSpec crowdIn(double x_min, double x_max, double y_min, double y_max,
-                          std::size_t count, std::uint64_t seed = 1) {
+scenes::CrowdSpec crowdIn(double x_min, double x_max, double y_min, double y_max, std::size_t count,
+                          std::uint64_t seed = 1) {
   scenes::CrowdSpec c;
   c.region = {x_min, x_max, y_min, y_max};
   c.count = count;
@@ -49,24 +51,28 @@ TEST(CrowdMask, AnEdgeThroughANewPersonIsMaskedAndAnEdgeClearOfEveryoneIsNot) {
   // The two-link robot's base slides along y at x = -1.5 (through the person) and at x = 1.5
   // (its arm reaches to x = 2.5, the person stands at x = -1.5: clear).
   test::TempDir dir;
-  const auto file = dir.write("empty.yaml", "robot: " + (test::testData() / "two_link.yaml").string() +
-                                                "\ngroups: [mobile]\nworkspace: {x: [-2, 2], y: [-2, 2]}\n");
+  const auto file =
+      dir.write("empty.yaml", "robot: " + (test::testData() / "two_link.yaml").string() +
+                                  "\ngroups: [mobile]\nworkspace: {x: [-2, 2], y: [-2, 2]}\n");
   const scenes::LoadedScene environment = scenes::LoadedScene::load(file);
   const auto checker = environment.checker("mobile");
-  std::vector<double> states{-1.5, -1.5, 0, -1.5, 1.5, 0, 1.5, -1.5, 0, 1.5, 1.5, 0,
-                             -1.5, 0.0,  0.0};  // vertex 4 where the person will stand
+  std::vector<double> states{
+      -1.5, -1.5, 0,   -1.5, 1.5,  0,   1.5, -1.5,
+      0,    1.5,  1.5, 0,    -1.5, 0.0, 0.0};  // vertex 4 where the person will stand
   const auto graph = roadmap::RoadmapGraph::fromEdges(
-      3, states, {{0, 1, 3.0}, {2, 3, 3.0}, {2, 4, roadmap::euclideanDistance(
-                                                      std::vector<double>{1.5, -1.5, 0},
-                                                      std::vector<double>{-1.5, 0, 0})}});
+      3, states,
+      {{0, 1, 3.0},
+       {2, 3, 3.0},
+       {2, 4,
+        roadmap::euclideanDistance(std::vector<double>{1.5, -1.5, 0},
+                                   std::vector<double>{-1.5, 0, 0})}});
   const EdgeEnvelopes envelopes = edgeEnvelopes(graph, checker, 0.05, 0.05, 2);
   EXPECT_TRUE(envelopes.edge_robot[0].contains(Eigen::Vector3d(-1.5, 0.0, 0.4)));
 
   const scenes::LoadedScene crowd = withCrowd(environment, crowdIn(-1.51, -1.49, -0.01, 0.01, 1));
   ASSERT_EQ(crowd.scene.humans.size(), 1u);
   const auto crowd_checker = crowd.checker("mobile");
-  const CrowdMask mask =
-      maskCrowd(graph, envelopes, crowd_checker, crowd.scene.humans, 0.05, 2);
+  const CrowdMask mask = maskCrowd(graph, envelopes, crowd_checker, crowd.scene.humans, 0.05, 2);
   EXPECT_EQ(mask.edge_blocked[0], 1) << "the edge through the person";
   EXPECT_EQ(mask.edge_blocked[1], 0) << "the edge clear of everyone";
   EXPECT_EQ(mask.vertex_blocked[4], 1) << "the robot at the person's place";
@@ -78,7 +84,8 @@ TEST(CrowdMask, AnEdgeThroughANewPersonIsMaskedAndAnEdgeClearOfEveryoneIsNot) {
 
 /// The work floor with a small base_head roadmap and a crowd of `count` people in its middle.
 struct WorkfloorCrowd {
-  scenes::LoadedScene environment = scenes::LoadedScene::load(scenes::dataDirectory() / "workfloor.yaml");
+  scenes::LoadedScene environment =
+      scenes::LoadedScene::load(scenes::dataDirectory() / "workfloor.yaml");
   roadmap::ConfigurationChecker checker = environment.checker("base_head");
   roadmap::Roadmap roadmap;
   EdgeEnvelopes envelopes;
@@ -87,8 +94,8 @@ struct WorkfloorCrowd {
     roadmap::RoadmapSettings s;
     s.vertices = vertices;
     s.seed = 3;
-    roadmap = asRoadmap(roadmap::buildRoadmap(
-        checker, s, scenes::validityHash(environment.scene, "base_head")));
+    roadmap = asRoadmap(
+        roadmap::buildRoadmap(checker, s, scenes::validityHash(environment.scene, "base_head")));
     envelopes = edgeEnvelopes(roadmap.graph, checker, 0.05, 0.05, 2);
   }
 };
@@ -217,15 +224,15 @@ TEST(CrowdLabels, OcclusionNeverSeesWhatTheOcclusionFreeModelDoesNot) {
     l_off.visitMidpoints(a, b, g.length(e), ws_off,
                          [&](std::uint32_t, const roadmap::CameraPose&,
                              const kernels::PoseVisibility& p) { seen_off.push_back(p.seen); });
-    l_on.visitMidpoints(a, b, g.length(e), ws_on,
-                        [&](std::uint32_t i, const roadmap::CameraPose&,
-                            const kernels::PoseVisibility& p) {
-                          ++segments;
-                          for (const std::uint32_t r : p.seen)
-                            ASSERT_TRUE(std::binary_search(seen_off[i].begin(), seen_off[i].end(), r))
-                                << "edge " << e << " segment " << i << " region " << r;
-                          hidden += p.seen.size() < seen_off[i].size();
-                        });
+    l_on.visitMidpoints(
+        a, b, g.length(e), ws_on,
+        [&](std::uint32_t i, const roadmap::CameraPose&, const kernels::PoseVisibility& p) {
+          ++segments;
+          for (const std::uint32_t r : p.seen)
+            ASSERT_TRUE(std::binary_search(seen_off[i].begin(), seen_off[i].end(), r))
+                << "edge " << e << " segment " << i << " region " << r;
+          hidden += p.seen.size() < seen_off[i].size();
+        });
   }
   EXPECT_GT(hidden, 0u) << "some segment should have someone hidden behind someone, of "
                         << segments;
@@ -246,7 +253,7 @@ TEST(CrowdQueries, RelabellingEqualsDrawingAgainWithTheOtherModel) {
   std::size_t connections = 0;
   for (std::size_t i = 0; i < expected.size(); ++i)
     for (const auto& [a, b] : {std::pair{&expected[i].start, &relabelled[i].start},
-                              std::pair{&expected[i].goal, &relabelled[i].goal}}) {
+                               std::pair{&expected[i].goal, &relabelled[i].goal}}) {
       EXPECT_EQ(a->q, b->q);
       EXPECT_EQ(a->in_view, b->in_view);
       ASSERT_EQ(a->connections.size(), b->connections.size());
@@ -310,12 +317,12 @@ TEST(CrowdStudy, WritesRunsInstancesAndSummaryWithCrowdColumns) {
     // Each crowd's labels are stored with the edges its people block.
     const auto f = test::splitCsvLine(line);
     for (const char* model : {"occlusion", "no_occlusion"}) {
-      const LabelFile l = loadLabels(dir / "study/labels" /
-                                     (f[0] + "_" + f[1] + "_" + model + ".labels"));
+      const LabelFile l =
+          loadLabels(dir / "study/labels" / (f[0] + "_" + f[1] + "_" + model + ".labels"));
       requireLabelsForRoadmap(l, "crowd labels", w.roadmap, "roadmap");
-      EXPECT_EQ(static_cast<std::size_t>(std::count(l.labels.blocked.begin(),
-                                                     l.labels.blocked.end(), 1)),
-                std::stoul(f[3]))
+      EXPECT_EQ(
+          static_cast<std::size_t>(std::count(l.labels.blocked.begin(), l.labels.blocked.end(), 1)),
+          std::stoul(f[3]))
           << line;
       EXPECT_EQ(l.info.visibility.occlusion, std::string(model) == "occlusion");
       EXPECT_EQ(l.info.regions.size(), std::stoul(f[0]));

@@ -12,15 +12,15 @@
 
 #include "../test_support.hpp"
 #include "labelled_tiny.hpp"
-#include "privmap/labels/edge_labeller.hpp"
+#include "privmap/cli/export_command.hpp"
 #include "privmap/cli/inspect_visibility.hpp"
 #include "privmap/cli/label_command.hpp"
-#include "privmap/labels/label_file.hpp"
-#include "privmap/scenes/loaded_scene.hpp"
-#include "privmap/cli/export_command.hpp"
 #include "privmap/cli/roadmap_command.hpp"
+#include "privmap/labels/edge_labeller.hpp"
+#include "privmap/labels/label_file.hpp"
 #include "privmap/roadmap/roadmap_builder.hpp"
 #include "privmap/roadmap/state_space.hpp"
+#include "privmap/scenes/loaded_scene.hpp"
 #include "privmap/scenes/occluders.hpp"
 #include "privmap/scenes/scene_hash.hpp"
 
@@ -39,11 +39,10 @@ kernels::VisibilitySettings analytic() {
 /// line: the "mobile" group slides the base along y, the tool camera (at base + (1, 0, 0.5))
 /// looks along +x at the region centred at (2.5, 0, 0.5).
 std::filesystem::path regionScene(const test::TempDir& dir, const std::string& region_x = "2.5") {
-  return dir.write("region.yaml",
-                   "robot: " + (test::testData() / "two_link.yaml").string() +
-                       "\ngroups: [mobile]\nworkspace: {x: [-2, 2], y: [-2, 2]}\n"
-                       "privacy_regions:\n  - {name: spot, center: [" +
-                       region_x + ", 0.0, 0.5], radius: 0.4}\n");
+  return dir.write("region.yaml", "robot: " + (test::testData() / "two_link.yaml").string() +
+                                      "\ngroups: [mobile]\nworkspace: {x: [-2, 2], y: [-2, 2]}\n"
+                                      "privacy_regions:\n  - {name: spot, center: [" +
+                                      region_x + ", 0.0, 0.5], radius: 0.4}\n");
 }
 
 /// A roadmap of two vertices and one edge, built by hand for `group` of the scene.
@@ -114,8 +113,7 @@ TEST(EdgeLabel, HandBuiltEdgeInFrontOfARegionGetsTheExactViolation) {
   const scenes::LoadedScene far = scenes::LoadedScene::load(regionScene(far_dir, "5.5"));
   const auto far_kernel = scenes::visibilityKernel(far.scene, far.device, analytic());
   const auto far_checker = far.checker("mobile");
-  const EdgeLabels none =
-      labelRoadmap(r.graph, EdgeLabeller(far_checker, far_kernel, 0.05), 1, {});
+  const EdgeLabels none = labelRoadmap(r.graph, EdgeLabeller(far_checker, far_kernel, 0.05), 1, {});
   EXPECT_EQ(none.violating[0], 0u);
   EXPECT_TRUE(none.regionsSeen(0).empty());
 }
@@ -144,7 +142,8 @@ TEST_P(LabelsVersusInspect, SampledEdgesEqualARecomputationAtTheMidpoints) {
   const auto built = tinyArmRoadmap(scene, 60);
   const auto& g = built.graph;
   const auto checker = scene.checker("arm");
-  const kernels::VisibilitySettings settings = use_rays ? kernels::VisibilitySettings{} : analytic();
+  const kernels::VisibilitySettings settings =
+      use_rays ? kernels::VisibilitySettings{} : analytic();
   const auto kernel = scenes::visibilityKernel(scene.scene, scene.device, settings);
   const EdgeLabels labels = labelRoadmap(g, EdgeLabeller(checker, kernel, 0.05), 2, {});
 
@@ -233,8 +232,7 @@ TEST(LabelFile, RoundTripsAndRefusesEveryCorruption) {
   info.visibility = kernel.settings();
   info.resolution = 0.05;
   info.regions = {"alice", "desk"};
-  const EdgeLabels labels =
-      labelRoadmap(built.graph, EdgeLabeller(checker, kernel, 0.05), 2, {});
+  const EdgeLabels labels = labelRoadmap(built.graph, EdgeLabeller(checker, kernel, 0.05), 2, {});
   const std::string bytes = serializeLabels(info, labels);
   EXPECT_EQ(bytes.size() % 8, 0u);
 
@@ -290,17 +288,17 @@ TEST(LabelFile, RoundTripsAndRefusesEveryCorruption) {
 TEST(LabelCommand, WritesTheFileAndOneSummaryLine) {
   const test::LabelledTiny t;
   EXPECT_EQ(std::count(t.line.begin(), t.line.end(), '\n'), 1) << t.line;
-  for (const char* f : {"labels: ", " edges, ", " segments, ", " M rays traced, ",
-                        "% of segments needed rays, ", "% of roadmap length violating, ",
-                        "(rays 1024, occlusion on, ", " bytes/edge -> "})
+  for (const char* f :
+       {"labels: ", " edges, ", " segments, ", " M rays traced, ", "% of segments needed rays, ",
+        "% of roadmap length violating, ", "(rays 1024, occlusion on, ", " bytes/edge -> "})
     EXPECT_NE(t.line.find(f), std::string::npos) << f << " not in " << t.line;
 
   const scenes::LoadedScene scene = scenes::LoadedScene::load(t.scene);
   const roadmap::Roadmap r = scenes::loadRoadmapFor(t.roadmap, scene, "arm");
   const LabelFile l = loadLabels(t.labels);
   requireLabelsForRoadmap(l, t.labels.string(), r, t.roadmap.string());
-  requireLabelsForScene(l, t.labels.string(), scenes::visibilityHash(scene.scene, l.info.visibility),
-                        t.scene.string());
+  requireLabelsForScene(l, t.labels.string(),
+                        scenes::visibilityHash(scene.scene, l.info.visibility), t.scene.string());
   EXPECT_EQ(l.labels.edgeCount(), r.graph.edgeCount());
   EXPECT_EQ(t.summary.stats.edges, r.graph.edgeCount());
   EXPECT_EQ(l.info.regions, (std::vector<std::string>{"alice", "desk"}));
@@ -378,7 +376,8 @@ TEST(Export, LabelsAddViolationExposureAndSeenLengthsPerEdge) {
     EXPECT_EQ(el["exposure"].get<double>(), m.exposure);
     EXPECT_EQ(el["segments"].get<std::uint32_t>(), l.labels.segments[e]);
     EXPECT_EQ(el["seen"].size(), l.labels.regionsSeen(e).size());
-    for (const auto& [name, length] : el["seen"].items()) EXPECT_LE(length.get<double>(), m.violation);
+    for (const auto& [name, length] : el["seen"].items())
+      EXPECT_LE(length.get<double>(), m.violation);
     violating += m.violation;
   }
   EXPECT_GT(violating, 0.0);

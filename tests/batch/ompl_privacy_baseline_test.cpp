@@ -15,12 +15,12 @@
 #include <string>
 
 #include "../test_support.hpp"
-#include "privmap/scenes/loaded_scene.hpp"
+#include "privmap/labels/privacy_cost.hpp"
 #include "privmap/roadmap/graph_search.hpp"
 #include "privmap/roadmap/ompl_adapters.hpp"
-#include "privmap/labels/privacy_cost.hpp"
 #include "privmap/roadmap/roadmap_builder.hpp"
 #include "privmap/roadmap/state_space.hpp"
+#include "privmap/scenes/loaded_scene.hpp"
 #include "privmap/scenes/occluders.hpp"
 #include "privmap/scenes/scene_hash.hpp"
 

@@ -1,6 +1,5 @@
 // `privmap roadmap` / `privmap export` as functions: files, summary, refusals, progress.
 
-#include "privmap/cli/export_command.hpp"
 #include "privmap/cli/roadmap_command.hpp"
 
 #include <gtest/gtest.h>
@@ -10,6 +9,7 @@
 #include <sstream>
 
 #include "../test_support.hpp"
+#include "privmap/cli/export_command.hpp"
 #include "privmap/cli/progress_bar.hpp"
 #include "privmap/scenes/loaded_scene.hpp"
 
@@ -117,7 +117,8 @@ TEST(RoadmapIo, LaterStagesRefuseARoadmapOfAnotherSceneOrGroup) {
   EXPECT_NO_THROW(scenes::loadRoadmapFor(dir / "r.roadmap", same, "mobile"));
   test::expectInputError([&] { scenes::loadRoadmapFor(dir / "r.roadmap", same, "arm"); },
                          {"r.roadmap", "tiny.yaml", "group", "'mobile'", "'arm'"});
-  const scenes::LoadedScene moved = scenes::LoadedScene::load(tinyScene(dir, "0.3"));  // the block moved
+  const scenes::LoadedScene moved =
+      scenes::LoadedScene::load(tinyScene(dir, "0.3"));  // the block moved
   test::expectInputError([&] { scenes::loadRoadmapFor(dir / "r.roadmap", moved, "mobile"); },
                          {"r.roadmap", "tiny.yaml", "scene hash", "rebuild"});
 }

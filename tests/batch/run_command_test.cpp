@@ -47,7 +47,8 @@ struct MiniExperiment {
                            "    title: the arm with occlusion\n"
                            "    scene: tiny.yaml\n"
                            "    group: arm\n"
-                           "    weights: " + rays_weights + "\n");
+                           "    weights: " +
+                               rays_weights + "\n");
   }
   RunSummary run(std::string* log_text = nullptr) const {
     RunOptions o;
@@ -75,8 +76,8 @@ TEST(RunCommand, MiniatureExperimentEndToEndWithItsCache) {
   EXPECT_EQ(first.stages_run, 5u) << log;
   EXPECT_EQ(first.stages_cached, 0u);
   for (const char* f : {"[roadmap] tiny arm: built", "[labels] tiny arm (analytic)",
-                        "[labels] tiny arm (rays 1024, occlusion on)", "[sweep] arm_cone: 5 queries",
-                        "[sweep] arm_rays: 5 queries"})
+                        "[labels] tiny arm (rays 1024, occlusion on)",
+                        "[sweep] arm_cone: 5 queries", "[sweep] arm_rays: 5 queries"})
     EXPECT_NE(log.find(f), std::string::npos) << f << " not in\n" << log;
 
   for (const char* study : {"arm_cone", "arm_rays"}) {
@@ -146,16 +147,19 @@ TEST(RunCommand, AFailureKeepsEveryFinishedStage) {
 
 TEST(RunCommand, CrowdStudyEndToEndWithItsCacheAndFigure) {
   test::TempDir dir;
-  const auto experiment = dir.write(
-      "crowds.yaml", "name: crowds\n"
-                     "studies:\n"
-                     "  - name: floor\n"
-                     "    scene: " + (scenes::dataDirectory() / "workfloor.yaml").string() + "\n"
-                     "    group: base_head\n"
-                     "    weights: [1, 10]\n"
-                     "    queries: 3\n"
-                     "    roadmap: {vertices: 80}\n"
-                     "    crowd: {sizes: [1, 4], seeds: 1, region: {x: [-3, 3], y: [-2, 2]}}\n");
+  const auto experiment =
+      dir.write("crowds.yaml",
+                "name: crowds\n"
+                "studies:\n"
+                "  - name: floor\n"
+                "    scene: " +
+                    (scenes::dataDirectory() / "workfloor.yaml").string() +
+                    "\n"
+                    "    group: base_head\n"
+                    "    weights: [1, 10]\n"
+                    "    queries: 3\n"
+                    "    roadmap: {vertices: 80}\n"
+                    "    crowd: {sizes: [1, 4], seeds: 1, region: {x: [-3, 3], y: [-2, 2]}}\n");
   RunOptions o;
   o.experiment = experiment;
   o.output = dir / "out";

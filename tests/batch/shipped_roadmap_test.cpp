@@ -6,11 +6,11 @@
 #include <cmath>
 
 #include "../test_support.hpp"
-#include "privmap/scenes/loaded_scene.hpp"
 #include "privmap/roadmap/connection_strategy.hpp"
 #include "privmap/roadmap/roadmap_builder.hpp"
 #include "privmap/roadmap/state_space.hpp"
 #include "privmap/scenes/data_dir.hpp"
+#include "privmap/scenes/loaded_scene.hpp"
 #include "privmap/scenes/scene_hash.hpp"
 
 namespace privmap::batch {

@@ -1,8 +1,6 @@
 // `privmap sweep`: plain shortest paths at w = 1, the paper's monotonicity, determinism, the
 // folder's files, and every refusal.
 
-#include "privmap/cli/sweep_command.hpp"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,10 +11,11 @@
 
 #include "../test_support.hpp"
 #include "labelled_tiny.hpp"
+#include "privmap/cli/sweep_command.hpp"
 #include "privmap/labels/label_file.hpp"
+#include "privmap/labels/privacy_cost.hpp"
 #include "privmap/scenes/loaded_scene.hpp"
 #include "privmap/sweep/sweep_outputs.hpp"
-#include "privmap/labels/privacy_cost.hpp"
 
 namespace privmap::batch {
 namespace {
@@ -42,7 +41,9 @@ struct Runs {
       rows.push_back(std::move(row));
     }
   }
-  static std::vector<std::string> split(const std::string& line) { return test::splitCsvLine(line); }
+  static std::vector<std::string> split(const std::string& line) {
+    return test::splitCsvLine(line);
+  }
   static double number(const std::string& s) {
     return s.empty() ? std::numeric_limits<double>::quiet_NaN() : std::stod(s);
   }
@@ -187,7 +188,8 @@ TEST(Sweep, SameBytesForOneAndTwoThreadsAndTheFolderHasEveryFile) {
 
   const json manifest = json::parse(test::readAll(one.output / "manifest.json"));
   EXPECT_EQ(manifest["command"], "privmap sweep (test)");
-  EXPECT_EQ(manifest["inputs"]["roadmap"]["checksum"], roadmap::loadRoadmap(t.roadmap).checksum.hex());
+  EXPECT_EQ(manifest["inputs"]["roadmap"]["checksum"],
+            roadmap::loadRoadmap(t.roadmap).checksum.hex());
   EXPECT_EQ(manifest["inputs"]["labels"]["checksum"], loadLabels(t.labels).checksum.hex());
   EXPECT_EQ(manifest["inputs"]["labels"]["model"], "rays");
   EXPECT_EQ(manifest["settings"]["seed"], 4);
@@ -315,9 +317,9 @@ TEST(Sweep, EveryInputMismatchIsRefusedAndNothingIsWritten) {
 
   // A scene with another privacy region: the labels no longer hold.
   o = good;
-  o.scene = t.dir.write("more_regions.yaml",
-                        test::readAll(t.scene) +
-                            "  - {name: extra, center: [0.0, 1.5, 1.0], radius: 0.3}\n");
+  o.scene = t.dir.write(
+      "more_regions.yaml",
+      test::readAll(t.scene) + "  - {name: extra, center: [0.0, 1.5, 1.0], radius: 0.3}\n");
   expectRefused(o, {t.labels.string(), "visibility hash"});
 
   // A folder of other results is never replaced; the same sweep may be redone in place.

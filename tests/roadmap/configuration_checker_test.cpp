@@ -16,7 +16,9 @@ using Kind = Contact::Kind;
 // of one box, one ball and the floor (two_link_world.hpp).
 class TwoLinkChecker : public ::testing::Test {
  protected:
-  ConfigurationChecker checker(const std::string& group) const { return test::twoLinkChecker(group); }
+  ConfigurationChecker checker(const std::string& group) const {
+    return test::twoLinkChecker(group);
+  }
   std::shared_ptr<const RobotModel> robot_ = test::twoLinkRobot();
   std::shared_ptr<const kernels::CollisionWorld> world_ = test::twoLinkWorld();
 };
@@ -46,7 +48,8 @@ TEST_F(TwoLinkChecker, ObstacleFloorAndSelfCollisionsAreFound) {
   EXPECT_EQ(hit.kind, Kind::SelfCollision);
   EXPECT_EQ(robot_->linkNames()[hit.link_a], "base");
   EXPECT_EQ(robot_->linkNames()[hit.link_b], "lower");
-  EXPECT_NE(describeContact(hit, c).find("self-collision between 'base' and 'lower'"), std::string::npos);
+  EXPECT_NE(describeContact(hit, c).find("self-collision between 'base' and 'lower'"),
+            std::string::npos);
 }
 
 TEST_F(TwoLinkChecker, BoundsAndNonFiniteValuesAreRejectedFirst) {

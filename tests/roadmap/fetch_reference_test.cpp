@@ -36,7 +36,8 @@ class FetchModel : public ::testing::Test {
     kernels::forwardKinematics(robot_->tree(), q.data(), poses.data());
     return poses;
   }
-  const Eigen::Isometry3d& link(const std::vector<Eigen::Isometry3d>& poses, const char* name) const {
+  const Eigen::Isometry3d& link(const std::vector<Eigen::Isometry3d>& poses,
+                                const char* name) const {
     return poses[robot_->linkIndex(name)];
   }
   static RobotModel* robot_;
@@ -46,7 +47,8 @@ RobotModel* FetchModel::robot_ = nullptr;
 // Arm straight out along +x at zero joints: the gripper frame sits at the sum of the published
 // link offsets along x, at shoulder height plus the torso lift.
 TEST_F(FetchModel, ArmTorsoHandComputedPoses) {
-  const double x0 = -0.086875 + 0.119525 + 0.117 + 0.219 + 0.133 + 0.197 + 0.1245 + 0.1385 + 0.16645;
+  const double x0 =
+      -0.086875 + 0.119525 + 0.117 + 0.219 + 0.133 + 0.197 + 0.1245 + 0.1385 + 0.16645;
   const double z0 = 0.37743 + 0.34858 + 0.06;
   {
     const auto poses = fk({{"torso_lift_joint", 0.0}});
@@ -59,8 +61,10 @@ TEST_F(FetchModel, ArmTorsoHandComputedPoses) {
     const auto poses = fk({{"torso_lift_joint", 0.3}, {"shoulder_pan_joint", kPi / 2}});
     const auto& g = link(poses, "gripper_link");
     const double reach = x0 - (-0.086875 + 0.119525);
-    EXPECT_NEAR((g.translation() - Eigen::Vector3d(-0.086875 + 0.119525, reach, z0 + 0.3)).norm(), 0.0, 1e-6);
-    EXPECT_NEAR((g.rotation() * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm(), 0.0, 1e-9);
+    EXPECT_NEAR((g.translation() - Eigen::Vector3d(-0.086875 + 0.119525, reach, z0 + 0.3)).norm(),
+                0.0, 1e-6);
+    EXPECT_NEAR((g.rotation() * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm(), 0.0,
+                1e-9);
   }
   {
     // Shoulder lifted (a positive lift about +y points the arm down).
@@ -68,7 +72,8 @@ TEST_F(FetchModel, ArmTorsoHandComputedPoses) {
     const auto poses = fk({{"shoulder_lift_joint", lift}});
     const Eigen::Vector3d shoulder(-0.086875 + 0.119525 + 0.117, 0, z0);
     const double arm = x0 - shoulder.x();
-    const Eigen::Vector3d expected = shoulder + arm * Eigen::Vector3d(std::cos(lift), 0, -std::sin(lift));
+    const Eigen::Vector3d expected =
+        shoulder + arm * Eigen::Vector3d(std::cos(lift), 0, -std::sin(lift));
     EXPECT_NEAR((link(poses, "gripper_link").translation() - expected).norm(), 0.0, 1e-6);
   }
 }
@@ -87,11 +92,13 @@ TEST_F(FetchModel, BaseHeadHandComputedPoses) {
   }
   {
     const double tilt = 0.5, yaw = kPi / 2;
-    const auto poses = fk({{"base_x", 1.0}, {"base_y", 2.0}, {"base_yaw", yaw}, {"head_tilt_joint", tilt}});
+    const auto poses =
+        fk({{"base_x", 1.0}, {"base_y", 2.0}, {"base_yaw", yaw}, {"head_tilt_joint", tilt}});
     const CameraPose cam = cameraPose(g.camera, poses.data());
     // In the base frame the axis is (cos t, 0, -sin t); the base yaw of 90 degrees maps x to y.
     EXPECT_NEAR((cam.axis - Eigen::Vector3d(0, std::cos(tilt), -std::sin(tilt))).norm(), 0.0, 1e-9);
-    EXPECT_NEAR((link(poses, "base_link").translation() - Eigen::Vector3d(1, 2, 0)).norm(), 0.0, 1e-12);
+    EXPECT_NEAR((link(poses, "base_link").translation() - Eigen::Vector3d(1, 2, 0)).norm(), 0.0,
+                1e-12);
   }
   {
     const double pan = -0.7;

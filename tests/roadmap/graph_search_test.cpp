@@ -29,8 +29,8 @@ RoadmapGraph randomGraph(std::mt19937_64& rng, std::size_t n, double p) {
     states[a] = static_cast<double>(a);
     for (std::size_t b = a + 1; b < n; ++b)
       if (unit(rng) < p)
-        edges.push_back({static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(a),
-                         0.1 + 2.0 * unit(rng)});
+        edges.push_back(
+            {static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(a), 0.1 + 2.0 * unit(rng)});
   }
   std::shuffle(edges.begin(), edges.end(), rng);
   return RoadmapGraph::fromEdges(1, std::move(states), std::move(edges));
@@ -145,8 +145,8 @@ TEST(ShortestPathSearch, MatchesBruteForceOnRandomGraphs) {
 
 TEST(ShortestPathSearch, NotFoundWhenDisconnectedOrWithoutLinks) {
   // 0 - 1 - 2     3 - 4     5 alone
-  const RoadmapGraph g = RoadmapGraph::fromEdges(
-      1, {0, 1, 2, 3, 4, 5}, {{0, 1, 1.0}, {1, 2, 1.0}, {3, 4, 1.0}});
+  const RoadmapGraph g =
+      RoadmapGraph::fromEdges(1, {0, 1, 2, 3, 4, 5}, {{0, 1, 1.0}, {1, 2, 1.0}, {3, 4, 1.0}});
   const std::vector<double> costs = lengthCosts(g);
   ShortestPathSearch search(g);
   const std::vector<SearchLink> s0 = {{0, 0.0}}, g4 = {{4, 0.0}}, g5 = {{5, 0.0}}, none;

@@ -56,10 +56,10 @@ TEST(RobotModel, ShippedFetchHasThePapersGroups) {
   // Every link that carries geometry on the real robot has spheres.
   std::vector<int> count(robot.linkNames().size(), 0);
   for (auto link : robot.spheres().link) ++count[link];
-  for (const char* link : {"base_link", "torso_lift_link", "head_pan_link", "head_tilt_link",
-                           "shoulder_pan_link", "shoulder_lift_link", "upperarm_roll_link",
-                           "elbow_flex_link", "forearm_roll_link", "wrist_flex_link",
-                           "wrist_roll_link", "gripper_link", "l_wheel_link", "r_wheel_link"})
+  for (const char* link :
+       {"base_link", "torso_lift_link", "head_pan_link", "head_tilt_link", "shoulder_pan_link",
+        "shoulder_lift_link", "upperarm_roll_link", "elbow_flex_link", "forearm_roll_link",
+        "wrist_flex_link", "wrist_roll_link", "gripper_link", "l_wheel_link", "r_wheel_link"})
     EXPECT_GT(count[robot.linkIndex(link)], 0) << link;
   EXPECT_FALSE(robot.allowedCollisions().empty());
 }
@@ -69,26 +69,37 @@ TEST(RobotModel, BadInputIsOneLineNamingFileAndField) {
   const std::string urdf = (test::testData() / "two_link.urdf").string();
   expectInputError([&] { RobotModel::load(dir / "absent.yaml"); }, {"absent.yaml", "cannot read"});
   dir.write("malformed.yaml", "urdf: [unclosed\n");
-  expectInputError([&] { RobotModel::load(dir / "malformed.yaml"); }, {"malformed.yaml", "malformed YAML"});
+  expectInputError([&] { RobotModel::load(dir / "malformed.yaml"); },
+                   {"malformed.yaml", "malformed YAML"});
   dir.write("unknown.yaml", "urdf: " + urdf + "\ncolour: red\n");
-  expectInputError([&] { RobotModel::load(dir / "unknown.yaml"); }, {"unknown.yaml:2", "colour", "unknown field"});
+  expectInputError([&] { RobotModel::load(dir / "unknown.yaml"); },
+                   {"unknown.yaml:2", "colour", "unknown field"});
   dir.write("joint.yaml", "urdf: " + urdf +
-                              "\ngroups:\n  g:\n    joints: [shoulder, knee]\n    camera: {link: tool, axis: [1,0,0]}\n");
-  expectInputError([&] { RobotModel::load(dir / "joint.yaml"); }, {"joint.yaml:4", "groups.g.joints[1]", "knee"});
-  dir.write("link.yaml", "urdf: " + urdf +
-                             "\ngroups:\n  g:\n    joints: [shoulder]\n    camera: {link: hand, axis: [1,0,0]}\n");
-  expectInputError([&] { RobotModel::load(dir / "link.yaml"); }, {"link.yaml:5", "camera.link", "hand"});
+                              "\ngroups:\n  g:\n    joints: [shoulder, knee]\n    camera: {link: "
+                              "tool, axis: [1,0,0]}\n");
+  expectInputError([&] { RobotModel::load(dir / "joint.yaml"); },
+                   {"joint.yaml:4", "groups.g.joints[1]", "knee"});
+  dir.write(
+      "link.yaml",
+      "urdf: " + urdf +
+          "\ngroups:\n  g:\n    joints: [shoulder]\n    camera: {link: hand, axis: [1,0,0]}\n");
+  expectInputError([&] { RobotModel::load(dir / "link.yaml"); },
+                   {"link.yaml:5", "camera.link", "hand"});
   dir.write("nourdf.yaml", "urdf: missing.urdf\n");
   expectInputError([&] { RobotModel::load(dir / "nourdf.yaml"); }, {"missing.urdf", "cannot read"});
-  dir.write("garbage.urdf", "<robot name='x'><link name='a'/><joint name='j' type='revolute'></robot>");
+  dir.write("garbage.urdf",
+            "<robot name='x'><link name='a'/><joint name='j' type='revolute'></robot>");
   dir.write("garbage.yaml", "urdf: garbage.urdf\n");
-  expectInputError([&] { RobotModel::load(dir / "garbage.yaml"); }, {"garbage.urdf", "urdfdom rejected"});
+  expectInputError([&] { RobotModel::load(dir / "garbage.yaml"); },
+                   {"garbage.urdf", "urdfdom rejected"});
   dir.write("box.urdf",
             "<robot name='x'><link name='a'><collision><geometry><box size='1 1 1'/></geometry>"
             "</collision></link></robot>");
-  expectInputError([&] { RobotModel::fromUrdf(dir / "box.urdf"); }, {"box.urdf", "link 'a'", "spheres", "box"});
+  expectInputError([&] { RobotModel::fromUrdf(dir / "box.urdf"); },
+                   {"box.urdf", "link 'a'", "spheres", "box"});
   dir.write("state.yaml", "urdf: " + urdf + "\nnamed_states:\n  s: {shoulder: 2.0}\n");
-  expectInputError([&] { RobotModel::load(dir / "state.yaml"); }, {"state.yaml:3", "named_states.s.shoulder", "limits"});
+  expectInputError([&] { RobotModel::load(dir / "state.yaml"); },
+                   {"state.yaml:3", "named_states.s.shoulder", "limits"});
 }
 
 }  // namespace

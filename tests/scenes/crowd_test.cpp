@@ -24,7 +24,8 @@ TEST(Crowd, PeopleStandClearOfFurniture) {
   Obstacle bench;
   bench.shape = Shape::Box;
   bench.size = Eigen::Vector3d(3.0, 0.6, 0.9);
-  bench.pose = Eigen::Translation3d(0.0, 0.0, 0.45) * Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ());
+  bench.pose =
+      Eigen::Translation3d(0.0, 0.0, 0.45) * Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ());
   Obstacle pillar;
   pillar.shape = Shape::Cylinder;
   pillar.radius = 0.3;
@@ -44,7 +45,8 @@ TEST(Crowd, PeopleStandClearOfFurniture) {
     for (const Human& h : generateCrowd(spec(20, seed), {}, "test")) {
       const Eigen::Vector3d local = bench.pose.inverse() * h.pose.translation();
       inside_without +=
-          (local.head<2>().cwiseAbs() - Eigen::Vector2d(1.5, 0.3)).cwiseMax(0.0).norm() < kPersonRadius;
+          (local.head<2>().cwiseAbs() - Eigen::Vector2d(1.5, 0.3)).cwiseMax(0.0).norm() <
+          kPersonRadius;
     }
   }
   EXPECT_GT(inside_without, 0u) << "without the furniture some would stand in the bench";
@@ -65,8 +67,7 @@ TEST(Crowd, RespectsRegionSpacingAndHeights) {
     const double height = crowd[i].scale * kShippedHumanHeight;
     EXPECT_GE(height, 1.6);
     EXPECT_LE(height, 1.9);
-    for (std::size_t j = 0; j < i; ++j)
-      EXPECT_GE((p - crowd[j].pose.translation()).norm(), 0.8);
+    for (std::size_t j = 0; j < i; ++j) EXPECT_GE((p - crowd[j].pose.translation()).norm(), 0.8);
   }
 }
 

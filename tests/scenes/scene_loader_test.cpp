@@ -73,18 +73,22 @@ TEST(SceneLoader, BadInputNamesFileLineAndField) {
   expectInputError([&] { loadScene(joint); }, {"joint.yaml:3", "joints.knee", "unknown joint"});
   const auto shape = scene("shape.yaml", "groups: [arm]\nobstacles:\n  - {type: cone}\n");
   expectInputError([&] { loadScene(shape); }, {"shape.yaml:4", "obstacles[0].type", "cone"});
-  const auto size = scene("size.yaml", "groups: [arm]\nobstacles:\n  - {type: box, size: [1, 0, 1]}\n");
+  const auto size =
+      scene("size.yaml", "groups: [arm]\nobstacles:\n  - {type: box, size: [1, 0, 1]}\n");
   expectInputError([&] { loadScene(size); }, {"size.yaml:4", "obstacles[0].size"});
-  const auto nomesh = scene("nomesh.yaml", "groups: [arm]\nobstacles:\n  - {type: mesh, path: gone.stl}\n");
+  const auto nomesh =
+      scene("nomesh.yaml", "groups: [arm]\nobstacles:\n  - {type: mesh, path: gone.stl}\n");
   expectInputError([&] { loadScene(nomesh); }, {"nomesh.yaml:4", "obstacles[0].path", "gone.stl"});
   const auto nan = scene("nan.yaml", "groups: [arm]\ncamera: {range: .nan}\n");
   expectInputError([&] { loadScene(nan); }, {"nan.yaml:3", "camera.range", "finite"});
   const auto ws = scene("ws.yaml", "groups: [mobile]\n");
   expectInputError([&] { loadScene(ws); }, {"ws.yaml", "workspace"});
-  const auto twice = scene("twice.yaml", "groups: [arm]\nhumans:\n  - {name: bo}\n  - {name: bo}\n");
+  const auto twice =
+      scene("twice.yaml", "groups: [arm]\nhumans:\n  - {name: bo}\n  - {name: bo}\n");
   expectInputError([&] { loadScene(twice); }, {"twice.yaml", "'bo'", "twice"});
-  const auto head = scene("head.yaml", "groups: [arm]\nhumans:\n  - {mesh: " +
-                                           (test::sourceDir() / "scenes/assets/human.obj").string() + "}\n");
+  const auto head =
+      scene("head.yaml", "groups: [arm]\nhumans:\n  - {mesh: " +
+                             (test::sourceDir() / "scenes/assets/human.obj").string() + "}\n");
   expectInputError([&] { loadScene(head); }, {"head.yaml:4", "head"});
 }
 

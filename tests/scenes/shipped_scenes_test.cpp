@@ -41,7 +41,8 @@ struct Loaded {
     return checker->check(config(values), ws);
   }
   std::string why(const roadmap::Contact& c) const {
-    return roadmap::describeContact(c, *checker, [this](const auto& h) { return world.describe(h); });
+    return roadmap::describeContact(c, *checker,
+                                    [this](const auto& h) { return world.describe(h); });
   }
 };
 
@@ -76,8 +77,10 @@ TEST(ShippedScenes, ArmOverTheCounterIsFreeArmInTheCounterIsNot) {
 
 TEST(ShippedScenes, ArmFoldedIntoTheTorsoIsASelfCollision) {
   const Loaded m("manipulation_1.yaml", "arm_torso");
-  const auto c = m.check({{"torso_lift_joint", 0.2}, {"shoulder_lift_joint", -1.0},
-                          {"elbow_flex_joint", 2.2}, {"wrist_flex_joint", 2.0}});
+  const auto c = m.check({{"torso_lift_joint", 0.2},
+                          {"shoulder_lift_joint", -1.0},
+                          {"elbow_flex_joint", 2.2},
+                          {"wrist_flex_joint", 2.0}});
   EXPECT_EQ(c.kind, Kind::SelfCollision) << m.why(c);
 }
 

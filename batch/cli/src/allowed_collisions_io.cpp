@@ -2,11 +2,9 @@
 
 #include <CLI/CLI.hpp>
 #include <iostream>
-
-#include "privmap/cli/commands.hpp"
-
 #include <sstream>
 
+#include "privmap/cli/commands.hpp"
 #include "privmap/foundation/atomic_file.hpp"
 
 namespace privmap::batch {
@@ -17,11 +15,11 @@ std::size_t writeAllowedCollisions(const std::filesystem::path& robot_descriptio
   const roadmap::RobotModel robot = roadmap::RobotModel::load(robot_description, false);
   const auto allowed = roadmap::sampleAllowedCollisions(robot, settings);
   std::ostringstream yaml;
-  yaml << "# Link pairs exempt from self-collision tests, found by sampling "
-       << settings.samples << " random configurations.\n"
-       << "# Regenerate: privmap robot allowed-collisions --robot " << robot_description.filename().string()
-       << " --samples " << settings.samples << " --seed " << settings.seed << " -o "
-       << output.filename().string() << "\n"
+  yaml << "# Link pairs exempt from self-collision tests, found by sampling " << settings.samples
+       << " random configurations.\n"
+       << "# Regenerate: privmap robot allowed-collisions --robot "
+       << robot_description.filename().string() << " --samples " << settings.samples << " --seed "
+       << settings.seed << " -o " << output.filename().string() << "\n"
        << "generated_by: privmap robot allowed-collisions\n"
        << "samples: " << settings.samples << "\n"
        << "seed: " << settings.seed << "\n"
@@ -44,7 +42,8 @@ void addRobotCommand(CLI::App& app) {
   };
   auto args = std::make_shared<Args>();
   acm->add_option("--robot", args->robot, "Robot description YAML")->required();
-  acm->add_option("--samples", args->settings.samples, "Random configurations")->capture_default_str();
+  acm->add_option("--samples", args->settings.samples, "Random configurations")
+      ->capture_default_str();
   acm->add_option("--seed", args->settings.seed, "Random seed")->capture_default_str();
   acm->add_option("-o,--output", args->output, "Output YAML")->required();
   acm->callback([args] {

@@ -1,9 +1,8 @@
-#include "privmap/cli/commands.hpp"
-
 #include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "privmap/bench/bench.hpp"
+#include "privmap/cli/commands.hpp"
 
 namespace privmap::batch {
 

@@ -41,7 +41,8 @@ std::vector<std::vector<double>> readConfigurations(const std::filesystem::path&
   std::size_t line_no = 0;
   while (std::getline(in, line) && (++line_no, isBlank(line) || line[0] == '#')) {
   }
-  if (in.fail() && line_no == 0) throw InputError(name + ": empty file (expected a header of joint names)");
+  if (in.fail() && line_no == 0)
+    throw InputError(name + ": empty file (expected a header of joint names)");
   const std::vector<std::string> header = splitCells(line);
 
   // column -> position in the group
@@ -81,7 +82,8 @@ std::vector<std::vector<double>> readConfigurations(const std::filesystem::path&
       const char* last = first + cells[c].size();
       const auto [end, ec] = std::from_chars(first, last, value);
       if (ec != std::errc() || end != last || cells[c].empty())
-        throw InputError(where + ": column '" + header[c] + "': '" + cells[c] + "' is not a number");
+        throw InputError(where + ": column '" + header[c] + "': '" + cells[c] +
+                         "' is not a number");
       if (!std::isfinite(value))
         throw InputError(where + ": column '" + header[c] + "': " + cells[c] +
                          " is not a finite number");

@@ -2,11 +2,9 @@
 
 #include <CLI/CLI.hpp>
 #include <iostream>
-
-#include "privmap/cli/commands.hpp"
-
 #include <sstream>
 
+#include "privmap/cli/commands.hpp"
 #include "privmap/foundation/atomic_file.hpp"
 #include "privmap/foundation/input_error.hpp"
 #include "privmap/foundation/text_format.hpp"
@@ -119,18 +117,18 @@ nlohmann::json roadmapJson(const roadmap::Roadmap& roadmap, const LabelFile* lab
   for (std::size_t e = 0; e < g.edgeCount(); ++e)
     edges.push_back({g.source(e), g.target(e), g.length(e)});
   json out = {{"format", "privmap-roadmap"},
-          {"version", roadmap::kRoadmapFormatVersion},
-          {"group", roadmap.info.group},
-          {"joints", roadmap.info.joints},
-          {"lower", roadmap.info.lower},
-          {"upper", roadmap.info.upper},
-          {"scene_hash", roadmap.info.scene_hash.hex()},
-          {"roadmap_checksum", roadmap.checksum.hex()},
-          {"builder", roadmap::builderName(roadmap.info.builder)},
-          {"seed", roadmap.info.seed},
-          {"resolution", roadmap.info.resolution},
-          {"vertices", std::move(vertices)},
-          {"edges", std::move(edges)}};
+              {"version", roadmap::kRoadmapFormatVersion},
+              {"group", roadmap.info.group},
+              {"joints", roadmap.info.joints},
+              {"lower", roadmap.info.lower},
+              {"upper", roadmap.info.upper},
+              {"scene_hash", roadmap.info.scene_hash.hex()},
+              {"roadmap_checksum", roadmap.checksum.hex()},
+              {"builder", roadmap::builderName(roadmap.info.builder)},
+              {"seed", roadmap.info.seed},
+              {"resolution", roadmap.info.resolution},
+              {"vertices", std::move(vertices)},
+              {"edges", std::move(edges)}};
   if (!labels) return out;
 
   const LabelInfo& info = labels->info;
@@ -175,10 +173,12 @@ void exportCommand(const ExportOptions& options) {
   writeFileAtomically(options.output, text.str());
 }
 void addExportCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("export", "Write a roadmap as GraphML (networkx, OMPL layout) or JSON");
+  auto* cmd =
+      app.add_subcommand("export", "Write a roadmap as GraphML (networkx, OMPL layout) or JSON");
   auto options = std::make_shared<ExportOptions>();
   cmd->add_option("--roadmap", options->roadmap, "Roadmap file")->required();
-  cmd->add_option("--labels", options->labels, "Label file of the roadmap (adds V, exposure, seen lengths)");
+  cmd->add_option("--labels", options->labels,
+                  "Label file of the roadmap (adds V, exposure, seen lengths)");
   cmd->add_option("--format", options->format, "graphml or json")
       ->check(CLI::IsMember({"graphml", "json"}))
       ->required();

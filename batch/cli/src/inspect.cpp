@@ -1,11 +1,10 @@
 #include "privmap/cli/inspect.hpp"
 
 #include <nlohmann/json.hpp>
-
 #include <sstream>
 
-#include "privmap/cli/json_output.hpp"
 #include "privmap/cli/group_rows.hpp"
+#include "privmap/cli/json_output.hpp"
 
 namespace privmap::batch {
 
@@ -15,10 +14,14 @@ using nlohmann::json;
 
 const char* shapeName(scenes::Shape s) {
   switch (s) {
-    case scenes::Shape::Box: return "box";
-    case scenes::Shape::Sphere: return "sphere";
-    case scenes::Shape::Cylinder: return "cylinder";
-    case scenes::Shape::Mesh: return "mesh";
+    case scenes::Shape::Box:
+      return "box";
+    case scenes::Shape::Sphere:
+      return "sphere";
+    case scenes::Shape::Cylinder:
+      return "cylinder";
+    case scenes::Shape::Mesh:
+      return "mesh";
   }
   return "?";
 }
@@ -49,14 +52,18 @@ void inspectScene(const std::filesystem::path& file, std::ostream& out) {
     json joints = json::array();
     for (std::size_t i = 0; i < g.dimension(); ++i) {
       const auto& v = robot.variables()[g.variables[i]];
-      joints.push_back({{"name", v.name}, {"lower", g.lower[i]}, {"upper", g.upper[i]},
+      joints.push_back({{"name", v.name},
+                        {"lower", g.lower[i]},
+                        {"upper", g.upper[i]},
                         {"continuous", v.continuous}});
     }
-    lines.push_back({{"type", "group"},
-                     {"name", name},
-                     {"dimension", g.dimension()},
-                     {"joints", joints},
-                     {"camera", {{"link", robot.linkNames()[g.camera.link]}, {"axis", toJson(g.camera.axis)}}}});
+    lines.push_back(
+        {{"type", "group"},
+         {"name", name},
+         {"dimension", g.dimension()},
+         {"joints", joints},
+         {"camera",
+          {{"link", robot.linkNames()[g.camera.link]}, {"axis", toJson(g.camera.axis)}}}});
   }
   for (std::size_t i = 0; i < scene.regions.size(); ++i) {
     const auto& r = scene.regions[i];
@@ -68,15 +75,21 @@ void inspectScene(const std::filesystem::path& file, std::ostream& out) {
                      {"human", r.human >= 0 ? json(scene.humans[r.human].name) : json(nullptr)}});
   }
   for (const auto& o : scene.obstacles) {
-    json line = {{"type", "obstacle"}, {"name", o.name}, {"shape", shapeName(o.shape)},
+    json line = {{"type", "obstacle"},
+                 {"name", o.name},
+                 {"shape", shapeName(o.shape)},
                  {"pose", poseJson(o.pose)}};
     if (o.shape == scenes::Shape::Mesh) line["mesh"] = o.mesh.string();
     lines.push_back(line);
   }
   for (const auto& h : scene.humans)
-    lines.push_back({{"type", "human"}, {"name", h.name}, {"mesh", h.mesh.string()},
-                     {"pose", poseJson(h.pose)}, {"height", h.scale * scenes::kShippedHumanHeight},
-                     {"head_center", toJson(h.headCenter())}, {"privacy_radius", h.privacy_radius}});
+    lines.push_back({{"type", "human"},
+                     {"name", h.name},
+                     {"mesh", h.mesh.string()},
+                     {"pose", poseJson(h.pose)},
+                     {"height", h.scale * scenes::kShippedHumanHeight},
+                     {"head_center", toJson(h.headCenter())},
+                     {"privacy_radius", h.privacy_radius}});
   writeJsonLines(lines, out);
 }
 
@@ -92,7 +105,8 @@ void inspectFk(const std::filesystem::path& file, const std::string& group_name,
     for (std::size_t l = 0; l < robot.linkNames().size(); ++l)
       if (!robot.isVirtualLink(static_cast<std::int32_t>(l)))
         links[robot.linkNames()[l]] = poseJson(ws.link_poses[l]);
-    lines.push_back({{"row", r}, {"config", g.rows[r]}, {"links", links}, {"camera", cameraJson(g, cam)}});
+    lines.push_back(
+        {{"row", r}, {"config", g.rows[r]}, {"links", links}, {"camera", cameraJson(g, cam)}});
   }
   writeJsonLines(lines, out);
 }
@@ -109,7 +123,8 @@ void inspectCollision(const std::filesystem::path& file, const std::string& grou
     json line = {{"row", r}, {"valid", c.valid()}};
     using Kind = roadmap::Contact::Kind;
     switch (c.kind) {
-      case Kind::None: break;
+      case Kind::None:
+        break;
       case Kind::NotFinite:
       case Kind::OutOfBounds:
         line["reason"] = c.kind == Kind::NotFinite ? "not_finite" : "out_of_bounds";

@@ -1,8 +1,7 @@
-#include "privmap/cli/commands.hpp"
-
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "privmap/cli/commands.hpp"
 #include "privmap/cli/inspect.hpp"
 #include "privmap/cli/inspect_visibility.hpp"
 
@@ -19,7 +18,8 @@ struct InspectArgs {
 }  // namespace
 
 void addInspectCommand(CLI::App& app) {
-  auto* inspect = app.add_subcommand("inspect", "Describe a scene, poses or collisions as JSON lines");
+  auto* inspect =
+      app.add_subcommand("inspect", "Describe a scene, poses or collisions as JSON lines");
   inspect->require_subcommand(1);
   auto args = std::make_shared<InspectArgs>();
 
@@ -32,23 +32,27 @@ void addInspectCommand(CLI::App& app) {
   for (auto* sub : {fk, collision}) {
     sub->add_option("--scene", args->scene, "Scene YAML")->required();
     sub->add_option("--group", args->group, "Planning group")->required();
-    sub->add_option("--configs", args->configs, "CSV: header of joint names, one row each")->required();
+    sub->add_option("--configs", args->configs, "CSV: header of joint names, one row each")
+        ->required();
   }
   auto* visibility = inspect->add_subcommand(
       "visibility", "Privacy regions the camera sees, exposure and rays per region, per row");
   visibility->add_option("--scene", args->scene, "Scene YAML")->required();
   visibility->add_option("--group", args->group, "Planning group")->required();
-  visibility->add_option("--configs", args->configs, "CSV: header of joint names, one row each")->required();
+  visibility->add_option("--configs", args->configs, "CSV: header of joint names, one row each")
+      ->required();
   visibility->add_option("--model", args->model, "rays (Embree bundle) or analytic (exact cone)")
       ->check(CLI::IsMember({"rays", "analytic"}))
       ->capture_default_str();
-  visibility->add_option("--occlusion", args->occlusion, "Humans and obstacles hide what is behind them")
+  visibility
+      ->add_option("--occlusion", args->occlusion, "Humans and obstacles hide what is behind them")
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
-  visibility->add_option("--rays", args->visibility.rays, "Rays in the bundle")->capture_default_str();
+  visibility->add_option("--rays", args->visibility.rays, "Rays in the bundle")
+      ->capture_default_str();
   visibility->callback([args] {
-    args->visibility.model = args->model == "rays" ? kernels::VisibilityModel::Rays
-                                                   : kernels::VisibilityModel::Analytic;
+    args->visibility.model =
+        args->model == "rays" ? kernels::VisibilityModel::Rays : kernels::VisibilityModel::Analytic;
     args->visibility.occlusion = args->occlusion == "on";
     inspectVisibility(args->scene, args->group, args->configs, args->visibility, std::cout);
   });

@@ -2,8 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "privmap/cli/json_output.hpp"
 #include "privmap/cli/group_rows.hpp"
+#include "privmap/cli/json_output.hpp"
 #include "privmap/scenes/occluders.hpp"
 
 namespace privmap::batch {

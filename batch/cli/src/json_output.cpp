@@ -1,8 +1,8 @@
 #include "privmap/cli/json_output.hpp"
 
-#include "privmap/cli/group_rows.hpp"
-
 #include <sstream>
+
+#include "privmap/cli/group_rows.hpp"
 
 namespace privmap::batch {
 

@@ -4,7 +4,6 @@
 #include <iostream>
 
 #include "privmap/cli/commands.hpp"
-
 #include "privmap/cli/progress_bar.hpp"
 #include "privmap/foundation/input_error.hpp"
 
@@ -48,7 +47,8 @@ void addLabelCommand(CLI::App& app) {
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("--scene", args->options.scene, "Scene YAML")->required();
-  cmd->add_option("--roadmap", args->options.roadmap, "Roadmap file of a group of the scene")->required();
+  cmd->add_option("--roadmap", args->options.roadmap, "Roadmap file of a group of the scene")
+      ->required();
   cmd->add_option("--model", args->model, "rays (Embree bundle) or analytic (exact cone)")
       ->check(CLI::IsMember({"rays", "analytic"}))
       ->capture_default_str();
@@ -58,7 +58,8 @@ void addLabelCommand(CLI::App& app) {
   cmd->add_option("--rays", args->rays, "Rays in the bundle")->capture_default_str();
   cmd->add_option("--resolution", args->resolution,
                   "Longest segment (default: the roadmap's motion-check resolution)");
-  cmd->add_option("--threads", args->options.threads, "Threads (0: all cores)")->capture_default_str();
+  cmd->add_option("--threads", args->options.threads, "Threads (0: all cores)")
+      ->capture_default_str();
   cmd->add_flag("--quiet", args->options.quiet, "No progress bar");
   cmd->add_option("-o,--output", args->options.output, "Label file to write")->required();
   cmd->callback([args, cmd] {

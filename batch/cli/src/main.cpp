@@ -3,7 +3,6 @@
 // status; Ctrl-C stops a long stage cleanly (no partial output) with status 130.
 
 #include <CLI/CLI.hpp>
-
 #include <iostream>
 
 #include "privmap/cli/commands.hpp"

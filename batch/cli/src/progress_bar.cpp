@@ -1,12 +1,12 @@
 #include "privmap/cli/progress_bar.hpp"
 
-#include "privmap/cli/interrupt.hpp"
-
 #include <unistd.h>
 
 #include <cstdio>
 #include <iostream>
 #include <sstream>
+
+#include "privmap/cli/interrupt.hpp"
 
 namespace privmap::batch {
 

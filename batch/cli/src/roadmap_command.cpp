@@ -1,18 +1,16 @@
 #include "privmap/cli/roadmap_command.hpp"
 
 #include <CLI/CLI.hpp>
-#include <iostream>
-
-#include "privmap/cli/commands.hpp"
-
 #include <chrono>
+#include <iostream>
 #include <sstream>
 
-#include "privmap/foundation/atomic_file.hpp"
-#include "privmap/scenes/loaded_scene.hpp"
+#include "privmap/cli/commands.hpp"
 #include "privmap/cli/progress_bar.hpp"
-#include "privmap/foundation/text_format.hpp"
+#include "privmap/foundation/atomic_file.hpp"
 #include "privmap/foundation/input_error.hpp"
+#include "privmap/foundation/text_format.hpp"
+#include "privmap/scenes/loaded_scene.hpp"
 #include "privmap/scenes/scene_hash.hpp"
 
 namespace privmap::batch {
@@ -71,7 +69,6 @@ RoadmapSummary buildRoadmapCommand(const RoadmapCommandOptions& options, std::os
   return summary;
 }
 
-
 void addRoadmapCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("roadmap", "Build a PRM* roadmap of a group in a scene");
   struct Args {
@@ -86,7 +83,8 @@ void addRoadmapCommand(CLI::App& app) {
   cmd->add_option("--builder", args->options.builder, "parallel (TBB) or ompl (PRMstar)")
       ->check(CLI::IsMember({"parallel", "ompl"}))
       ->capture_default_str();
-  cmd->add_option("--threads", args->options.threads, "Threads (0: all cores)")->capture_default_str();
+  cmd->add_option("--threads", args->options.threads, "Threads (0: all cores)")
+      ->capture_default_str();
   cmd->add_flag("--quiet", args->options.quiet, "No progress bar");
   cmd->add_option("-o,--output", args->options.output, "Roadmap file to write")->required();
   cmd->callback([args, cmd] {

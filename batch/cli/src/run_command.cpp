@@ -1,15 +1,16 @@
-#include "privmap/cli/commands.hpp"
+#include "privmap/experiment/run_command.hpp"
 
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "privmap/cli/commands.hpp"
 #include "privmap/cli/interrupt.hpp"
-#include "privmap/experiment/run_command.hpp"
 
 namespace privmap::batch {
 
 void addRunCommand(CLI::App& app, const std::string& command_line) {
-  auto* cmd = app.add_subcommand("run", "Run every stage of an experiment, cached by the hashes of their inputs");
+  auto* cmd = app.add_subcommand(
+      "run", "Run every stage of an experiment, cached by the hashes of their inputs");
   auto options = std::make_shared<RunOptions>();
   options->command = command_line;
   options->cancelled = interrupted;

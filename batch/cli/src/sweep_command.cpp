@@ -1,16 +1,14 @@
 #include "privmap/cli/sweep_command.hpp"
 
-#include "privmap/cli/progress_bar.hpp"
-
 #include <CLI/CLI.hpp>
-#include <iostream>
-
-#include "privmap/cli/commands.hpp"
-#include "privmap/labels/privacy_cost.hpp"
-
 #include <cmath>
 #include <cstdio>
+#include <iostream>
 #include <nlohmann/json.hpp>
+
+#include "privmap/cli/commands.hpp"
+#include "privmap/cli/progress_bar.hpp"
+#include "privmap/labels/privacy_cost.hpp"
 
 namespace privmap::batch {
 
@@ -52,11 +50,16 @@ SweepSummaryLine sweepCommand(const SweepOptions& options, std::ostream& out) {
   Hasher scene_file;
   scene_file.fileBytes(options.scene);
   const SweepFolderInputs inputs{
-      options, scene, r, labels, scene_file.digest(),
+      options,
+      scene,
+      r,
+      labels,
+      scene_file.digest(),
       sweepInputsHash(scene_file.digest(), r.checksum, labels.checksum, options)};
   OutputFolder folder(options.output, inputs.inputs);  // refuses a folder of other results first
 
-  SweepSummaryLine summary{runSweepStage(scene, r, labels, options, progressBars(true), names), options.output};
+  SweepSummaryLine summary{runSweepStage(scene, r, labels, options, progressBars(true), names),
+                           options.output};
   writeSweepFolder(folder, summary.run, inputs);
   folder.commit();
 
@@ -66,7 +69,8 @@ SweepSummaryLine sweepCommand(const SweepOptions& options, std::ostream& out) {
 }
 
 void addSweepCommand(CLI::App& app, const std::string& command_line) {
-  auto* cmd = app.add_subcommand("sweep", "Answer random queries for every privacy weight on cached labels");
+  auto* cmd = app.add_subcommand("sweep",
+                                 "Answer random queries for every privacy weight on cached labels");
   struct Args {
     SweepOptions options;
     std::string weights = formatPrivacyWeights(paperWeights());
@@ -78,12 +82,14 @@ void addSweepCommand(CLI::App& app, const std::string& command_line) {
   cmd->add_option("--labels", args->options.labels, "Label file of the roadmap")->required();
   cmd->add_option("--weights", args->weights, "Privacy weights, |w| >= 1, comma-separated")
       ->capture_default_str();
-  cmd->add_option("--queries", args->options.queries, "Random start/goal pairs")->capture_default_str();
+  cmd->add_option("--queries", args->options.queries, "Random start/goal pairs")
+      ->capture_default_str();
   cmd->add_option("--seed", args->options.seed, "Seed of the queries")->capture_default_str();
   cmd->add_flag("--query-vertices", args->options.query_vertices,
                 "Start and goal among roadmap vertices (no connection edges)");
   cmd->add_flag("--save-paths", args->options.save_paths, "Also write paths.jsonl");
-  cmd->add_option("--threads", args->options.threads, "Threads (0: all cores)")->capture_default_str();
+  cmd->add_option("--threads", args->options.threads, "Threads (0: all cores)")
+      ->capture_default_str();
   cmd->add_option("-o,--output", args->options.output, "Output folder")->required();
   cmd->callback([args] {
     args->options.weights = parsePrivacyWeights(args->weights, "--weights");

@@ -1,12 +1,12 @@
 #include "privmap/crowds/crowd_instance.hpp"
-#include "privmap/foundation/stopwatch.hpp"
-#include "privmap/foundation/thread_arena.hpp"
 
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include <chrono>
 
+#include "privmap/foundation/stopwatch.hpp"
+#include "privmap/foundation/thread_arena.hpp"
 #include "privmap/kernels/kinematic_tree.hpp"
 #include "privmap/roadmap/motion_validation.hpp"
 #include "privmap/roadmap/state_space.hpp"
@@ -21,7 +21,6 @@ namespace {
 
 using Box = Eigen::AlignedBox3d;
 
-
 /// FK scratch for the envelopes.
 struct PoseScratch {
   roadmap::ConfigurationChecker::Workspace ws;
@@ -30,8 +29,7 @@ struct PoseScratch {
 
 /// Grows `box` by every robot sphere at group configuration q.
 void placeRobot(const roadmap::ConfigurationChecker& checker,
-                roadmap::ConfigurationChecker::Workspace& ws, std::span<const double> q,
-                Box& box) {
+                roadmap::ConfigurationChecker::Workspace& ws, std::span<const double> q, Box& box) {
   checker.toFull(q, ws.full);
   kernels::forwardKinematics(checker.robot().tree(), ws.full.data(), ws.link_poses.data());
   const auto& spheres = checker.robot().spheres();
@@ -60,10 +58,9 @@ bool meetsAny(const Box& box, const std::vector<Box>& others) {
 /// The motion check of the roadmap (the same interior states as roadmap::motionValid), but only
 /// states whose robot box meets a person's are checked in full: the environment was valid
 /// everywhere along the edge when the roadmap was built, so only the new people can block it.
-bool motionClearOfPeople(const roadmap::ConfigurationChecker& checker,
-                         roadmap::MotionWorkspace& ws, std::span<const double> a,
-                         std::span<const double> b, double length, double resolution,
-                         const std::vector<Box>& people) {
+bool motionClearOfPeople(const roadmap::ConfigurationChecker& checker, roadmap::MotionWorkspace& ws,
+                         std::span<const double> a, std::span<const double> b, double length,
+                         double resolution, const std::vector<Box>& people) {
   const std::size_t n = roadmap::motionSegments(length, resolution);
   const double inv = 1.0 / static_cast<double>(n);
   for (std::size_t i = 1; i < n; ++i) {
@@ -78,9 +75,8 @@ bool motionClearOfPeople(const roadmap::ConfigurationChecker& checker,
 }  // namespace
 
 EdgeEnvelopes edgeEnvelopes(const roadmap::RoadmapGraph& graph,
-                            const roadmap::ConfigurationChecker& checker,
-                            double motion_resolution, double label_resolution,
-                            std::size_t threads) {
+                            const roadmap::ConfigurationChecker& checker, double motion_resolution,
+                            double label_resolution, std::size_t threads) {
   EdgeEnvelopes e;
   e.vertex_robot.resize(graph.vertexCount());
   e.edge_robot.resize(graph.edgeCount());
@@ -129,16 +125,15 @@ CrowdLabels labelCrowd(const roadmap::RoadmapGraph& graph, const EdgeEnvelopes& 
                                      active, &envelopes.midpoints);
   std::vector<std::uint8_t> seen(graph.edgeCount(), 0);
   for (std::size_t e = 0; e < seen.size(); ++e) seen[e] = l.without_occlusion.violating[e] > 0;
-  l.with_occlusion = labelRoadmap(graph, with_occlusion, threads, {}, &l.stats_with, seen,
-                                  &envelopes.midpoints);
+  l.with_occlusion =
+      labelRoadmap(graph, with_occlusion, threads, {}, &l.stats_with, seen, &envelopes.midpoints);
   return l;
 }
 
 scenes::Scene sceneWithCrowd(const scenes::Scene& environment, const scenes::CrowdSpec& crowd) {
   scenes::Scene s = environment;
-  for (scenes::Human& h :
-       scenes::generateCrowd(crowd, environment.humans, environment.file.string() + ": crowd",
-                             environment.obstacles))
+  for (scenes::Human& h : scenes::generateCrowd(
+           crowd, environment.humans, environment.file.string() + ": crowd", environment.obstacles))
     s.humans.push_back(std::move(h));
   s.regions.clear();
   for (std::size_t i = 0; i < s.humans.size(); ++i) {
@@ -178,8 +173,9 @@ CrowdMask maskCrowd(const roadmap::RoadmapGraph& graph, const EdgeEnvelopes& env
       }
       if (!meetsAny(envelopes.edge_robot[e], boxes)) return;
       checked[e] = 1;
-      mask.edge_blocked[e] = !motionClearOfPeople(crowd_checker, workspaces.local(), graph.state(a),
-                                                  graph.state(b), graph.length(e), resolution, boxes);
+      mask.edge_blocked[e] =
+          !motionClearOfPeople(crowd_checker, workspaces.local(), graph.state(a), graph.state(b),
+                               graph.length(e), resolution, boxes);
     });
   });
   for (std::size_t e = 0; e < graph.edgeCount(); ++e) {

@@ -47,7 +47,7 @@ std::string crowdInstancesCsv(std::span<const CrowdInstanceResult> instances) {
     out += std::to_string(s.size) + ',' + std::to_string(s.seed) + ',' + std::to_string(s.people) +
            ',' + std::to_string(s.blocked_edges);
     appendCsvField(out, static_cast<double>(s.blocked_edges) /
-                   static_cast<double>(std::max<std::size_t>(1, s.edges)));
+                            static_cast<double>(std::max<std::size_t>(1, s.edges)));
     out += ',' + std::to_string(s.checked_edges) + ',' + std::to_string(s.labelled_edges);
     appendCsvField(out, s.mask_seconds);
     appendCsvField(out, s.label_seconds);
@@ -98,11 +98,11 @@ json crowdSummaryJson(std::span<const CrowdInstanceResult> instances,
       }
   json per_instance = json::array();
   for (const CrowdInstanceResult& i : instances)
-    per_instance.push_back({{"crowd_size", i.stats.size},
-                            {"crowd_seed", i.stats.seed},
-                            {"violating_length_fraction", i.stats.violating_length_fraction},
-                            {"violating_length_fraction_unoccluded",
-                             i.stats.violating_length_fraction_unoccluded}});
+    per_instance.push_back(
+        {{"crowd_size", i.stats.size},
+         {"crowd_seed", i.stats.seed},
+         {"violating_length_fraction", i.stats.violating_length_fraction},
+         {"violating_length_fraction_unoccluded", i.stats.violating_length_fraction_unoccluded}});
   return {{"format", "privmap-crowd-summary"},
           {"version", 1},
           {"sizes", settings.sizes},

@@ -8,8 +8,8 @@ namespace privmap::batch {
 namespace {
 
 std::string instanceLine(const CrowdInstanceResult& i, std::size_t solved) {
-  return std::to_string(i.size) + " people (seed " + std::to_string(i.seed) + "): " +
-         std::to_string(i.stats.blocked_edges) + " edges blocked, " +
+  return std::to_string(i.size) + " people (seed " + std::to_string(i.seed) +
+         "): " + std::to_string(i.stats.blocked_edges) + " edges blocked, " +
          std::to_string(i.stats.labelled_edges) + " labelled, " + std::to_string(solved) + "/" +
          std::to_string(i.runs.size()) + " solved, mask " + fixed(i.stats.mask_seconds, 2) +
          " s, labels " + fixed(i.stats.label_seconds, 2) + " s";
@@ -18,8 +18,7 @@ std::string instanceLine(const CrowdInstanceResult& i, std::size_t solved) {
 }  // namespace
 
 CrowdStudyResult runCrowdStudy(const scenes::LoadedScene& environment, const std::string& group,
-                               const roadmap::Roadmap& roadmap,
-                               const CrowdStudySettings& settings,
+                               const roadmap::Roadmap& roadmap, const CrowdStudySettings& settings,
                                const std::function<void(const std::string&)>& log,
                                const Progress& progress) {
   const auto start = Clock::now();

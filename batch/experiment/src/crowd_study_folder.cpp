@@ -12,8 +12,7 @@ namespace privmap::batch {
 using nlohmann::json;
 
 ContentHash crowdStudyInputsHash(const ContentHash& environment_file,
-                                 const ContentHash& roadmap_checksum,
-                                 const CrowdStudySettings& s) {
+                                 const ContentHash& roadmap_checksum, const CrowdStudySettings& s) {
   Hasher h;
   h.string("privmap crowd study v3");  // bump when an output file or the crowds change
   h.hash(environment_file).hash(roadmap_checksum);
@@ -44,11 +43,13 @@ json crowdManifest(const json& manifest, const ContentHash& inputs,
   m["inputs_hash"] = inputs.hex();
   m["created"] = utcNow();
   m["group"] = group;
-  m["inputs"] = {{"environment", {{"path", environment.scene.file.string()},
-                                  {"file_hash", environment_file.hex()}}},
-                 {"roadmap", {{"checksum", roadmap.checksum.hex()},
-                              {"vertices", roadmap.graph.vertexCount()},
-                              {"edges", roadmap.graph.edgeCount()}}}};
+  m["inputs"] = {
+      {"environment",
+       {{"path", environment.scene.file.string()}, {"file_hash", environment_file.hex()}}},
+      {"roadmap",
+       {{"checksum", roadmap.checksum.hex()},
+        {"vertices", roadmap.graph.vertexCount()},
+        {"edges", roadmap.graph.edgeCount()}}}};
   m["settings"] = {{"sizes", settings.sizes},
                    {"seeds", settings.seeds},
                    {"rays", settings.instance.rays},
@@ -83,18 +84,18 @@ CrowdStudySummary writeCrowdStudy(const scenes::LoadedScene& environment,
                                   const Progress& progress) {
   const ContentHash inputs = crowdStudyInputsHash(environment_file, roadmap.checksum, settings);
   OutputFolder out(folder, inputs);
-  const CrowdStudyResult study = runCrowdStudy(environment, group, roadmap, settings, log, progress);
+  const CrowdStudyResult study =
+      runCrowdStudy(environment, group, roadmap, settings, log, progress);
   for (const CrowdInstanceResult& i : study.instances)
     for (const CrowdLabelFile& f : i.labels)
       out.write(labelFileName(i, f), serializeLabels(f.info, f.labels));
   out.write("runs.csv", crowdRunsCsv(study.instances));
   out.write("instances.csv", crowdInstancesCsv(study.instances));
   out.write("summary.json", crowdSummaryJson(study.instances, settings).dump(2) + "\n");
-  out.write("manifest.json",
-            crowdManifest(manifest, inputs, environment, environment_file, group, roadmap,
-                          settings, study)
-                    .dump(2) +
-                "\n");
+  out.write("manifest.json", crowdManifest(manifest, inputs, environment, environment_file, group,
+                                           roadmap, settings, study)
+                                     .dump(2) +
+                                 "\n");
   out.commit();
   return study.summary;
 }

@@ -11,10 +11,10 @@
 #include <utility>
 #include <vector>
 
-#include "privmap/labels/label_settings.hpp"
 #include "privmap/foundation/input_error.hpp"
-#include "privmap/labels/privacy_cost.hpp"
 #include "privmap/foundation/yaml_input.hpp"
+#include "privmap/labels/label_settings.hpp"
+#include "privmap/labels/privacy_cost.hpp"
 #include "privmap/scenes/crowd.hpp"
 
 namespace privmap::batch {

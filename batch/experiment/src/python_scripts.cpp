@@ -60,7 +60,8 @@ bool plottingAvailable() {
 
 int runPythonScript(const std::string& script, const std::vector<std::string>& args,
                     bool quiet_stdout) {
-  std::vector<std::string> argv{pythonInterpreter().string(), (scriptsDirectory() / script).string()};
+  std::vector<std::string> argv{pythonInterpreter().string(),
+                                (scriptsDirectory() / script).string()};
   argv.insert(argv.end(), args.begin(), args.end());
   return spawnAndWait(argv, quiet_stdout, false);
 }

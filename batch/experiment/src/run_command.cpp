@@ -7,15 +7,15 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
-#include "privmap/foundation/atomic_file.hpp"
-#include "privmap/labels/label_settings.hpp"
 #include "privmap/experiment/python_scripts.hpp"
 #include "privmap/experiment/run_manifest.hpp"
 #include "privmap/experiment/run_report.hpp"
-#include "privmap/foundation/stopwatch.hpp"
-#include "privmap/foundation/thread_arena.hpp"
-#include "privmap/foundation/text_format.hpp"
+#include "privmap/foundation/atomic_file.hpp"
 #include "privmap/foundation/input_error.hpp"
+#include "privmap/foundation/stopwatch.hpp"
+#include "privmap/foundation/text_format.hpp"
+#include "privmap/foundation/thread_arena.hpp"
+#include "privmap/labels/label_settings.hpp"
 #include "privmap/scenes/scene_hash.hpp"
 #include "run_state.hpp"
 

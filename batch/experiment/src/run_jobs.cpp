@@ -3,17 +3,17 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "privmap/foundation/atomic_file.hpp"
 #include "privmap/experiment/crowd_study_folder.hpp"
-#include "privmap/labels/label_stage.hpp"
-#include "privmap/labels/label_file.hpp"
-#include "privmap/foundation/output_folder.hpp"
 #include "privmap/experiment/python_scripts.hpp"
-#include "privmap/scenes/loaded_scene.hpp"
+#include "privmap/foundation/atomic_file.hpp"
+#include "privmap/foundation/input_error.hpp"
+#include "privmap/foundation/output_folder.hpp"
 #include "privmap/foundation/stopwatch.hpp"
 #include "privmap/foundation/text_format.hpp"
-#include "privmap/foundation/input_error.hpp"
+#include "privmap/labels/label_file.hpp"
+#include "privmap/labels/label_stage.hpp"
 #include "privmap/roadmap/roadmap_builder.hpp"
+#include "privmap/scenes/loaded_scene.hpp"
 #include "privmap/scenes/scene_hash.hpp"
 
 namespace privmap::batch::run {
@@ -49,9 +49,9 @@ void runJob(RoadmapJob& job, StageContext& log) {
     }
   }
   const auto checker = job.scene->loaded.checker(job.group);
-  const auto built = roadmap::buildRoadmap(
-      checker, job.settings, scenes::validityHash(job.scene->loaded.scene, job.group),
-      log.progress);
+  const auto built =
+      roadmap::buildRoadmap(checker, job.settings,
+                            scenes::validityHash(job.scene->loaded.scene, job.group), log.progress);
   const std::string bytes = roadmap::serializeRoadmap(built.info, built.graph);
   writeFileAtomically(job.file, bytes);
   keep(roadmap::parseRoadmap(bytes, job.file.string()));  // what the file holds, checksum too
@@ -89,9 +89,8 @@ void runJob(LabelJob& job, StageContext& log) {
   settings.visibility = job.visibility;
   settings.resolution = job.resolution;
   settings.threads = r.settings.threads;
-  const LabelResult result =
-      computeLabels(scene, *r.roadmap, settings, log.progress, scene.scene.file.string(),
-                    r.file.string());
+  const LabelResult result = computeLabels(scene, *r.roadmap, settings, log.progress,
+                                           scene.scene.file.string(), r.file.string());
   const std::string bytes = serializeLabels(result.info, result.labels);
   writeFileAtomically(job.file, bytes);
   keep(parseLabels(bytes, job.file.string()));
@@ -109,13 +108,13 @@ void runJob(SweepJob& job, const SceneEntry& scene, StageContext& log) {
     return;
   }
   const RoadmapJob& r = *job.labels->roadmap;
-  const SweepFolderInputs inputs{job.options,   scene.loaded, *r.roadmap, *job.labels->labels,
-                                 scene.file_hash, job.key};
+  const SweepFolderInputs inputs{job.options,         scene.loaded,    *r.roadmap,
+                                 *job.labels->labels, scene.file_hash, job.key};
   OutputFolder folder(job.options.output, job.key);
   const SweepInputNames names{job.options.scene.string(), r.file.string(),
                               job.labels->file.string()};
-  const SweepRun run =
-      runSweepStage(scene.loaded, *r.roadmap, *job.labels->labels, job.options, log.progress, names);
+  const SweepRun run = runSweepStage(scene.loaded, *r.roadmap, *job.labels->labels, job.options,
+                                     log.progress, names);
   writeSweepFolder(folder, run, inputs);
   folder.commit();
   job.seconds = secondsSince(t0);
@@ -138,8 +137,7 @@ void runJob(CrowdJob& job, StageContext& log) {
   const CrowdStudySummary summary = writeCrowdStudy(
       job.scene->loaded, job.scene->file_hash, job.study->group, *job.roadmap->roadmap,
       job.settings, job.folder, manifest,
-      [&](const std::string& line) { log.line("[crowd] " + name + ": " + line); },
-      log.progress);
+      [&](const std::string& line) { log.line("[crowd] " + name + ": " + line); }, log.progress);
   job.seconds = secondsSince(t0);
   log.line("[crowd] " + name + ": " + std::to_string(summary.instances) + " crowds, " +
            std::to_string(summary.solved) + "/" + std::to_string(summary.runs) + " solved in " +

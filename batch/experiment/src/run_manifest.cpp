@@ -32,22 +32,22 @@ std::string cpuModel() {
 
 nlohmann::json buildInfo() {
   const unsigned xxh = XXH_versionNumber();
-  return {{"git_revision", gitRevision()},
-          {"compiler", std::string("gcc ") + __VERSION__},
-          {"libraries",
-           {{"embree", RTC_VERSION_STRING},
-            {"ompl", std::to_string(OMPL_MAJOR_VERSION) + "." + std::to_string(OMPL_MINOR_VERSION) +
-                         "." + std::to_string(OMPL_PATCH_VERSION)},
-            {"tbb", TBB_VERSION_STRING},
-            {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." +
-                          std::to_string(EIGEN_MAJOR_VERSION) + "." +
-                          std::to_string(EIGEN_MINOR_VERSION)},
-            {"assimp", scenes::assimpVersion()},
-            {"nlohmann_json", std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." +
-                                  std::to_string(NLOHMANN_JSON_VERSION_MINOR) + "." +
-                                  std::to_string(NLOHMANN_JSON_VERSION_PATCH)},
-            {"xxhash", std::to_string(xxh / 10000) + "." + std::to_string(xxh / 100 % 100) + "." +
-                           std::to_string(xxh % 100)}}}};
+  return {
+      {"git_revision", gitRevision()},
+      {"compiler", std::string("gcc ") + __VERSION__},
+      {"libraries",
+       {{"embree", RTC_VERSION_STRING},
+        {"ompl", std::to_string(OMPL_MAJOR_VERSION) + "." + std::to_string(OMPL_MINOR_VERSION) +
+                     "." + std::to_string(OMPL_PATCH_VERSION)},
+        {"tbb", TBB_VERSION_STRING},
+        {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) +
+                      "." + std::to_string(EIGEN_MINOR_VERSION)},
+        {"assimp", scenes::assimpVersion()},
+        {"nlohmann_json", std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." +
+                              std::to_string(NLOHMANN_JSON_VERSION_MINOR) + "." +
+                              std::to_string(NLOHMANN_JSON_VERSION_PATCH)},
+        {"xxhash", std::to_string(xxh / 10000) + "." + std::to_string(xxh / 100 % 100) + "." +
+                       std::to_string(xxh % 100)}}}};
 }
 
 nlohmann::json machineInfo() {

@@ -35,8 +35,8 @@ StudyOutcome outcome(const RunState& st, const Study& s, const fs::path& folder)
   return o;
 }
 
-json stageJson(const fs::path& root, const fs::path& file, const ContentHash& id,
-                      bool cached, double seconds) {
+json stageJson(const fs::path& root, const fs::path& file, const ContentHash& id, bool cached,
+               double seconds) {
   return {{"file", fs::relative(file, root).string()},
           {"hash", id.hex()},
           {"cached", cached},
@@ -95,9 +95,7 @@ RunSummary writeRunRecord(const RunState& st, Clock::time_point start) {
          {"crowds", stageJson(st.root, job.folder, job.key, job.cached, job.seconds)}});
   }
   // Every distinct stage once (studies share roadmaps and labels).
-  const auto count = [&](bool cached) {
-    (cached ? summary.stages_cached : summary.stages_run)++;
-  };
+  const auto count = [&](bool cached) { (cached ? summary.stages_cached : summary.stages_run)++; };
   for (const auto& [hex, job] : st.roadmaps) count(job.cached);
   for (const auto& [hex, job] : st.labels) count(job.cached);
   for (const SweepJob& job : st.sweeps) count(job.cached);

@@ -59,7 +59,8 @@ ClaimCheck preservingBelowQuarterPercentEndsOutOfView(const StudyOutcome& s) {
   double worst = -1.0;
   std::size_t count = 0;
   for (const json& entry : s.summary["weights"]) {
-    if (entry["weight"].get<double>() <= 1.0 || !entry.contains("violation_fraction_ends_out_of_view"))
+    if (entry["weight"].get<double>() <= 1.0 ||
+        !entry.contains("violation_fraction_ends_out_of_view"))
       continue;
     c.applies = true;
     worst = std::max(worst, mean(entry, "violation_fraction_ends_out_of_view"));
@@ -171,11 +172,11 @@ void crowdSection(std::ostream& md, const StudyOutcome& s) {
   }
   const auto sizes = sum["sizes"].get<std::vector<std::size_t>>();
   const auto weights = sum["weights"].get<std::vector<double>>();
-  md << "Environment `" << s.scene << "`, group `" << s.group << "`, crowds of "
-     << sizes.front() << "–" << sizes.back() << " people × " << sum["seeds"].size()
-     << " seeds, visibility " << s.model << ". Runs: [`" << s.sweep_folder << "/runs.csv`]("
-     << s.sweep_folder << "/runs.csv), crowds: [`" << s.sweep_folder << "/instances.csv`]("
-     << s.sweep_folder << "/instances.csv).\n\n";
+  md << "Environment `" << s.scene << "`, group `" << s.group << "`, crowds of " << sizes.front()
+     << "–" << sizes.back() << " people × " << sum["seeds"].size() << " seeds, visibility "
+     << s.model << ". Runs: [`" << s.sweep_folder << "/runs.csv`](" << s.sweep_folder
+     << "/runs.csv), crowds: [`" << s.sweep_folder << "/instances.csv`](" << s.sweep_folder
+     << "/instances.csv).\n\n";
   if (!s.figure.empty()) md << "![" << s.name << "](" << s.figure << ")\n\n";
 
   // The trend, in numbers.
@@ -185,17 +186,17 @@ void crowdSection(std::ostream& md, const StudyOutcome& s) {
     const json* b = crowdCell(sum, last, w);
     md << "- w = " << num(w) << ": median violation fraction (occlusion-aware) "
        << num(stat(a, "violation_fraction", "median")) << " with " << first << " → "
-       << num(stat(b, "violation_fraction", "median")) << " with " << last
-       << " people (means " << num(stat(a, "violation_fraction", "mean")) << " → "
+       << num(stat(b, "violation_fraction", "median")) << " with " << last << " people (means "
+       << num(stat(a, "violation_fraction", "mean")) << " → "
        << num(stat(b, "violation_fraction", "mean")) << "); the occlusion-free model "
        << "overestimates it by " << num(stat(a, "overestimate", "mean")) << " → "
        << num(stat(b, "overestimate", "mean")) << " on average.\n";
   }
-  md << "- Share of the open roadmap length in view: " << percent(instanceMean(sum, first, "violating_length_fraction"))
-     << " → " << percent(instanceMean(sum, last, "violating_length_fraction"))
-     << " with occlusion, " << percent(instanceMean(sum, first, "violating_length_fraction_unoccluded"))
-     << " → " << percent(instanceMean(sum, last, "violating_length_fraction_unoccluded"))
-     << " without.\n\n";
+  md << "- Share of the open roadmap length in view: "
+     << percent(instanceMean(sum, first, "violating_length_fraction")) << " → "
+     << percent(instanceMean(sum, last, "violating_length_fraction")) << " with occlusion, "
+     << percent(instanceMean(sum, first, "violating_length_fraction_unoccluded")) << " → "
+     << percent(instanceMean(sum, last, "violating_length_fraction_unoccluded")) << " without.\n\n";
 
   md << "| people |";
   for (const double w : weights) md << " w = " << num(w) << ": violation | overestimate | solved |";
@@ -237,7 +238,8 @@ std::vector<Claim> checkPaperClaims(const std::vector<StudyOutcome>& all) {
       {"At w = −2 violations exceed 0.58 on average", violatingAtMinusTwo},
       {"… while the paths stay under 1.4× the agnostic length (mean paired ratio)",
        shortAtMinusTwo},
-      {"Violation and length grow with the weight's magnitude on the violating side (means at −2, −5, −10)",
+      {"Violation and length grow with the weight's magnitude on the violating side (means at −2, "
+       "−5, −10)",
        growsWithMagnitude},
       {"With 3 privacy regions the agnostic paths violate about a quarter of the time "
        "(mean violation fraction in 0.20–0.30)",
@@ -254,9 +256,9 @@ std::vector<Claim> checkPaperClaims(const std::vector<StudyOutcome>& all) {
 std::string runReport(const RunFacts& facts, const std::vector<StudyOutcome>& studies) {
   std::ostringstream md;
   md << "# privmap run: " << facts.experiment << "\n\n";
-  md << "Experiment hash `" << facts.experiment_hash << "`, privmap " << facts.git_revision
-     << ", " << facts.machine << ", " << facts.created << ". Wall time "
-     << fixed(facts.wall_seconds, 1) << " s";
+  md << "Experiment hash `" << facts.experiment_hash << "`, privmap " << facts.git_revision << ", "
+     << facts.machine << ", " << facts.created << ". Wall time " << fixed(facts.wall_seconds, 1)
+     << " s";
   if (!facts.stage_seconds.empty()) {
     md << " (";
     for (std::size_t i = 0; i < facts.stage_seconds.size(); ++i)

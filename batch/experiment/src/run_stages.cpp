@@ -32,7 +32,6 @@ void runAll(Jobs& jobs, Run&& run) {
   tasks.wait();
 }
 
-
 }  // namespace
 
 void loadScenes(RunState& st) {
@@ -103,8 +102,8 @@ void runLabelStage(RunState& st) {
       job.resolution = s.labels.resolution;
       job.key = key;
       job.file = st.root / "cache/labels" /
-                 (r.scene->stem + "_" + r.group + "_" + visibilityModelName(s.labels.visibility.model) + "_" +
-                  key16(key) + ".labels");
+                 (r.scene->stem + "_" + r.group + "_" +
+                  visibilityModelName(s.labels.visibility.model) + "_" + key16(key) + ".labels");
     }
     st.study_labels.push_back(&it->second);
   }
@@ -166,9 +165,9 @@ void runFigureStage(RunState& st) {
   st.plotting = st.options.plots && plottingAvailable();
   if (!st.plotting) {
     st.log.line(st.options.plots ? "[figure] skipped: " + pythonInterpreter().string() +
-                                   " with matplotlib and pandas not found (scripts/setup "
-                                   "installs them)"
-                             : "[figure] skipped (--no-plots)");
+                                       " with matplotlib and pandas not found (scripts/setup "
+                                       "installs them)"
+                                 : "[figure] skipped (--no-plots)");
     return;
   }
   const auto folderOf = [&](const Study& s) { return (st.root / "studies" / s.name).string(); };
@@ -180,9 +179,9 @@ void runFigureStage(RunState& st) {
     Hasher h;
     h.string("privmap run figure v1").hash(job.key).string(titleOf(*job.study));
     st.figures.push_back({job.study->name,
-                        "plot_sweep.py",
-                        {folderOf(*job.study), "--labels", titleOf(*job.study)},
-                        h.digest()});
+                          "plot_sweep.py",
+                          {folderOf(*job.study), "--labels", titleOf(*job.study)},
+                          h.digest()});
     all.args.push_back(folderOf(*job.study));
     names.push_back(job.study->name);
     overview.hash(job.key).string(job.study->name);
@@ -195,9 +194,9 @@ void runFigureStage(RunState& st) {
     Hasher h;
     h.string("privmap run crowd figure v1").hash(job.key).string(titleOf(*job.study));
     st.figures.push_back({job.study->name,
-                        "plot_crowds.py",
-                        {folderOf(*job.study), "--title", titleOf(*job.study)},
-                        h.digest()});
+                          "plot_crowds.py",
+                          {folderOf(*job.study), "--title", titleOf(*job.study)},
+                          h.digest()});
   }
   runAll(st.figures, [&](FigureJob& f) { runJob(f, st.root / "figures", st.log); });
   std::size_t cached = 0;

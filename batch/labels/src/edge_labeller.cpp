@@ -1,5 +1,4 @@
 #include "privmap/labels/edge_labeller.hpp"
-#include "privmap/foundation/thread_arena.hpp"
 
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
@@ -8,6 +7,7 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "privmap/foundation/thread_arena.hpp"
 #include "privmap/kernels/embree_device.hpp"
 #include "privmap/kernels/kinematic_tree.hpp"
 
@@ -74,15 +74,13 @@ void EdgeLabeller::flush(Workspace& ws, std::vector<RegionSeen>& seen) const {
   ws.touched.clear();
 }
 
-MotionTally EdgeLabeller::label(std::span<const double> a, std::span<const double> b,
-                                double length, Workspace& ws,
-                                std::vector<RegionSeen>& seen) const {
+MotionTally EdgeLabeller::label(std::span<const double> a, std::span<const double> b, double length,
+                                Workspace& ws, std::vector<RegionSeen>& seen) const {
   MotionTally tally;
-  tally.segments = visitMidpoints(
-      a, b, length, ws,
-      [&](std::uint32_t, const roadmap::CameraPose&, const kernels::PoseVisibility& pose) {
-        count(pose, ws, tally);
-      });
+  tally.segments =
+      visitMidpoints(a, b, length, ws,
+                     [&](std::uint32_t, const roadmap::CameraPose&,
+                         const kernels::PoseVisibility& pose) { count(pose, ws, tally); });
   flush(ws, seen);
   return tally;
 }
@@ -113,8 +111,9 @@ MidpointPoses midpointPoses(const roadmap::RoadmapGraph& graph,
     roadmap::ConfigurationChecker::Workspace fk;
     std::vector<double> q;
   };
-  tbb::enumerable_thread_specific<Scratch> scratch(
-      [&] { return Scratch{checker.makeWorkspace(), std::vector<double>(graph.dimension())}; });
+  tbb::enumerable_thread_specific<Scratch> scratch([&] {
+    return Scratch{checker.makeWorkspace(), std::vector<double>(graph.dimension())};
+  });
   runWithThreads(threads, [&] {
     tbb::parallel_for(std::size_t{0}, graph.edgeCount(), [&](std::size_t e) {
       Scratch& s = scratch.local();
@@ -164,37 +163,38 @@ EdgeLabels labelRoadmap(const roadmap::RoadmapGraph& graph, const EdgeLabeller& 
   tbb::enumerable_thread_specific<EdgeLabeller::Workspace> workspaces(
       [&] { return labeller.makeWorkspace(); });
   runWithThreads(threads, [&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, chunks, 1),
-                      [&](const tbb::blocked_range<std::size_t>& range) {
-      EdgeLabeller::Workspace& ws = workspaces.local();
-      for (std::size_t c = range.begin(); c != range.end(); ++c) {
-        Chunk& chunk = per_chunk[c];
-        const std::size_t end = std::min(edges, (c + 1) * kChunkEdges);
-        for (std::size_t e = c * kChunkEdges; e < end; ++e) {
-          const std::size_t before = chunk.seen.size();
-          MotionTally t;
-          if ((active.empty() || active[e]) && poses) {
-            const std::size_t first = poses->offsets[e], n = poses->offsets[e + 1] - first;
-            t = labeller.labelPoses({poses->apex.data() + first, n},
-                                    {poses->frame.data() + first, n}, ws, chunk.seen);
-          } else if (active.empty() || active[e]) {
-            t = labeller.label(graph.state(graph.source(e)), graph.state(graph.target(e)),
-                               graph.length(e), ws, chunk.seen);
-          } else {
-            t.segments = static_cast<std::uint32_t>(
-                roadmap::motionSegments(graph.length(e), labeller.resolution()));
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, chunks, 1),
+        [&](const tbb::blocked_range<std::size_t>& range) {
+          EdgeLabeller::Workspace& ws = workspaces.local();
+          for (std::size_t c = range.begin(); c != range.end(); ++c) {
+            Chunk& chunk = per_chunk[c];
+            const std::size_t end = std::min(edges, (c + 1) * kChunkEdges);
+            for (std::size_t e = c * kChunkEdges; e < end; ++e) {
+              const std::size_t before = chunk.seen.size();
+              MotionTally t;
+              if ((active.empty() || active[e]) && poses) {
+                const std::size_t first = poses->offsets[e], n = poses->offsets[e + 1] - first;
+                t = labeller.labelPoses({poses->apex.data() + first, n},
+                                        {poses->frame.data() + first, n}, ws, chunk.seen);
+              } else if (active.empty() || active[e]) {
+                t = labeller.label(graph.state(graph.source(e)), graph.state(graph.target(e)),
+                                   graph.length(e), ws, chunk.seen);
+              } else {
+                t.segments = static_cast<std::uint32_t>(
+                    roadmap::motionSegments(graph.length(e), labeller.resolution()));
+              }
+              labels.segments[e] = t.segments;
+              labels.violating[e] = t.violating;
+              labels.exposed_rays[e] = t.exposed_rays;
+              region_counts[e] = chunk.seen.size() - before;
+              chunk.segments_traced += t.segments_traced;
+              chunk.rays_traced += t.rays_traced;
+            }
+            progress.step(end - c * kChunkEdges);
+            progress.throwIfCancelled();
           }
-          labels.segments[e] = t.segments;
-          labels.violating[e] = t.violating;
-          labels.exposed_rays[e] = t.exposed_rays;
-          region_counts[e] = chunk.seen.size() - before;
-          chunk.segments_traced += t.segments_traced;
-          chunk.rays_traced += t.rays_traced;
-        }
-        progress.step(end - c * kChunkEdges);
-        progress.throwIfCancelled();
-      }
-    });
+        });
   });
   if (const auto* occluders = labeller.kernel().occluders()) occluders->device().throwIfError();
 

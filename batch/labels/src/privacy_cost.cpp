@@ -44,7 +44,8 @@ std::string_view trim(std::string_view s) {
 }
 
 std::string listHint() {
-  return "expected a comma-separated list of weights such as " + formatPrivacyWeights(paperWeights());
+  return "expected a comma-separated list of weights such as " +
+         formatPrivacyWeights(paperWeights());
 }
 
 }  // namespace
@@ -81,8 +82,7 @@ void privacyCosts(double w, std::span<const double> lengths, std::span<const dou
 }
 
 std::vector<double> parsePrivacyWeights(std::string_view list, const std::string& field) {
-  if (trim(list).empty())
-    throw InputError(field + ": no weights given (" + listHint() + ")");
+  if (trim(list).empty()) throw InputError(field + ": no weights given (" + listHint() + ")");
   std::vector<double> weights;
   std::size_t item_no = 0;
   std::size_t begin = 0;

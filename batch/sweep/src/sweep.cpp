@@ -1,5 +1,4 @@
 #include "privmap/sweep/sweep.hpp"
-#include "privmap/foundation/thread_arena.hpp"
 
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
@@ -8,8 +7,9 @@
 #include <cmath>
 #include <limits>
 
-#include "privmap/roadmap/graph_search.hpp"
+#include "privmap/foundation/thread_arena.hpp"
 #include "privmap/labels/privacy_cost.hpp"
+#include "privmap/roadmap/graph_search.hpp"
 
 namespace privmap::batch {
 
@@ -55,7 +55,8 @@ PathRecord answer(roadmap::ShortestPathSearch& search, const roadmap::RoadmapGra
   start.clear();
   goal.clear();
   for (const auto& c : query.start.connections)
-    start.push_back({c.vertex, batch::privacyCost(weight, c.measures.length, c.measures.violation)});
+    start.push_back(
+        {c.vertex, batch::privacyCost(weight, c.measures.length, c.measures.violation)});
   for (const auto& c : query.goal.connections)
     goal.push_back({c.vertex, batch::privacyCost(weight, c.measures.length, c.measures.violation)});
 
@@ -91,8 +92,8 @@ PathMeasure measurePath(const PathRecord& path, const EdgeMeasures& edges,
                         const SweepQuery& query) {
   PathMeasure m;
   if (!path.solved) return m;
-  for (const QueryConnection* c : {&query.start.connections[path.start_link],
-                                   &query.goal.connections[path.goal_link]}) {
+  for (const QueryConnection* c :
+       {&query.start.connections[path.start_link], &query.goal.connections[path.goal_link]}) {
     m.length += c->measures.length;
     m.violation += c->measures.violation;
     m.exposure += c->measures.exposure;
@@ -134,15 +135,16 @@ SweepResult runSweep(const roadmap::RoadmapGraph& graph, const EdgeMeasures& edg
     roadmap::ShortestPathSearch search;
     std::vector<roadmap::SearchLink> start, goal;
   };
-  tbb::enumerable_thread_specific<Scratch> scratch(
-      [&] { return Scratch{roadmap::ShortestPathSearch(graph), {}, {}}; });
+  tbb::enumerable_thread_specific<Scratch> scratch([&] {
+    return Scratch{roadmap::ShortestPathSearch(graph), {}, {}};
+  });
   std::vector<PathRecord> all(queries.size() * passes.size());
   runWithThreads(threads, [&] {
     tbb::parallel_for(std::size_t{0}, all.size(), [&](std::size_t i) {
       const std::size_t q = i / passes.size(), w = i % passes.size();
       Scratch& s = scratch.local();
-      all[i] = answer(s.search, graph, edges, regions, queries[q], passes[w], costs[w], s.start,
-                      s.goal);
+      all[i] =
+          answer(s.search, graph, edges, regions, queries[q], passes[w], costs[w], s.start, s.goal);
     });
   });
 

@@ -12,7 +12,6 @@ namespace {
 
 using nlohmann::json;
 
-
 /// Quotes a header field when CSV needs it.
 std::string csvName(const std::string& name) {
   if (name.find_first_of(",\"\n") == std::string::npos) return name;
@@ -97,19 +96,19 @@ json sweepSummary(const SweepResult& result, const std::vector<std::string>& reg
     }
     const Distribution ratio_d = describe(ratio);
     const Distribution exposure_d = describe(exposure);
-    weights.push_back(
-        {{"weight", result.weights[w]},
-         {"kind", result.weights[w] > 1 ? "preserving"
-                  : result.weights[w] < -1 ? "violating"
-                                           : "agnostic"},
-         {"queries", result.queries},
-         {"solved", solved},
-         {"violation_fraction", toJson(describe(fraction))},
-         {"violation_fraction_ends_out_of_view", toJson(describe(fraction_clear))},
-         {"length", toJson(describe(length))},
-         {"length_ratio_mean", ratio_d.count ? json(ratio_d.mean) : json(nullptr)},
-         {"exposure_mean", has_exposure && exposure_d.count ? json(exposure_d.mean) : json(nullptr)},
-         {"seen_length_mean", std::move(seen_mean)}});
+    weights.push_back({{"weight", result.weights[w]},
+                       {"kind", result.weights[w] > 1    ? "preserving"
+                                : result.weights[w] < -1 ? "violating"
+                                                         : "agnostic"},
+                       {"queries", result.queries},
+                       {"solved", solved},
+                       {"violation_fraction", toJson(describe(fraction))},
+                       {"violation_fraction_ends_out_of_view", toJson(describe(fraction_clear))},
+                       {"length", toJson(describe(length))},
+                       {"length_ratio_mean", ratio_d.count ? json(ratio_d.mean) : json(nullptr)},
+                       {"exposure_mean",
+                        has_exposure && exposure_d.count ? json(exposure_d.mean) : json(nullptr)},
+                       {"seen_length_mean", std::move(seen_mean)}});
   }
   return {{"format", "privmap-sweep-summary"}, {"version", 1}, {"weights", std::move(weights)}};
 }

@@ -1,10 +1,10 @@
 #include "privmap/sweep/sweep_queries.hpp"
-#include "privmap/foundation/thread_arena.hpp"
 
 #include <tbb/parallel_for.h>
 
-#include "privmap/kernels/embree_device.hpp"
 #include "privmap/foundation/input_error.hpp"
+#include "privmap/foundation/thread_arena.hpp"
+#include "privmap/kernels/embree_device.hpp"
 #include "privmap/roadmap/nearest_neighbors.hpp"
 #include "privmap/roadmap/roadmap_queries.hpp"
 #include "privmap/roadmap/sampling.hpp"

@@ -19,8 +19,8 @@ void requireValidSweepSettings(const SweepSettings& settings) {
 void requireSweepInputsMatch(const scenes::LoadedScene& scene, const roadmap::Roadmap& roadmap,
                              const LabelFile& labels, const SweepInputNames& names) {
   roadmap::requireRoadmapMatches(roadmap, names.roadmap,
-                                 scenes::validityHash(scene.scene, roadmap.info.group),
-                                 names.scene, roadmap.info.group);
+                                 scenes::validityHash(scene.scene, roadmap.info.group), names.scene,
+                                 roadmap.info.group);
   requireLabelsForRoadmap(labels, names.labels, roadmap, names.roadmap);
   requireLabelsForScene(labels, names.labels,
                         scenes::visibilityHash(scene.scene, labels.info.visibility), names.scene);
@@ -61,8 +61,8 @@ SweepRun runSweepStage(const scenes::LoadedScene& scene, const roadmap::Roadmap&
 std::string describeSweep(const SweepRun& run) {
   const std::size_t queries = run.queries.size(), weights = run.result.weights.size();
   std::ostringstream s;
-  s << queries << " queries x " << weights << " weights, " << run.solved << "/"
-    << queries * weights << " solved (" << run.unattached << " queries unattached), queries "
+  s << queries << " queries x " << weights << " weights, " << run.solved << "/" << queries * weights
+    << " solved (" << run.unattached << " queries unattached), queries "
     << fixed(run.query_seconds, 1) << " s (connected and labelled once), searches "
     << fixed(run.result.seconds, 2) << " s";
   return s.str();

@@ -56,8 +56,8 @@ std::string readWholeFile(const std::filesystem::path& path, const char* kind) {
     throw InputError(path.string() + ": is a folder, not a " + kind + " file");
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
   auto fail = [&](const char* what) {
-    throw InputError(path.string() + ": " + what + " the " + kind + " file: " +
-                     std::strerror(errno));
+    throw InputError(path.string() + ": " + what + " the " + kind +
+                     " file: " + std::strerror(errno));
   };
   if (!f) fail("cannot open");
   std::string bytes;

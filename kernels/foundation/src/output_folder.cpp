@@ -1,11 +1,10 @@
 #include "privmap/foundation/output_folder.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "privmap/foundation/atomic_file.hpp"
@@ -48,8 +47,9 @@ OutputFolder::OutputFolder(fs::path destination, const ContentHash& inputs_hash)
   name += ".partial-XXXXXX";
   std::string pattern = (parent / name).string();
   if (!::mkdtemp(pattern.data()))
-    throw std::runtime_error(destination_.string() + ": cannot create a temporary folder beside it: " +
-                             std::strerror(errno));
+    throw std::runtime_error(
+        destination_.string() +
+        ": cannot create a temporary folder beside it: " + std::strerror(errno));
   temporary_ = pattern;
 }
 
@@ -74,7 +74,8 @@ void OutputFolder::commit() {
     previous = temporary_;
     previous += ".previous";
     fs::rename(destination_, previous, ec);
-    if (ec) throw std::runtime_error(destination_.string() + ": cannot move aside: " + ec.message());
+    if (ec)
+      throw std::runtime_error(destination_.string() + ": cannot move aside: " + ec.message());
   }
   fs::rename(temporary_, destination_, ec);
   if (ec) {

@@ -43,8 +43,8 @@ Distribution describe(std::span<const double> values) {
 
 nlohmann::json toJson(const Distribution& d) {
   if (d.count == 0)
-    return {{"count", 0},     {"mean", nullptr}, {"median", nullptr}, {"std", nullptr},
-            {"q1", nullptr},  {"q3", nullptr},   {"min", nullptr},    {"max", nullptr}};
+    return {{"count", 0},    {"mean", nullptr}, {"median", nullptr}, {"std", nullptr},
+            {"q1", nullptr}, {"q3", nullptr},   {"min", nullptr},    {"max", nullptr}};
   return {{"count", d.count}, {"mean", d.mean}, {"median", d.median}, {"std", d.std},
           {"q1", d.q1},       {"q3", d.q3},     {"min", d.min},       {"max", d.max}};
 }

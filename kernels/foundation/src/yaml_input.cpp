@@ -85,8 +85,8 @@ void YamlNode::allowOnly(std::initializer_list<const char*> allowed) const {
   if (!node_.IsMap()) fail("expected a map");
   for (const auto& kv : node_) {
     const std::string key = kv.first.as<std::string>();
-    const bool known = std::any_of(allowed.begin(), allowed.end(),
-                                   [&](const char* k) { return key == k; });
+    const bool known =
+        std::any_of(allowed.begin(), allowed.end(), [&](const char* k) { return key == k; });
     if (!known) {
       std::string list;
       for (const char* k : allowed) list += (list.empty() ? "" : ", ") + std::string(k);
@@ -98,8 +98,7 @@ void YamlNode::allowOnly(std::initializer_list<const char*> allowed) const {
 
 double YamlNode::asDouble() const {
   double value = 0.0;
-  if (!node_.IsScalar() || !YAML::convert<double>::decode(node_, value))
-    fail("expected a number");
+  if (!node_.IsScalar() || !YAML::convert<double>::decode(node_, value)) fail("expected a number");
   if (!std::isfinite(value)) fail("expected a finite number, found '" + node_.Scalar() + "'");
   return value;
 }

@@ -35,8 +35,7 @@ bool sphereOverlapsCylinder(const Eigen::Vector3d& c, double r, const Cylinder& 
 
 /// Closest point of triangle (a, b, c) to p (Ericson, Real-Time Collision Detection, 5.1.5).
 Eigen::Vector3d closestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-                                       const Eigen::Vector3d& b,
-                                       const Eigen::Vector3d& c) noexcept;
+                                       const Eigen::Vector3d& b, const Eigen::Vector3d& c) noexcept;
 
 bool sphereOverlapsTriangle(const Eigen::Vector3d& center, double r, const Eigen::Vector3d& a,
                             const Eigen::Vector3d& b, const Eigen::Vector3d& c) noexcept;

@@ -21,12 +21,12 @@ enum class JointKind : std::uint8_t {
 /// A kinematic tree, one entry per link; entry i describes the joint from parent[i] to i.
 /// Link 0 is the root (the world frame), with parent -1.
 struct KinematicTree {
-  std::vector<std::int32_t> parent;                  ///< parent link index, -1 for the root
-  std::vector<Eigen::Isometry3d> joint_origin;       ///< parent link frame -> joint frame
-  std::vector<JointKind> kind;                       ///< joint type
-  std::vector<Eigen::Vector3d> axis;                 ///< unit axis in the joint frame
-  std::vector<std::int32_t> variable;                ///< index into q, -1 for fixed joints
-  std::size_t variable_count = 0;                    ///< length of the configuration vector
+  std::vector<std::int32_t> parent;             ///< parent link index, -1 for the root
+  std::vector<Eigen::Isometry3d> joint_origin;  ///< parent link frame -> joint frame
+  std::vector<JointKind> kind;                  ///< joint type
+  std::vector<Eigen::Vector3d> axis;            ///< unit axis in the joint frame
+  std::vector<std::int32_t> variable;           ///< index into q, -1 for fixed joints
+  std::size_t variable_count = 0;               ///< length of the configuration vector
 
   std::size_t linkCount() const noexcept { return parent.size(); }
 

@@ -29,11 +29,11 @@ namespace privmap::roadmap {
 /// Why a configuration is invalid (or that it is valid).
 struct Contact {
   enum class Kind : std::uint8_t {
-    None,          ///< valid
-    NotFinite,     ///< a value is NaN or infinite; `variable` names it
-    OutOfBounds,   ///< `variable` (group index) is outside the group's bounds
-    SelfCollision, ///< links `link_a` and `link_b` overlap
-    Obstacle,      ///< link `link_a` penetrates `obstacle`
+    None,           ///< valid
+    NotFinite,      ///< a value is NaN or infinite; `variable` names it
+    OutOfBounds,    ///< `variable` (group index) is outside the group's bounds
+    SelfCollision,  ///< links `link_a` and `link_b` overlap
+    Obstacle,       ///< link `link_a` penetrates `obstacle`
   };
   Kind kind = Kind::None;
   std::int32_t variable = -1;
@@ -49,8 +49,7 @@ class ConfigurationChecker {
   /// `group` carries the bounds to enforce (the scene may narrow the robot's); `fixed` is the
   /// full configuration that supplies every variable outside the group.
   ConfigurationChecker(std::shared_ptr<const RobotModel> robot, PlanningGroup group,
-                       std::shared_ptr<const kernels::CollisionWorld> world,
-                       Eigen::VectorXd fixed);
+                       std::shared_ptr<const kernels::CollisionWorld> world, Eigen::VectorXd fixed);
 
   /// Per-thread scratch: reuse one per thread, never share.
   struct Workspace {
@@ -97,16 +96,17 @@ class ConfigurationChecker {
   PlanningGroup group_;
   std::shared_ptr<const kernels::CollisionWorld> world_;
   Eigen::VectorXd fixed_;
-  kernels::LinkSpheres link_bounds_;              ///< bounding sphere of each link's spheres
+  kernels::LinkSpheres link_bounds_;  ///< bounding sphere of each link's spheres
   std::vector<MovingLink> moving_links_;
   std::vector<LinkPair> link_pairs_;
-  std::vector<kernels::SpherePair> self_pairs_;   ///< sphere pairs, grouped by link pair
-  Contact static_contact_;                        ///< answer of the checks the group can't change
+  std::vector<kernels::SpherePair> self_pairs_;  ///< sphere pairs, grouped by link pair
+  Contact static_contact_;                       ///< answer of the checks the group can't change
 };
 
 /// A one-line description of a contact, with link, joint and obstacle names.
 /// `obstacle_name` maps an obstacle hit to a scene name (may be empty: kind and index are used).
-std::string describeContact(const Contact& contact, const ConfigurationChecker& checker,
-                            const std::function<std::string(const kernels::ObstacleHit&)>& obstacle_name = {});
+std::string describeContact(
+    const Contact& contact, const ConfigurationChecker& checker,
+    const std::function<std::string(const kernels::ObstacleHit&)>& obstacle_name = {});
 
 }  // namespace privmap::roadmap

@@ -17,9 +17,9 @@
 #include <functional>
 #include <string_view>
 
-#include "privmap/roadmap/configuration_checker.hpp"
 #include "privmap/foundation/content_hash.hpp"
 #include "privmap/foundation/progress.hpp"
+#include "privmap/roadmap/configuration_checker.hpp"
 #include "privmap/roadmap/roadmap_file.hpp"
 #include "privmap/roadmap/roadmap_settings.hpp"
 

@@ -30,8 +30,8 @@ std::vector<QueryLink> connectToRoadmap(const RoadmapGraph& graph, const Nearest
 /// The first `count` valid samples of the sampler's stream, in index order (so the same for
 /// every run and thread count); fewer when `max_samples` draws do not find them.
 std::vector<std::vector<double>> sampleValidStates(const ConfigurationChecker& checker,
-                                                   const IndexedSampler& sampler,
-                                                   std::size_t count, std::uint64_t max_samples);
+                                                   const IndexedSampler& sampler, std::size_t count,
+                                                   std::uint64_t max_samples);
 
 struct ConnectivityReport {
   std::size_t queries = 0;

@@ -59,7 +59,8 @@ class RobotModel {
                          bool with_allowed_collisions = true);
 
   /// Builds a model from a URDF alone (no groups, no planar base unless base_link is given).
-  static RobotModel fromUrdf(const std::filesystem::path& urdf, const std::string& planar_base_link = "");
+  static RobotModel fromUrdf(const std::filesystem::path& urdf,
+                             const std::string& planar_base_link = "");
 
   const std::string& name() const noexcept { return name_; }
   const std::filesystem::path& descriptionPath() const noexcept { return description_path_; }
@@ -86,7 +87,9 @@ class RobotModel {
   const PlanningGroup& group(const std::string& name) const;
 
   /// Named full configurations ("tucked", ...), variables not named take their default.
-  const std::map<std::string, Eigen::VectorXd>& namedStates() const noexcept { return named_states_; }
+  const std::map<std::string, Eigen::VectorXd>& namedStates() const noexcept {
+    return named_states_;
+  }
   Eigen::VectorXd defaultConfiguration() const;
 
   const std::vector<AllowedCollision>& allowedCollisions() const noexcept { return allowed_; }

@@ -18,8 +18,8 @@ struct SelfCollisionSampling {
   double always_fraction = 0.99;
 };
 
-/// Adjacent, "always", "default" and "never" pairs, sorted by link index. Variables of the planning groups
-/// are drawn uniformly within their limits, except the planar base (it cannot change
+/// Adjacent, "always", "default" and "never" pairs, sorted by link index. Variables of the planning
+/// groups are drawn uniformly within their limits, except the planar base (it cannot change
 /// self-collision); all others stay at their defaults.
 std::vector<AllowedCollision> sampleAllowedCollisions(const RobotModel& robot,
                                                       const SelfCollisionSampling& settings);

@@ -36,7 +36,6 @@ inline constexpr double kPersonRadius = 0.25;
 /// cylinders as discs, meshes by their bounding rectangle). Deterministic for a seed on every
 /// platform. Throws InputError (naming `source`) when the region cannot hold that many.
 std::vector<Human> generateCrowd(const CrowdSpec& spec, const std::vector<Human>& existing,
-                                 const std::string& source,
-                                 std::span<const Obstacle> avoid = {});
+                                 const std::string& source, std::span<const Obstacle> avoid = {});
 
 }  // namespace privmap::scenes

@@ -62,9 +62,9 @@ struct Workspace {
 struct CrowdSpec {
   std::size_t count = 0;
   Workspace region;
-  double min_spacing = 0.8;     ///< between the humans' vertical axes, metres
+  double min_spacing = 0.8;  ///< between the humans' vertical axes, metres
   std::uint64_t seed = 1;
-  double height_min = 1.75;     ///< heights drawn uniformly in [min, max], metres
+  double height_min = 1.75;  ///< heights drawn uniformly in [min, max], metres
   double height_max = 1.75;
   std::optional<Eigen::Vector2d> face_point;  ///< everyone faces this point; random yaw if unset
   double privacy_radius = 0.4;
@@ -74,14 +74,14 @@ struct CrowdSpec {
 struct Scene {
   std::filesystem::path file;
   std::shared_ptr<const roadmap::RobotModel> robot;
-  std::vector<std::string> groups;          ///< the planning groups this scene is set up for
-  Eigen::VectorXd fixed_configuration;      ///< full configuration: values outside the group
-  std::optional<Workspace> workspace;       ///< bounds of a planar base
-  bool floor = true;                        ///< the plane z = 0 is solid
+  std::vector<std::string> groups;      ///< the planning groups this scene is set up for
+  Eigen::VectorXd fixed_configuration;  ///< full configuration: values outside the group
+  std::optional<Workspace> workspace;   ///< bounds of a planar base
+  bool floor = true;                    ///< the plane z = 0 is solid
   CameraSpec camera;
   std::vector<Obstacle> obstacles;
-  std::vector<Human> humans;                ///< listed humans, then generated crowd members
-  std::vector<PrivacyRegion> regions;       ///< one per human (same order), then free-standing
+  std::vector<Human> humans;           ///< listed humans, then generated crowd members
+  std::vector<PrivacyRegion> regions;  ///< one per human (same order), then free-standing
   std::optional<CrowdSpec> crowd;
 
   /// The group with this scene's bounds (the workspace for base x/y). Throws InputError when

@@ -9,8 +9,8 @@
 
 #include <string>
 
-#include "privmap/kernels/visibility.hpp"
 #include "privmap/foundation/content_hash.hpp"
+#include "privmap/kernels/visibility.hpp"
 #include "privmap/scenes/scene.hpp"
 
 namespace privmap::scenes {

@@ -11,8 +11,8 @@
 namespace privmap::batch {
 
 struct BenchOptions {
-  bool quick = false;      ///< shorter runs, for tests and smoke checks
-  std::size_t threads = 2; ///< the parallel measurement's thread count
+  bool quick = false;       ///< shorter runs, for tests and smoke checks
+  std::size_t threads = 2;  ///< the parallel measurement's thread count
 };
 
 /// Names of the benchmarks, in the order `privmap bench` runs them.

@@ -1,9 +1,9 @@
 #pragma once
 // The baseline a user of OMPL would otherwise write for a privacy-weight sweep
-// (docs/architecture.md, "Performance"): an ompl::base::OptimizationObjective whose motionCost discretises the
-// motion and asks the visibility kernel, used to weight the same roadmap again for every
-// weight and to search it with OMPL's own PRM. privmap labels each edge once and reweights the
-// cached labels; this is what that saves, measured on the same roadmap and queries.
+// (docs/architecture.md, "Performance"): an ompl::base::OptimizationObjective whose motionCost
+// discretises the motion and asks the visibility kernel, used to weight the same roadmap again for
+// every weight and to search it with OMPL's own PRM. privmap labels each edge once and reweights
+// the cached labels; this is what that saves, measured on the same roadmap and queries.
 //
 // How the baseline runs, per weight:
 //  1. weighting: ompl::base::PlannerData::computeEdgeWeights(objective) calls motionCost on

@@ -17,7 +17,7 @@ void addLabelCommand(CLI::App& app);    ///< label
 void addExportCommand(CLI::App& app);   ///< export
 void addSweepCommand(CLI::App& app, const std::string& command_line);  ///< sweep
 void addRunCommand(CLI::App& app, const std::string& command_line);    ///< run
-void addRobotCommand(CLI::App& app);    ///< robot allowed-collisions
-void addBenchCommand(CLI::App& app);    ///< bench
+void addRobotCommand(CLI::App& app);                                   ///< robot allowed-collisions
+void addBenchCommand(CLI::App& app);                                   ///< bench
 
 }  // namespace privmap::batch

@@ -18,10 +18,10 @@
 
 #include "privmap/labels/edge_labeller.hpp"
 #include "privmap/labels/label_file.hpp"
-#include "privmap/scenes/loaded_scene.hpp"
-#include "privmap/sweep/sweep.hpp"
 #include "privmap/roadmap/roadmap_file.hpp"
+#include "privmap/scenes/loaded_scene.hpp"
 #include "privmap/scenes/scene.hpp"
+#include "privmap/sweep/sweep.hpp"
 
 namespace privmap::batch {
 
@@ -36,9 +36,8 @@ struct EdgeEnvelopes {
 /// `checker`: the environment's (its robot, group and fixed joints); motion checks at
 /// `motion_resolution`, label midpoints at `label_resolution`. Parallel over edges.
 EdgeEnvelopes edgeEnvelopes(const roadmap::RoadmapGraph& graph,
-                            const roadmap::ConfigurationChecker& checker,
-                            double motion_resolution, double label_resolution,
-                            std::size_t threads);
+                            const roadmap::ConfigurationChecker& checker, double motion_resolution,
+                            double label_resolution, std::size_t threads);
 
 /// The environment with a crowd added: its humans after the environment's, privacy regions in
 /// the order a scene file with the same people would give (every human's, then free ones).
@@ -79,11 +78,11 @@ struct CrowdRun {
   bool planned_with_occlusion = true;
   bool solved = false;
   double length = 0.0, length_ratio = 0.0;
-  double violation_fraction = 0.0;              ///< as the occlusion-aware camera sees the path
-  double violation_fraction_unoccluded = 0.0;   ///< the same path, occlusion-free model
+  double violation_fraction = 0.0;             ///< as the occlusion-aware camera sees the path
+  double violation_fraction_unoccluded = 0.0;  ///< the same path, occlusion-free model
   double exposure = 0.0;
   std::size_t path_vertices = 0;
-  std::uint8_t ends_in_view = 0;                ///< occlusion-aware
+  std::uint8_t ends_in_view = 0;  ///< occlusion-aware
 };
 
 struct CrowdInstanceStats {
@@ -113,8 +112,8 @@ struct CrowdLabelFile {
 /// Places the crowd (spec.count people by spec.seed), masks, labels (occlusion on and off)
 /// and answers the queries on both labels. `environment`: the scene the roadmap was built in.
 /// `keep` (may be null) receives the instance's two label files (with occlusion, then without).
-std::vector<CrowdRun> runCrowdInstance(const scenes::LoadedScene& environment, const std::string& group,
-                                       const roadmap::Roadmap& roadmap,
+std::vector<CrowdRun> runCrowdInstance(const scenes::LoadedScene& environment,
+                                       const std::string& group, const roadmap::Roadmap& roadmap,
                                        const EdgeEnvelopes& envelopes,
                                        const scenes::CrowdSpec& spec,
                                        const CrowdInstanceSettings& settings,

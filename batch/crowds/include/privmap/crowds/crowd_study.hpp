@@ -48,8 +48,7 @@ struct CrowdStudyResult {
 /// for `group`. `log` (may be empty) gets one line per instance; `progress` advances once per
 /// instance and may cancel between instances.
 CrowdStudyResult runCrowdStudy(const scenes::LoadedScene& environment, const std::string& group,
-                               const roadmap::Roadmap& roadmap,
-                               const CrowdStudySettings& settings,
+                               const roadmap::Roadmap& roadmap, const CrowdStudySettings& settings,
                                const std::function<void(const std::string&)>& log = {},
                                const Progress& progress = {});
 

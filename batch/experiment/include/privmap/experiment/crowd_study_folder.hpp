@@ -23,13 +23,10 @@ ContentHash crowdStudyInputsHash(const ContentHash& environment_file,
 /// Runs the study (runCrowdStudy) and writes its folder whole. `environment_file`: the hash
 /// of the environment scene file's bytes; `manifest` is merged into manifest.json (command,
 /// names, …); `log` gets one line per instance; `progress` may cancel between instances.
-CrowdStudySummary writeCrowdStudy(const scenes::LoadedScene& environment,
-                                  const ContentHash& environment_file, const std::string& group,
-                                  const roadmap::Roadmap& roadmap,
-                                  const CrowdStudySettings& settings,
-                                  const std::filesystem::path& folder,
-                                  const nlohmann::json& manifest,
-                                  const std::function<void(const std::string&)>& log,
-                                  const Progress& progress = {});
+CrowdStudySummary writeCrowdStudy(
+    const scenes::LoadedScene& environment, const ContentHash& environment_file,
+    const std::string& group, const roadmap::Roadmap& roadmap, const CrowdStudySettings& settings,
+    const std::filesystem::path& folder, const nlohmann::json& manifest,
+    const std::function<void(const std::string&)>& log, const Progress& progress = {});
 
 }  // namespace privmap::batch

@@ -25,11 +25,11 @@ struct StudyOutcome {
 struct ClaimCheck {
   bool applies = false;  ///< the study has the weights (and regions) the claim is about
   bool holds = false;
-  std::string value;     ///< the numbers behind the verdict, e.g. "max 0.0012"
+  std::string value;  ///< the numbers behind the verdict, e.g. "max 0.0012"
 };
 
 struct Claim {
-  std::string text;  ///< as the paper states it
+  std::string text;                ///< as the paper states it
   std::vector<ClaimCheck> checks;  ///< per study, in study order
 };
 
@@ -47,7 +47,7 @@ struct RunFacts {
   std::string experiment, experiment_hash, git_revision, machine, created;
   double wall_seconds = 0.0;
   std::vector<std::pair<std::string, double>> stage_seconds;  ///< stage name, seconds
-  std::string overview_figure;  ///< relative path, empty when none
+  std::string overview_figure;                                ///< relative path, empty when none
 };
 
 std::string runReport(const RunFacts& facts, const std::vector<StudyOutcome>& studies);

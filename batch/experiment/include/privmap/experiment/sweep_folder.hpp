@@ -6,12 +6,11 @@
 // their sweeps this way.
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "privmap/foundation/content_hash.hpp"
 #include "privmap/foundation/output_folder.hpp"
-#include <nlohmann/json.hpp>
-
 #include "privmap/sweep/sweep_stage.hpp"
 
 namespace privmap::batch {

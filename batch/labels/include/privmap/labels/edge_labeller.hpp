@@ -11,9 +11,9 @@
 #include <span>
 #include <vector>
 
-#include "privmap/labels/edge_labels.hpp"
 #include "privmap/foundation/progress.hpp"
 #include "privmap/kernels/visibility.hpp"
+#include "privmap/labels/edge_labels.hpp"
 #include "privmap/roadmap/configuration_checker.hpp"
 #include "privmap/roadmap/motion_validation.hpp"
 #include "privmap/roadmap/roadmap_graph.hpp"
@@ -71,8 +71,8 @@ class EdgeLabeller {
   /// at its midpoint and the kernel's answer there, handed to visit(i, camera, ws.pose).
   /// Returns the segment count. For benchmarks and references that need per-segment answers.
   template <class Visit>
-  std::uint32_t visitMidpoints(std::span<const double> a, std::span<const double> b,
-                               double length, Workspace& ws, Visit&& visit) const {
+  std::uint32_t visitMidpoints(std::span<const double> a, std::span<const double> b, double length,
+                               Workspace& ws, Visit&& visit) const {
     const auto n = static_cast<std::uint32_t>(roadmap::motionSegments(length, resolution_));
     const double inv = 1.0 / static_cast<double>(n);
     for (std::uint32_t i = 0; i < n; ++i) {
@@ -115,15 +115,14 @@ MidpointPoses midpointPoses(const roadmap::RoadmapGraph& graph,
                             std::size_t threads);
 
 /// Labels every edge of `graph`. threads = 0: all cores. `progress` advances once per edge
-/// (and may cancel between chunks of edges: Cancelled). `active` (empty: every edge) names the edges to label; the others get the
-/// label of a motion that sees nobody (their segment count, nothing seen) without FK or rays:
-/// for edges a caller knows to be out of every region's reach. `poses` (may be null): the
-/// roadmap's midpoint poses at the labeller's resolution, used instead of FK (same answers).
-/// Throws kernels::EmbreeError if Embree reported an error.
+/// (and may cancel between chunks of edges: Cancelled). `active` (empty: every edge) names the
+/// edges to label; the others get the label of a motion that sees nobody (their segment count,
+/// nothing seen) without FK or rays: for edges a caller knows to be out of every region's reach.
+/// `poses` (may be null): the roadmap's midpoint poses at the labeller's resolution, used instead
+/// of FK (same answers). Throws kernels::EmbreeError if Embree reported an error.
 EdgeLabels labelRoadmap(const roadmap::RoadmapGraph& graph, const EdgeLabeller& labeller,
                         std::size_t threads, const Progress& progress = {},
-                        LabelStats* stats = nullptr,
-                        std::span<const std::uint8_t> active = {},
+                        LabelStats* stats = nullptr, std::span<const std::uint8_t> active = {},
                         const MidpointPoses* poses = nullptr);
 
 }  // namespace privmap::batch

@@ -27,15 +27,15 @@ struct MotionTally {
   std::uint32_t violating = 0;     ///< segments whose midpoint sees some region
   std::uint64_t exposed_rays = 0;  ///< Σ over segments of bundle rays that see some region
   // Work done, for reports (not part of the label).
-  std::uint64_t rays_traced = 0;       ///< rays handed to Embree
-  std::uint32_t segments_traced = 0;   ///< segments that handed Embree at least one ray
+  std::uint64_t rays_traced = 0;      ///< rays handed to Embree
+  std::uint32_t segments_traced = 0;  ///< segments that handed Embree at least one ray
 };
 
 /// Lengths of one motion, from its counts (the only place they are computed).
 struct MotionMeasures {
   double length = 0.0;     ///< L
   double violation = 0.0;  ///< V = violating · L / n
-  double exposure = 0.0;   ///< ∫ exposure ds = exposed_rays / N · L / n (0 for the analytic model)
+  double exposure = 0.0;  ///< ∫ exposure ds = exposed_rays / N · L / n (0 for the analytic model)
 };
 
 /// `bundle_rays`: N of the rays model, 0 for the analytic model (which has no exposure).
@@ -45,9 +45,9 @@ inline MotionMeasures measures(double length, std::uint32_t segments, std::uint3
   MotionMeasures m;
   m.length = length;
   m.violation = piece * static_cast<double>(violating);
-  m.exposure = bundle_rays ? piece * static_cast<double>(exposed_rays) /
-                                 static_cast<double>(bundle_rays)
-                           : 0.0;
+  m.exposure = bundle_rays
+                   ? piece * static_cast<double>(exposed_rays) / static_cast<double>(bundle_rays)
+                   : 0.0;
   return m;
 }
 
@@ -73,7 +73,8 @@ struct EdgeLabels {
   std::span<const RegionSeen> regionsSeen(std::size_t e) const noexcept {
     return {region_seen.data() + region_offsets[e], region_offsets[e + 1] - region_offsets[e]};
   }
-  MotionMeasures measuresOf(std::size_t e, double length, std::uint64_t bundle_rays) const noexcept {
+  MotionMeasures measuresOf(std::size_t e, double length,
+                            std::uint64_t bundle_rays) const noexcept {
     return measures(length, segments[e], violating[e], exposed_rays[e], bundle_rays);
   }
 

@@ -3,9 +3,9 @@
 //
 // Layout (format 1), little-endian, every section 8-byte aligned:
 //   header (112 bytes): magic "PRIVMAPL", u32 version, u32 model (0 rays, 1 analytic),
-//     u32 occlusion, u32 flags (bit 0: a blocked-edge mask follows), u64 bundle rays, f64 resolution, u64 edges, u64 regions,
-//     u64 region entries, u64 metadata bytes, 16-byte roadmap checksum, 16-byte visibility
-//     hash (scenes::visibilityHash), u64 total file bytes
+//     u32 occlusion, u32 flags (bit 0: a blocked-edge mask follows), u64 bundle rays, f64
+//     resolution, u64 edges, u64 regions, u64 region entries, u64 metadata bytes, 16-byte roadmap
+//     checksum, 16-byte visibility hash (scenes::visibilityHash), u64 total file bytes
 //   metadata: region names (u32 length + bytes each), zero padding
 //   u32 segments[edges], u32 violating[edges]
 //   u64 exposed_rays[edges]
@@ -21,9 +21,9 @@
 #include <string_view>
 #include <vector>
 
-#include "privmap/labels/edge_labels.hpp"
-#include "privmap/kernels/visibility.hpp"
 #include "privmap/foundation/content_hash.hpp"
+#include "privmap/kernels/visibility.hpp"
+#include "privmap/labels/edge_labels.hpp"
 #include "privmap/roadmap/roadmap_file.hpp"
 
 namespace privmap::batch {
@@ -33,8 +33,8 @@ inline constexpr std::uint32_t kLabelFormatVersion = 1;
 
 /// What labels were computed from and how.
 struct LabelInfo {
-  ContentHash roadmap_checksum;  ///< the roadmap file's checksum
-  ContentHash visibility_hash;   ///< scenes::visibilityHash of the scene and the settings
+  ContentHash roadmap_checksum;            ///< the roadmap file's checksum
+  ContentHash visibility_hash;             ///< scenes::visibilityHash of the scene and the settings
   kernels::VisibilitySettings visibility;  ///< model, occlusion, rays (tracing is not stored)
   double resolution = 0.0;
   std::vector<std::string> regions;  ///< the scene's region names, in index order

@@ -5,11 +5,10 @@
 // and settings back into words, for the command line, experiment files, manifests and logs.
 
 #include <cstddef>
+#include <nlohmann/json_fwd.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
-
-#include <nlohmann/json_fwd.hpp>
 
 #include "privmap/kernels/visibility.hpp"
 

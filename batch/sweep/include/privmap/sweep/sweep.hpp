@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "privmap/labels/edge_labels.hpp"
-#include "privmap/sweep/sweep_queries.hpp"
 #include "privmap/roadmap/roadmap_graph.hpp"
+#include "privmap/sweep/sweep_queries.hpp"
 
 namespace privmap::batch {
 
@@ -27,16 +27,16 @@ struct EdgeMeasures {
 /// One query answered at one weight.
 struct PathRecord {
   bool solved = false;
-  double cost = 0.0;       ///< the minimised cost (the weight's objective)
-  double length = 0.0;     ///< ΣL
-  double violation = 0.0;  ///< ΣV
-  double exposure = 0.0;   ///< Σ exposure integral (rays model)
-  std::vector<double> seen;               ///< seen length per region (all regions)
-  std::vector<std::uint32_t> vertices;    ///< roadmap vertices along the path
-  std::vector<std::uint32_t> edges;       ///< roadmap edges along the path
+  double cost = 0.0;                            ///< the minimised cost (the weight's objective)
+  double length = 0.0;                          ///< ΣL
+  double violation = 0.0;                       ///< ΣV
+  double exposure = 0.0;                        ///< Σ exposure integral (rays model)
+  std::vector<double> seen;                     ///< seen length per region (all regions)
+  std::vector<std::uint32_t> vertices;          ///< roadmap vertices along the path
+  std::vector<std::uint32_t> edges;             ///< roadmap edges along the path
   std::uint32_t start_link = 0, goal_link = 0;  ///< the query connections the path uses
-  double search_seconds = 0.0;            ///< wall time of this search (not deterministic)
-  std::size_t settled = 0;                ///< vertices the search settled
+  double search_seconds = 0.0;                  ///< wall time of this search (not deterministic)
+  std::size_t settled = 0;                      ///< vertices the search settled
 
   double violationFraction() const noexcept { return length > 0.0 ? violation / length : 0.0; }
 };
@@ -44,8 +44,8 @@ struct PathRecord {
 struct SweepResult {
   std::vector<double> weights;
   std::size_t queries = 0;
-  std::vector<PathRecord> records;  ///< query-major: records[q · weights + w]
-  std::vector<PathRecord> agnostic; ///< per query, w = 1: the reference of the paired ratio
+  std::vector<PathRecord> records;         ///< query-major: records[q · weights + w]
+  std::vector<PathRecord> agnostic;        ///< per query, w = 1: the reference of the paired ratio
   std::vector<std::uint8_t> ends_in_view;  ///< per query: how many of its ends are in view
   double seconds = 0.0;
 
@@ -70,7 +70,6 @@ SweepResult runSweep(const roadmap::RoadmapGraph& graph, const EdgeMeasures& edg
 struct PathMeasure {
   double length = 0.0, violation = 0.0, exposure = 0.0;
 };
-PathMeasure measurePath(const PathRecord& path, const EdgeMeasures& edges,
-                        const SweepQuery& query);
+PathMeasure measurePath(const PathRecord& path, const EdgeMeasures& edges, const SweepQuery& query);
 
 }  // namespace privmap::batch

@@ -19,8 +19,8 @@ namespace privmap::batch {
 /// A labelled connection from a query end to a roadmap vertex.
 struct QueryConnection {
   std::uint32_t vertex = 0;
-  MotionMeasures measures;                ///< length, violation, exposure
-  std::vector<RegionSeen> regions_seen;   ///< segment counts per region seen
+  MotionMeasures measures;               ///< length, violation, exposure
+  std::vector<RegionSeen> regions_seen;  ///< segment counts per region seen
   std::uint32_t segments = 0;
 };
 
@@ -37,8 +37,8 @@ struct SweepQuery {
 struct QueryOptions {
   std::size_t count = 100;
   std::uint64_t seed = 1;
-  bool vertices = false;   ///< ends are roadmap vertices (each with one zero-length connection)
-  std::size_t threads = 0; ///< 0: all cores
+  bool vertices = false;    ///< ends are roadmap vertices (each with one zero-length connection)
+  std::size_t threads = 0;  ///< 0: all cores
   /// Vertices no query may connect to (invalid among a crowd); empty: none.
   std::span<const std::uint8_t> blocked_vertices;
 };

@@ -9,8 +9,8 @@ namespace privmap {
 struct Distribution {
   std::size_t count = 0;
   double mean = 0.0, median = 0.0;
-  double std = 0.0;          ///< sample standard deviation (n − 1), 0 for fewer than 2 values
-  double q1 = 0.0, q3 = 0.0; ///< quartiles, linear interpolation between order statistics
+  double std = 0.0;           ///< sample standard deviation (n − 1), 0 for fewer than 2 values
+  double q1 = 0.0, q3 = 0.0;  ///< quartiles, linear interpolation between order statistics
   double min = 0.0, max = 0.0;
 };
 
