@@ -8,15 +8,15 @@
 #include <ctime>
 #include <limits>
 
-#include "privmap/scenes/loaded_scene.hpp"
+#include "bench_cases.hpp"
 #include "privmap/kernels/cone.hpp"
 #include "privmap/kernels/kinematic_tree.hpp"
 #include "privmap/kernels/visibility.hpp"
 #include "privmap/roadmap/sampling.hpp"
 #include "privmap/roadmap/state_space.hpp"
 #include "privmap/scenes/data_dir.hpp"
+#include "privmap/scenes/loaded_scene.hpp"
 #include "privmap/scenes/occluders.hpp"
-#include "bench_cases.hpp"
 
 namespace privmap::batch {
 
@@ -38,7 +38,8 @@ struct CameraPoses {
   std::size_t size() const noexcept { return apex.size(); }
 };
 
-CameraPoses randomCameraPoses(const scenes::LoadedScene& s, const std::string& group, std::size_t n) {
+CameraPoses randomCameraPoses(const scenes::LoadedScene& s, const std::string& group,
+                              std::size_t n) {
   const auto checker = s.checker(group);
   const auto space = roadmap::GroupStateSpace::fromGroup(*s.scene.robot, checker.group());
   const roadmap::IndexedSampler sampler(space, kSeed, kStream);
@@ -131,10 +132,15 @@ struct Best {
   }
 };
 
-json speed(const scenes::LoadedScene& s, const CameraPoses& all, std::size_t count, bool quick) {
-  const std::size_t n = std::min(count, all.size());
-  const auto device = s.device;
-  const auto occluders = scenes::buildOccluders(s.scene, device);
+// The four kernels the speed measurements compare, over one set of occluders: rays with
+// 16-wide packets (the default), 8-wide packets and single rays, and the analytic model.
+struct SpeedKernels {
+  std::shared_ptr<const kernels::OccluderScene> occluders;
+  VisibilityKernel k16, k8, k1, analytic;
+};
+
+SpeedKernels speedKernels(const scenes::LoadedScene& s) {
+  auto occluders = scenes::buildOccluders(s.scene, s.device);
   const auto regions = scenes::regionSpheres(s.scene);
   const double half = s.scene.camera.halfAngle();
   const double range = s.scene.camera.range;
@@ -144,120 +150,181 @@ json speed(const scenes::LoadedScene& s, const CameraPoses& all, std::size_t cou
     settings.tracing = tracing;
     return VisibilityKernel(regions, half, range, settings, occluders);
   };
-  const VisibilityKernel k16 = make(VisibilityModel::Rays, RayTracing::Packet16);
-  const VisibilityKernel k8 = make(VisibilityModel::Rays, RayTracing::Packet8);
-  const VisibilityKernel k1 = make(VisibilityModel::Rays, RayTracing::Single);
-  const VisibilityKernel analytic = make(VisibilityModel::Analytic, RayTracing::Packet16);
-  const std::size_t bundle = k16.bundle().size();
+  // Braced initialisation runs left to right: the kernels are built in this order.
+  return {occluders, make(VisibilityModel::Rays, RayTracing::Packet16),
+          make(VisibilityModel::Rays, RayTracing::Packet8),
+          make(VisibilityModel::Rays, RayTracing::Single),
+          make(VisibilityModel::Analytic, RayTracing::Packet16)};
+}
 
-  auto ws = k16.makeWorkspace();
-  auto out = k16.makeResult();
-  auto ref = k16.makeResult();
+// One workspace and two results, shared by every kernel of both passes.
+struct SpeedScratch {
+  VisibilityKernel::Workspace ws;
+  kernels::PoseVisibility out, ref;
+  explicit SpeedScratch(const VisibilityKernel& k)
+      : ws(k.makeWorkspace()), out(k.makeResult()), ref(k.makeResult()) {}
+};
 
-  // Equal answers: packets, 8-wide packets and single rays, and the exhaustive reference.
-  std::size_t equal_exhaustive = 0, equal_single = 0, equal_packet8 = 0, culled = 0;
+// What the untimed pass counts: equal answers and the work the default kernel does.
+struct EqualAnswers {
+  std::size_t exhaustive = 0, single = 0, packet8 = 0, culled = 0;
   std::size_t rays_traced = 0, second_stage_rays = 0, poses_traced = 0;
+};
+
+// Equal answers: packets, 8-wide packets and single rays, and the exhaustive reference.
+EqualAnswers equalAnswers(const SpeedKernels& k, const CameraPoses& all, std::size_t n,
+                          SpeedScratch& s) {
+  EqualAnswers e;
   for (std::size_t i = 0; i < n; ++i) {
     kernels::RayBatch batch;
-    k16.evaluateRecorded(all.apex[i], all.frame[i], ws, out, batch);
-    rays_traced += out.rays_traced;
-    poses_traced += out.rays_traced > 0 ? 1 : 0;
-    for (const auto& c : batch.calls) second_stage_rays += c.intersect ? c.count : 0;
-    k16.evaluateExhaustive(all.apex[i], all.frame[i], ws, ref);
-    equal_exhaustive += sameAnswer(out, ref) ? 1 : 0;
-    k1.evaluate(all.apex[i], all.frame[i], ws, ref);
-    equal_single += sameAnswer(out, ref) ? 1 : 0;
-    k8.evaluate(all.apex[i], all.frame[i], ws, ref);
-    equal_packet8 += sameAnswer(out, ref) ? 1 : 0;
-    analytic.evaluate(all.apex[i], all.frame[i], ws, ref);
-    culled += ref.seen.empty() ? 1 : 0;
+    k.k16.evaluateRecorded(all.apex[i], all.frame[i], s.ws, s.out, batch);
+    e.rays_traced += s.out.rays_traced;
+    e.poses_traced += s.out.rays_traced > 0 ? 1 : 0;
+    for (const auto& c : batch.calls) e.second_stage_rays += c.intersect ? c.count : 0;
+    k.k16.evaluateExhaustive(all.apex[i], all.frame[i], s.ws, s.ref);
+    e.exhaustive += sameAnswer(s.out, s.ref) ? 1 : 0;
+    k.k1.evaluate(all.apex[i], all.frame[i], s.ws, s.ref);
+    e.single += sameAnswer(s.out, s.ref) ? 1 : 0;
+    k.k8.evaluate(all.apex[i], all.frame[i], s.ws, s.ref);
+    e.packet8 += sameAnswer(s.out, s.ref) ? 1 : 0;
+    k.analytic.evaluate(all.apex[i], all.frame[i], s.ws, s.ref);
+    e.culled += s.ref.seen.empty() ? 1 : 0;
   }
+  return e;
+}
 
-  // Timings, interleaved per chunk so that drift hits every measurement alike.
-  constexpr std::size_t kChunk = 1000;
-  const int repetitions = quick ? 1 : 3;
-  Best kernel16, kernel8, kernel1, raw16, raw8, raw1, raw16_intersect, bound, analytic_time;
+// Best-of-repetitions times of every speed measurement, and a checksum that keeps the work.
+struct SpeedTimes {
+  Best kernel16, kernel8, kernel1, raw16, raw8, raw1, raw16_intersect, bound, analytic;
   std::size_t sink = 0;
+
+  void endRepetition() {
+    for (Best* m :
+         {&kernel16, &kernel8, &kernel1, &raw16, &raw8, &raw1, &raw16_intersect, &bound, &analytic})
+      m->endRepetition();
+  }
+};
+
+// The rays of one chunk, recorded outside the timers for the raw-Embree measurements.
+struct ChunkRays {
   kernels::RayBatch recorded, intersect_only, all_rays;
-  auto timeKernel = [&](const VisibilityKernel& k, std::size_t a, std::size_t b, Best& into) {
-    const double t0 = threadSeconds();
-    for (std::size_t i = a; i < b; ++i) {
-      k.evaluate(all.apex[i], all.frame[i], ws, out);
-      sink += out.seen.size();
-    }
-    into.total += threadSeconds() - t0;
-  };
-  auto timeRaw = [&](const kernels::RayBatch& batch, RayTracing tracing, Best& into) {
-    const double t0 = threadSeconds();
-    sink += kernels::traceRayBatch(*occluders, batch, tracing);
-    into.total += threadSeconds() - t0;
-  };
+};
+
+void recordChunk(const SpeedKernels& k, const CameraPoses& all, std::size_t a, std::size_t b,
+                 SpeedScratch& s, ChunkRays& rays) {
+  rays.recorded.clear();
+  rays.all_rays.clear();
+  for (std::size_t i = a; i < b; ++i) {
+    k.k16.evaluateRecorded(all.apex[i], all.frame[i], s.ws, s.out, rays.recorded);
+    k.k16.appendBundleRays(all.apex[i], all.frame[i], rays.all_rays);
+  }
+  rays.intersect_only = rays.recorded;
+  for (auto& c : rays.intersect_only.calls) c.intersect = true;
+}
+
+void timeKernel(const VisibilityKernel& k, const CameraPoses& all, std::size_t a, std::size_t b,
+                SpeedScratch& s, Best& into, std::size_t& sink) {
+  const double t0 = threadSeconds();
+  for (std::size_t i = a; i < b; ++i) {
+    k.evaluate(all.apex[i], all.frame[i], s.ws, s.out);
+    sink += s.out.seen.size();
+  }
+  into.total += threadSeconds() - t0;
+}
+
+void timeRaw(const kernels::OccluderScene& occluders, const kernels::RayBatch& batch,
+             RayTracing tracing, Best& into, std::size_t& sink) {
+  const double t0 = threadSeconds();
+  sink += kernels::traceRayBatch(occluders, batch, tracing);
+  into.total += threadSeconds() - t0;
+}
+
+// Every measurement once over poses [a, b), one after the other.
+void timeChunk(const SpeedKernels& k, const CameraPoses& all, std::size_t a, std::size_t b,
+               SpeedScratch& s, const ChunkRays& rays, SpeedTimes& t) {
+  const kernels::OccluderScene& occ = *k.occluders;
+  timeKernel(k.k16, all, a, b, s, t.kernel16, t.sink);
+  timeRaw(occ, rays.recorded, RayTracing::Packet16, t.raw16, t.sink);
+  timeKernel(k.k8, all, a, b, s, t.kernel8, t.sink);
+  timeRaw(occ, rays.recorded, RayTracing::Packet8, t.raw8, t.sink);
+  timeKernel(k.k1, all, a, b, s, t.kernel1, t.sink);
+  timeRaw(occ, rays.recorded, RayTracing::Single, t.raw1, t.sink);
+  timeRaw(occ, rays.intersect_only, RayTracing::Packet16, t.raw16_intersect, t.sink);
+  timeRaw(occ, rays.all_rays, RayTracing::Packet16, t.bound, t.sink);
+  timeKernel(k.analytic, all, a, b, s, t.analytic, t.sink);
+}
+
+// Timings, interleaved per chunk so that drift hits every measurement alike.
+SpeedTimes timingPass(const SpeedKernels& k, const CameraPoses& all, std::size_t n, int repetitions,
+                      SpeedScratch& s) {
+  constexpr std::size_t kChunk = 1000;
+  SpeedTimes t;
+  ChunkRays rays;  // reused across chunks, as the buffers keep their capacity
   for (int rep = 0; rep < repetitions; ++rep) {
     for (std::size_t a = 0; a < n; a += kChunk) {
       const std::size_t b = std::min(n, a + kChunk);
-      recorded.clear();
-      all_rays.clear();
-      for (std::size_t i = a; i < b; ++i) {
-        k16.evaluateRecorded(all.apex[i], all.frame[i], ws, out, recorded);
-        k16.appendBundleRays(all.apex[i], all.frame[i], all_rays);
-      }
-      intersect_only = recorded;
-      for (auto& c : intersect_only.calls) c.intersect = true;
-
-      timeKernel(k16, a, b, kernel16);
-      timeRaw(recorded, RayTracing::Packet16, raw16);
-      timeKernel(k8, a, b, kernel8);
-      timeRaw(recorded, RayTracing::Packet8, raw8);
-      timeKernel(k1, a, b, kernel1);
-      timeRaw(recorded, RayTracing::Single, raw1);
-      timeRaw(intersect_only, RayTracing::Packet16, raw16_intersect);
-      timeRaw(all_rays, RayTracing::Packet16, bound);
-      timeKernel(analytic, a, b, analytic_time);
+      recordChunk(k, all, a, b, s, rays);
+      timeChunk(k, all, a, b, s, rays, t);
     }
-    for (Best* m : {&kernel16, &kernel8, &kernel1, &raw16, &raw8, &raw1, &raw16_intersect, &bound,
-                    &analytic_time})
-      m->endRepetition();
+    t.endRepetition();
   }
+  return t;
+}
 
-  device->throwIfError();
+json tracingJson(double poses, double rays, const Best& kernel, const Best& raw) {
+  return json{{"kernel_poses_per_second", poses / kernel.best},
+              {"kernel_rays_per_second", rays / kernel.best},
+              {"raw_embree_rays_per_second", rays / raw.best},
+              {"kernel_vs_raw", raw.best / kernel.best}};
+}
+
+json speedJson(const SpeedKernels& k, std::size_t n, int repetitions, const EqualAnswers& e,
+               const SpeedTimes& t) {
+  const std::size_t bundle = k.k16.bundle().size();
   const double poses = static_cast<double>(n);
-  const double rays = static_cast<double>(rays_traced);
-  auto tracingJson = [&](const Best& kernel, const Best& raw) {
-    return json{{"kernel_poses_per_second", poses / kernel.best},
-                {"kernel_rays_per_second", rays / kernel.best},
-                {"raw_embree_rays_per_second", rays / raw.best},
-                {"kernel_vs_raw", raw.best / kernel.best}};
-  };
+  const double rays = static_cast<double>(e.rays_traced);
   return {
       {"poses", n},
       {"rays", bundle},
       {"repetitions", repetitions},
-      {"occluder_triangles", occluders->triangleCount()},
-      {"occluder_cylinders", occluders->cylinderCount()},
-      {"poses_culled_by_analytic", culled / poses},
-      {"poses_with_rays", poses_traced / poses},
+      {"occluder_triangles", k.occluders->triangleCount()},
+      {"occluder_cylinders", k.occluders->cylinderCount()},
+      {"poses_culled_by_analytic", e.culled / poses},
+      {"poses_with_rays", e.poses_traced / poses},
       {"rays_traced_per_pose", rays / poses},
-      {"second_stage_ray_share", rays > 0 ? second_stage_rays / rays : 0.0},
-      {"a_kernel_vs_raw_embree_rays_per_second", raw16.best / kernel16.best},
-      {"b_kernel_vs_all_rays_bound_poses_per_second", bound.best / kernel16.best},
-      {"c_analytic_poses_per_second", poses / analytic_time.best},
-      {"kernel_poses_per_second", poses / kernel16.best},
-      {"kernel_rays_per_second", rays / kernel16.best},
-      {"raw_embree_rays_per_second", rays / raw16.best},
+      {"second_stage_ray_share", rays > 0 ? e.second_stage_rays / rays : 0.0},
+      {"a_kernel_vs_raw_embree_rays_per_second", t.raw16.best / t.kernel16.best},
+      {"b_kernel_vs_all_rays_bound_poses_per_second", t.bound.best / t.kernel16.best},
+      {"c_analytic_poses_per_second", poses / t.analytic.best},
+      {"kernel_poses_per_second", poses / t.kernel16.best},
+      {"kernel_rays_per_second", rays / t.kernel16.best},
+      {"raw_embree_rays_per_second", rays / t.raw16.best},
       {"all_rays_bound",
-       {{"poses_per_second", poses / bound.best},
-        {"rays_per_second", poses * static_cast<double>(bundle) / bound.best}}},
-      {"analytic_vs_kernel_poses_per_second", kernel16.best / analytic_time.best},
+       {{"poses_per_second", poses / t.bound.best},
+        {"rays_per_second", poses * static_cast<double>(bundle) / t.bound.best}}},
+      {"analytic_vs_kernel_poses_per_second", t.kernel16.best / t.analytic.best},
       {"tracing",
-       {{"packet16", tracingJson(kernel16, raw16)},
-        {"packet8", tracingJson(kernel8, raw8)},
-        {"single", tracingJson(kernel1, raw1)}}},
-      {"stage1_rtcIntersect16_vs_rtcOccluded16_time", raw16_intersect.best / raw16.best},
-      {"answers_equal_exhaustive_reference", equal_exhaustive / poses},
-      {"answers_equal_single_rays", equal_single / poses},
-      {"answers_equal_packet8", equal_packet8 / poses},
-      {"checksum", sink},
+       {{"packet16", tracingJson(poses, rays, t.kernel16, t.raw16)},
+        {"packet8", tracingJson(poses, rays, t.kernel8, t.raw8)},
+        {"single", tracingJson(poses, rays, t.kernel1, t.raw1)}}},
+      {"stage1_rtcIntersect16_vs_rtcOccluded16_time", t.raw16_intersect.best / t.raw16.best},
+      {"answers_equal_exhaustive_reference", e.exhaustive / poses},
+      {"answers_equal_single_rays", e.single / poses},
+      {"answers_equal_packet8", e.packet8 / poses},
+      {"checksum", t.sink},
   };
+}
+
+// The kernels on the first `count` poses: equal answers first, then the timings.
+json speed(const scenes::LoadedScene& s, const CameraPoses& all, std::size_t count, bool quick) {
+  const std::size_t n = std::min(count, all.size());
+  const SpeedKernels kernels = speedKernels(s);
+  SpeedScratch scratch(kernels.k16);
+  const EqualAnswers answers = equalAnswers(kernels, all, n, scratch);
+  const int repetitions = quick ? 1 : 3;
+  const SpeedTimes times = timingPass(kernels, all, n, repetitions, scratch);
+  s.device->throwIfError();
+  return speedJson(kernels, n, repetitions, answers, times);
 }
 
 }  // namespace
