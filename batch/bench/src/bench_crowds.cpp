@@ -3,8 +3,8 @@
 #include <chrono>
 
 #include "privmap/crowds/crowd_instance.hpp"
-#include "privmap/labels/edge_labeller.hpp"
 #include "privmap/foundation/stopwatch.hpp"
+#include "privmap/labels/edge_labeller.hpp"
 #include "privmap/roadmap/roadmap_builder.hpp"
 #include "privmap/scenes/data_dir.hpp"
 #include "privmap/scenes/occluders.hpp"
@@ -15,7 +15,6 @@ namespace privmap::batch {
 namespace {
 
 using nlohmann::json;
-
 
 constexpr const char* kGroup = "base_head";
 
@@ -36,22 +35,8 @@ double labelEverything(const roadmap::RoadmapGraph& g, const scenes::LoadedScene
   return secondsSince(t0);
 }
 
-}  // namespace
-
-json benchCrowds(bool quick, std::size_t threads) {
-  scenes::LoadedScene environment = scenes::LoadedScene::load(scenes::dataDirectory() / "workfloor.yaml");
-  const auto checker = environment.checker(kGroup);
-  roadmap::RoadmapSettings settings;
-  settings.vertices = quick ? 300 : roadmap::defaultVertexCount(kGroup);
-  settings.threads = threads;
-  const auto built =
-      roadmap::buildRoadmap(checker, settings, scenes::validityHash(environment.scene, kGroup));
-  const auto& g = built.graph;
-  auto t0 = Clock::now();
-  const EdgeEnvelopes envelopes =
-      edgeEnvelopes(g, checker, settings.resolution, settings.resolution, threads);
-  const double envelope_seconds = secondsSince(t0);
-
+// The crowds placed on the work floor (the count is set per size).
+scenes::CrowdSpec workFloorCrowd() {
   scenes::CrowdSpec spec;
   spec.region = {-3.6, 3.6, -2.6, 2.6};
   spec.min_spacing = 0.9;
@@ -59,7 +44,109 @@ json benchCrowds(bool quick, std::size_t threads) {
   spec.height_max = 1.9;
   spec.mesh = scenes::shippedHumanMesh();
   spec.seed = 1;
+  return spec;
+}
 
+// The roadmap built once in the empty environment, and its edges' envelopes.
+struct CrowdRoadmap {
+  const roadmap::RoadmapSettings& settings;
+  const roadmap::RoadmapGraph& graph;
+  const EdgeEnvelopes& envelopes;
+};
+
+struct InstanceRun {
+  std::size_t blocked_edges = 0, checked_edges = 0;
+  std::uint64_t labelled_segments = 0;
+  double mask_seconds = 0.0, label_seconds = 0.0;
+};
+
+// The instance: mask, then label what is in someone's reach.
+InstanceRun runInstance(const CrowdRoadmap& r, const scenes::LoadedScene& crowd,
+                        const roadmap::ConfigurationChecker& crowd_checker, std::size_t threads) {
+  const auto& g = r.graph;
+  const double resolution = r.settings.resolution;
+  const std::vector<scenes::Human> people(crowd.scene.humans.begin(), crowd.scene.humans.end());
+  InstanceRun out;
+  const auto t0 = Clock::now();
+  const CrowdMask mask = maskCrowd(g, r.envelopes, crowd_checker, people, resolution, threads);
+  out.mask_seconds = secondsSince(t0);
+  const auto active = edgesInReach(r.envelopes, mask, crowd.scene);
+  kernels::VisibilitySettings with, without;
+  without.occlusion = false;
+  const auto k_with = scenes::visibilityKernel(crowd.scene, crowd.device, with);
+  const auto k_without = scenes::visibilityKernel(crowd.scene, crowd.device, without);
+  labelCrowd(g, r.envelopes, active, EdgeLabeller(crowd_checker, k_with, resolution),
+             EdgeLabeller(crowd_checker, k_without, resolution), threads);
+  out.label_seconds = secondsSince(t0) - out.mask_seconds;
+  const auto& offsets = r.envelopes.midpoints.offsets;
+  for (std::size_t e = 0; e < g.edgeCount(); ++e)
+    if (active[e]) out.labelled_segments += offsets[e + 1] - offsets[e];
+  out.blocked_edges = mask.blocked_edges;
+  out.checked_edges = mask.checked_edges;
+  return out;
+}
+
+struct RebuildRun {
+  double build_seconds = 0.0, relabel_seconds = 0.0;
+  std::uint64_t segments = 0;
+};
+
+// The full rebuild among the same people: roadmap, then every edge labelled.
+RebuildRun runRebuild(const CrowdRoadmap& r, const scenes::LoadedScene& crowd,
+                      const roadmap::ConfigurationChecker& crowd_checker, std::size_t threads) {
+  RebuildRun out;
+  const auto t0 = Clock::now();
+  const auto rebuilt =
+      roadmap::buildRoadmap(crowd_checker, r.settings, scenes::validityHash(crowd.scene, kGroup));
+  out.build_seconds = secondsSince(t0);
+  out.relabel_seconds = labelEverything(rebuilt.graph, crowd, crowd_checker, r.settings.resolution,
+                                        threads, out.segments);
+  return out;
+}
+
+json sizeJson(std::size_t n, const InstanceRun& i, const RebuildRun& b,
+              std::size_t roadmap_segments) {
+  const double instance = i.mask_seconds + i.label_seconds;
+  const double rebuild = b.build_seconds + b.relabel_seconds;
+  return {{"people", n},
+          {"blocked_edges", i.blocked_edges},
+          {"motion_checked_edges", i.checked_edges},
+          {"labelled_segments", i.labelled_segments},
+          {"mask_seconds", i.mask_seconds},
+          {"label_seconds", i.label_seconds},
+          {"instance_seconds", instance},
+          {"label_microseconds_per_labelled_segment",
+           i.labelled_segments ? 1e6 * i.label_seconds / static_cast<double>(i.labelled_segments)
+                               : 0.0},
+          {"label_microseconds_per_roadmap_segment",
+           1e6 * i.label_seconds / static_cast<double>(roadmap_segments)},
+          {"rebuild_roadmap_seconds", b.build_seconds},
+          {"rebuild_label_seconds", b.relabel_seconds},
+          {"rebuild_seconds", rebuild},
+          {"rebuild_label_microseconds_per_segment",
+           1e6 * b.relabel_seconds / static_cast<double>(std::max<std::uint64_t>(1, b.segments))},
+          {"speedup_instance_over_rebuild", rebuild / instance}};
+}
+
+}  // namespace
+
+json benchCrowds(bool quick, std::size_t threads) {
+  scenes::LoadedScene environment =
+      scenes::LoadedScene::load(scenes::dataDirectory() / "workfloor.yaml");
+  const auto checker = environment.checker(kGroup);
+  roadmap::RoadmapSettings settings;
+  settings.vertices = quick ? 300 : roadmap::defaultVertexCount(kGroup);
+  settings.threads = threads;
+  const auto built =
+      roadmap::buildRoadmap(checker, settings, scenes::validityHash(environment.scene, kGroup));
+  const auto& g = built.graph;
+  const auto t0 = Clock::now();
+  const EdgeEnvelopes envelopes =
+      edgeEnvelopes(g, checker, settings.resolution, settings.resolution, threads);
+  const double envelope_seconds = secondsSince(t0);
+  const CrowdRoadmap r{settings, g, envelopes};
+
+  scenes::CrowdSpec spec = workFloorCrowd();
   json sizes = json::array();
   const std::vector<std::size_t> counts =
       quick ? std::vector<std::size_t>{1, 8} : std::vector<std::size_t>{1, 2, 4, 8, 16, 32};
@@ -67,61 +154,14 @@ json benchCrowds(bool quick, std::size_t threads) {
     spec.count = n;
     const scenes::LoadedScene crowd =
         scenes::LoadedScene::fromScene(sceneWithCrowd(environment.scene, spec), environment.device);
-    const std::vector<scenes::Human> people(crowd.scene.humans.begin(), crowd.scene.humans.end());
     const auto crowd_checker = crowd.checker(kGroup);
-
-    // The instance: mask, then label what is in someone's reach.
-    t0 = Clock::now();
-    const CrowdMask mask = maskCrowd(g, envelopes, crowd_checker, people, settings.resolution, threads);
-    const double mask_seconds = secondsSince(t0);
-    const auto active = edgesInReach(envelopes, mask, crowd.scene);
-    kernels::VisibilitySettings with, without;
-    without.occlusion = false;
-    const auto k_with = scenes::visibilityKernel(crowd.scene, crowd.device, with);
-    const auto k_without = scenes::visibilityKernel(crowd.scene, crowd.device, without);
-    labelCrowd(g, envelopes, active, EdgeLabeller(crowd_checker, k_with, settings.resolution),
-               EdgeLabeller(crowd_checker, k_without, settings.resolution), threads);
-    const double label_seconds = secondsSince(t0) - mask_seconds;
-    std::uint64_t labelled_segments = 0;
-    for (std::size_t e = 0; e < g.edgeCount(); ++e)
-      if (active[e]) labelled_segments += envelopes.midpoints.offsets[e + 1] - envelopes.midpoints.offsets[e];
-    const double instance = mask_seconds + label_seconds;
-
-    // The full rebuild among the same people: roadmap, then every edge labelled.
-    t0 = Clock::now();
-    const auto rebuilt =
-        roadmap::buildRoadmap(crowd_checker, settings, scenes::validityHash(crowd.scene, kGroup));
-    const double build_seconds = secondsSince(t0);
-    std::uint64_t all_segments = 0;
-    const double relabel_seconds = labelEverything(rebuilt.graph, crowd, crowd_checker,
-                                                   settings.resolution, threads, all_segments);
-    const double rebuild = build_seconds + relabel_seconds;
-
-    sizes.push_back({{"people", n},
-                     {"blocked_edges", mask.blocked_edges},
-                     {"motion_checked_edges", mask.checked_edges},
-                     {"labelled_segments", labelled_segments},
-                     {"mask_seconds", mask_seconds},
-                     {"label_seconds", label_seconds},
-                     {"instance_seconds", instance},
-                     {"label_microseconds_per_labelled_segment",
-                      labelled_segments ? 1e6 * label_seconds / static_cast<double>(labelled_segments)
-                                        : 0.0},
-                     {"label_microseconds_per_roadmap_segment",
-                      1e6 * label_seconds / static_cast<double>(envelopes.midpoints.apex.size())},
-                     {"rebuild_roadmap_seconds", build_seconds},
-                     {"rebuild_label_seconds", relabel_seconds},
-                     {"rebuild_seconds", rebuild},
-                     {"rebuild_label_microseconds_per_segment",
-                      1e6 * relabel_seconds / static_cast<double>(std::max<std::uint64_t>(1, all_segments))},
-                     {"speedup_instance_over_rebuild", rebuild / instance}});
+    const InstanceRun instance = runInstance(r, crowd, crowd_checker, threads);
+    const RebuildRun rebuild = runRebuild(r, crowd, crowd_checker, threads);
+    sizes.push_back(sizeJson(n, instance, rebuild, envelopes.midpoints.apex.size()));
   }
-  return {{"scene", "workfloor.yaml"},
-          {"group", kGroup},
-          {"vertices", g.vertexCount()},
-          {"edges", g.edgeCount()},
-          {"threads", threads},
-          {"envelopes_seconds_once_per_roadmap", envelope_seconds},
+  return {{"scene", "workfloor.yaml"},   {"group", kGroup},
+          {"vertices", g.vertexCount()}, {"edges", g.edgeCount()},
+          {"threads", threads},          {"envelopes_seconds_once_per_roadmap", envelope_seconds},
           {"crowds", std::move(sizes)}};
 }
 
