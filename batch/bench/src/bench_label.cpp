@@ -2,22 +2,21 @@
 
 #include <ctime>
 
+#include "bench_cases.hpp"
+#include "privmap/kernels/embree_device.hpp"
 #include "privmap/labels/edge_labeller.hpp"
 #include "privmap/labels/label_file.hpp"
-#include "privmap/scenes/loaded_scene.hpp"
-#include "privmap/kernels/embree_device.hpp"
 #include "privmap/roadmap/roadmap_builder.hpp"
 #include "privmap/scenes/data_dir.hpp"
+#include "privmap/scenes/loaded_scene.hpp"
 #include "privmap/scenes/occluders.hpp"
 #include "privmap/scenes/scene_hash.hpp"
-#include "bench_cases.hpp"
 
 namespace privmap::batch {
 
 namespace {
 
 using nlohmann::json;
-
 
 constexpr std::size_t kReferenceRays = 4096;
 
@@ -50,89 +49,119 @@ std::vector<std::size_t> sampleEdges(const roadmap::RoadmapGraph& g, const EdgeL
   return out;
 }
 
+// Per-segment verdicts (sees someone) of the labeller and of the reference, and the
+// labeller's midpoint camera poses, over the sampled edges.
+struct SampledSegments {
+  std::vector<bool> verdict, reference_verdict;
+  std::vector<Eigen::Vector3d> apex;
+  std::vector<Eigen::Matrix3d> frame;
+};
+
+SampledSegments sampleSegments(const roadmap::RoadmapGraph& g, const scenes::LoadedScene& scene,
+                               const roadmap::ConfigurationChecker& checker,
+                               const EdgeLabeller& labeller, const std::vector<std::size_t>& sample,
+                               EdgeLabeller::Workspace& ws) {
+  kernels::VisibilitySettings reference_settings = labeller.kernel().settings();
+  reference_settings.rays = kReferenceRays;
+  const kernels::VisibilityKernel reference_kernel =
+      scenes::visibilityKernel(scene.scene, scene.device, reference_settings);
+  const EdgeLabeller reference(checker, reference_kernel, labeller.resolution());
+  auto reference_ws = reference.makeWorkspace();
+
+  SampledSegments out;
+  for (const std::size_t e : sample) {
+    const auto a = g.state(g.source(e)), b = g.state(g.target(e));
+    labeller.visitMidpoints(
+        a, b, g.length(e), ws,
+        [&](std::uint32_t, const roadmap::CameraPose& c, const kernels::PoseVisibility& p) {
+          out.verdict.push_back(!p.seen.empty());
+          out.apex.push_back(c.position);
+          out.frame.push_back(c.frame);
+        });
+    reference.visitMidpoints(
+        a, b, g.length(e), reference_ws,
+        [&](std::uint32_t, const roadmap::CameraPose&, const kernels::PoseVisibility& p) {
+          out.reference_verdict.push_back(!p.seen.empty());
+        });
+  }
+  return out;
+}
+
+// Best-of-repetitions seconds, and a checksum that keeps the work.
+struct SampleTimes {
+  double labeller_best = 1e300, bound_best = 1e300;
+  std::size_t sink = 0;
+};
+
+// Raw Embree on the whole bundle of each midpoint (rays appended per block of poses, outside
+// the timer); seconds.
+double allRaysBound(const kernels::VisibilityKernel& kernel, const SampledSegments& segments,
+                    kernels::RayBatch& block, std::size_t& sink) {
+  constexpr std::size_t kBlock = 256;
+  const auto& apex = segments.apex;
+  double bound = 0.0;
+  for (std::size_t first = 0; first < apex.size(); first += kBlock) {
+    block.clear();
+    for (std::size_t i = first; i < std::min(apex.size(), first + kBlock); ++i)
+      kernel.appendBundleRays(apex[i], segments.frame[i], block);
+    const double t1 = threadSeconds();
+    sink += kernels::traceRayBatch(*kernel.occluders(), block, kernel.settings().tracing);
+    bound += threadSeconds() - t1;
+  }
+  return bound;
+}
+
+// Timings, best of three: the labeller over the sampled edges, then the all-rays bound.
+SampleTimes timeSample(const roadmap::RoadmapGraph& g, const EdgeLabeller& labeller,
+                       const std::vector<std::size_t>& sample, const SampledSegments& segments,
+                       EdgeLabeller::Workspace& ws, bool quick) {
+  const int repetitions = quick ? 1 : 3;
+  SampleTimes t;
+  std::vector<RegionSeen> seen;
+  kernels::RayBatch block;  // reused, as it keeps its capacity
+  for (int rep = 0; rep < repetitions; ++rep) {
+    const double t0 = threadSeconds();
+    for (const std::size_t e : sample) {
+      seen.clear();
+      t.sink += labeller.label(g.state(g.source(e)), g.state(g.target(e)), g.length(e), ws, seen)
+                    .violating;
+    }
+    t.labeller_best = std::min(t.labeller_best, threadSeconds() - t0);
+    t.bound_best = std::min(t.bound_best, allRaysBound(labeller.kernel(), segments, block, t.sink));
+  }
+  return t;
+}
+
 /// The labeller's time on the sample against raw Embree tracing every bundle ray of every
 /// midpoint, and per-segment agreement with the 4,096-ray reference.
 json sampleJson(const roadmap::RoadmapGraph& g, const scenes::LoadedScene& scene,
                 const roadmap::ConfigurationChecker& checker, const EdgeLabeller& labeller,
                 const std::vector<std::size_t>& sample, bool quick) {
-  const kernels::VisibilityKernel& kernel = labeller.kernel();
-  kernels::VisibilitySettings reference_settings = kernel.settings();
-  reference_settings.rays = kReferenceRays;
-  const kernels::VisibilityKernel reference_kernel =
-      scenes::visibilityKernel(scene.scene, scene.device, reference_settings);
-  const EdgeLabeller reference(checker, reference_kernel, labeller.resolution());
   auto ws = labeller.makeWorkspace();
-  auto reference_ws = reference.makeWorkspace();
-
-  // Per-segment verdicts of both models, and the midpoint camera poses.
-  std::vector<bool> verdict, reference_verdict;
-  std::vector<Eigen::Vector3d> apex;
-  std::vector<Eigen::Matrix3d> frame;
-  for (const std::size_t e : sample) {
-    const auto a = g.state(g.source(e)), b = g.state(g.target(e));
-    labeller.visitMidpoints(a, b, g.length(e), ws, [&](std::uint32_t, const roadmap::CameraPose& c,
-                                                       const kernels::PoseVisibility& p) {
-      verdict.push_back(!p.seen.empty());
-      apex.push_back(c.position);
-      frame.push_back(c.frame);
-    });
-    reference.visitMidpoints(a, b, g.length(e), reference_ws,
-                             [&](std::uint32_t, const roadmap::CameraPose&,
-                                 const kernels::PoseVisibility& p) {
-                               reference_verdict.push_back(!p.seen.empty());
-                             });
-  }
+  const SampledSegments s = sampleSegments(g, scene, checker, labeller, sample, ws);
   std::size_t equal = 0, either = 0, both = 0;
-  for (std::size_t i = 0; i < verdict.size(); ++i) {
-    equal += verdict[i] == reference_verdict[i];
-    either += verdict[i] || reference_verdict[i];
-    both += verdict[i] && reference_verdict[i];
+  for (std::size_t i = 0; i < s.verdict.size(); ++i) {
+    equal += s.verdict[i] == s.reference_verdict[i];
+    either += s.verdict[i] || s.reference_verdict[i];
+    both += s.verdict[i] && s.reference_verdict[i];
   }
+  const SampleTimes t = timeSample(g, labeller, sample, s, ws, quick);
+  labeller.kernel().occluders()->device().throwIfError();
 
-  // Timings, best of three: the labeller over the sampled edges, then raw Embree on the whole
-  // bundle of each midpoint (rays appended per block of poses, outside the timer).
-  const int repetitions = quick ? 1 : 3;
-  double labeller_best = 1e300, bound_best = 1e300;
-  std::vector<RegionSeen> seen;
-  std::size_t sink = 0;
-  kernels::RayBatch block;
-  constexpr std::size_t kBlock = 256;
-  for (int rep = 0; rep < repetitions; ++rep) {
-    const double t0 = threadSeconds();
-    for (const std::size_t e : sample) {
-      seen.clear();
-      sink += labeller.label(g.state(g.source(e)), g.state(g.target(e)), g.length(e), ws, seen)
-                  .violating;
-    }
-    labeller_best = std::min(labeller_best, threadSeconds() - t0);
-
-    double bound = 0.0;
-    for (std::size_t first = 0; first < apex.size(); first += kBlock) {
-      block.clear();
-      for (std::size_t i = first; i < std::min(apex.size(), first + kBlock); ++i)
-        kernel.appendBundleRays(apex[i], frame[i], block);
-      const double t1 = threadSeconds();
-      sink += kernels::traceRayBatch(*kernel.occluders(), block, kernel.settings().tracing);
-      bound += threadSeconds() - t1;
-    }
-    bound_best = std::min(bound_best, bound);
-  }
-  kernel.occluders()->device().throwIfError();
-
-  const double segments = static_cast<double>(verdict.size());
+  const double segments = static_cast<double>(s.verdict.size());
   return {{"edges", sample.size()},
-          {"segments", verdict.size()},
-          {"labeller_seconds", labeller_best},
-          {"all_rays_bound_seconds", bound_best},
-          {"speedup_over_all_rays_bound", bound_best / labeller_best},
+          {"segments", s.verdict.size()},
+          {"labeller_seconds", t.labeller_best},
+          {"all_rays_bound_seconds", t.bound_best},
+          {"speedup_over_all_rays_bound", t.bound_best / t.labeller_best},
           {"reference_rays", kReferenceRays},
           {"segment_agreement_with_reference", static_cast<double>(equal) / segments},
           {"violating_segments_agreement",
            either ? static_cast<double>(both) / static_cast<double>(either) : 1.0},
-          {"violating_segments", std::count(verdict.begin(), verdict.end(), true)},
+          {"violating_segments", std::count(s.verdict.begin(), s.verdict.end(), true)},
           {"reference_violating_segments",
-           std::count(reference_verdict.begin(), reference_verdict.end(), true)},
-          {"checksum", sink}};
+           std::count(s.reference_verdict.begin(), s.reference_verdict.end(), true)},
+          {"checksum", t.sink}};
 }
 
 }  // namespace
@@ -151,8 +180,7 @@ json benchLabel(bool quick, std::size_t threads) {
 
     auto pass = [&](const kernels::VisibilitySettings& v, std::size_t t, LabelStats& stats) {
       const auto kernel = scenes::visibilityKernel(scene.scene, scene.device, v);
-      return labelRoadmap(g, EdgeLabeller(checker, kernel, settings.resolution), t, {},
-                          &stats);
+      return labelRoadmap(g, EdgeLabeller(checker, kernel, settings.resolution), t, {}, &stats);
     };
     const kernels::VisibilitySettings rays;
     kernels::VisibilitySettings no_occlusion;
