@@ -14,8 +14,8 @@
 #include <string>
 
 #include "privmap/kernels/embree_device.hpp"
-#include "privmap/roadmap/ompl_adapters.hpp"
 #include "privmap/labels/privacy_cost.hpp"
+#include "privmap/roadmap/ompl_adapters.hpp"
 #include "privmap/roadmap/state_space.hpp"
 
 namespace privmap::batch {
@@ -119,14 +119,11 @@ class FixedRoadmapPrm : public og::PRM {
   }
 };
 
-}  // namespace
-
-std::vector<OmplBaselineWeight> runOmplPrivacyBaseline(const roadmap::RoadmapGraph& graph,
-                                                       const roadmap::ConfigurationChecker& checker,
-                                                       const EdgeLabeller& labeller,
-                                                       std::span<const double> weights,
-                                                       std::span<const OmplBaselineQuery> queries) {
-  roadmap::quietOmplLogs();
+// Weights valid, dimensions agreeing and query vertices in range, checked in that order.
+void requireValidInputs(const roadmap::RoadmapGraph& graph,
+                        const roadmap::ConfigurationChecker& checker, const EdgeLabeller& labeller,
+                        std::span<const double> weights,
+                        std::span<const OmplBaselineQuery> queries) {
   for (const double w : weights) batch::requireValidPrivacyWeight(w, "weights");
   const std::size_t d = checker.group().dimension();
   if (graph.dimension() != d || labeller.checker().group().dimension() != d)
@@ -138,79 +135,124 @@ std::vector<OmplBaselineWeight> runOmplPrivacyBaseline(const roadmap::RoadmapGra
       throw std::invalid_argument("runOmplPrivacyBaseline: query vertex out of range (" +
                                   std::to_string(std::max(q.start, q.goal)) + " of " +
                                   std::to_string(graph.vertexCount()) + " vertices)");
+}
 
-  const roadmap::GroupStateSpace space =
-      roadmap::GroupStateSpace::fromGroup(checker.robot(), checker.group());
-  const ob::SpaceInformationPtr si =
-      roadmap::makeOmplSpaceInformation(space, checker, labeller.resolution());
-  const RoadmapStates states(si, graph);
-  const VertexIndex index(graph);
+// What every weight shares: OMPL's view of the space, the roadmap's states and their index,
+// and the roadmap as PlannerData (built once; only its edge weights change per weight).
+struct BaselineRoadmap {
+  const roadmap::RoadmapGraph& graph;
+  ob::SpaceInformationPtr si;
+  RoadmapStates states;
+  VertexIndex index;
+  ob::PlannerData data;
+  std::size_t d;
 
-  // The roadmap as OMPL's PlannerData, built once; only its weights change per weight.
-  ob::PlannerData data(si);
-  for (std::size_t v = 0; v < graph.vertexCount(); ++v)
-    data.addVertex(ob::PlannerDataVertex(states[v]));
-  for (std::size_t e = 0; e < graph.edgeCount(); ++e)
-    data.addEdge(graph.source(e), graph.target(e));
+  BaselineRoadmap(const roadmap::RoadmapGraph& g, const roadmap::ConfigurationChecker& checker,
+                  double resolution)
+      : graph(g),
+        si(roadmap::makeOmplSpaceInformation(
+            roadmap::GroupStateSpace::fromGroup(checker.robot(), checker.group()), checker,
+            resolution)),
+        states(si, g),
+        index(g),
+        data(si),
+        d(checker.group().dimension()) {
+    for (std::size_t v = 0; v < g.vertexCount(); ++v)
+      data.addVertex(ob::PlannerDataVertex(states[v]));
+    for (std::size_t e = 0; e < g.edgeCount(); ++e) data.addEdge(g.source(e), g.target(e));
+  }
+};
 
+// PRM set up on the weighted PlannerData with the objective; throws if it lost anything.
+void setUpPlanner(FixedRoadmapPrm& planner, const BaselineRoadmap& m,
+                  const std::shared_ptr<PrivacyObjective>& objective) {
+  auto pdef = std::make_shared<ob::ProblemDefinition>(m.si);
+  pdef->setOptimizationObjective(objective);
+  planner.setProblemDefinition(pdef);
+  planner.setup();
+  const auto& graph = m.graph;
+  if (planner.milestoneCount() != graph.vertexCount() || planner.edgeCount() != graph.edgeCount())
+    throw std::logic_error(
+        "runOmplPrivacyBaseline: PRM loaded " + std::to_string(planner.milestoneCount()) +
+        " milestones and " + std::to_string(planner.edgeCount()) + " edges from the roadmap's " +
+        std::to_string(graph.vertexCount()) + " and " + std::to_string(graph.edgeCount()));
+}
+
+// The sum of PlannerData's edge weights along a path of roadmap vertices.
+double pathCost(const ob::PlannerData& data, const std::vector<std::uint32_t>& vertices) {
+  double cost = 0.0;
+  for (std::size_t k = 1; k < vertices.size(); ++k) {
+    ob::Cost c;
+    if (!data.getEdgeWeight(std::min(vertices[k - 1], vertices[k]),
+                            std::max(vertices[k - 1], vertices[k]), &c))
+      throw std::logic_error("runOmplPrivacyBaseline: OMPL's path leaves the roadmap");
+    cost += c.value();
+  }
+  return cost;
+}
+
+// Query i's cheapest path into r (found, path as roadmap vertices, cost).
+void solveQuery(FixedRoadmapPrm& planner, const BaselineRoadmap& m,
+                const std::vector<og::PRM::Vertex>& prm_vertex, const OmplBaselineQuery& q,
+                std::size_t i, OmplBaselineWeight& r) {
+  if (q.start == q.goal) {
+    r.found[i] = true;
+    r.paths[i] = {q.start};
+    return;
+  }
+  const ob::PathPtr path = planner.cheapestPath(prm_vertex[q.start], prm_vertex[q.goal]);
+  if (!path) return;
+  std::vector<std::uint32_t>& vertices = r.paths[i];
+  const auto& geometric = static_cast<const og::PathGeometric&>(*path);
+  for (std::size_t k = 0; k < geometric.getStateCount(); ++k)
+    vertices.push_back(m.index.find(roadmap::omplValues(geometric.getState(k), m.d)));
+  const double cost = pathCost(m.data, vertices);
+  r.found[i] = true;
+  r.cost[i] = cost;
+}
+
+// One weight: the edge weights, PRM loaded from them, then every query; each step timed.
+OmplBaselineWeight baselineWeight(BaselineRoadmap& m, const EdgeLabeller& labeller, double w,
+                                  std::span<const OmplBaselineQuery> queries) {
+  OmplBaselineWeight r;
+  r.weight = w;
+  const auto objective = std::make_shared<PrivacyObjective>(m.si, labeller, w);
+
+  auto t = Clock::now();
+  m.data.computeEdgeWeights(*objective);
+  r.weighting_seconds = secondsSince(t);
+  if (const auto* occluders = labeller.kernel().occluders()) occluders->device().throwIfError();
+
+  t = Clock::now();
+  FixedRoadmapPrm planner(m.data);
+  setUpPlanner(planner, m, objective);
+  const auto prm_vertex = planner.roadmapVertices(m.index, m.graph.vertexCount(), m.d);
+  r.loading_seconds = secondsSince(t);
+
+  t = Clock::now();
+  r.found.assign(queries.size(), false);
+  r.cost.assign(queries.size(), 0.0);
+  r.paths.resize(queries.size());
+  for (std::size_t i = 0; i < queries.size(); ++i)
+    solveQuery(planner, m, prm_vertex, queries[i], i, r);
+  r.search_seconds = secondsSince(t);
+  r.motion_cost_calls = objective->motionCostCalls();
+  return r;
+}
+
+}  // namespace
+
+std::vector<OmplBaselineWeight> runOmplPrivacyBaseline(const roadmap::RoadmapGraph& graph,
+                                                       const roadmap::ConfigurationChecker& checker,
+                                                       const EdgeLabeller& labeller,
+                                                       std::span<const double> weights,
+                                                       std::span<const OmplBaselineQuery> queries) {
+  roadmap::quietOmplLogs();
+  requireValidInputs(graph, checker, labeller, weights, queries);
+  BaselineRoadmap m(graph, checker, labeller.resolution());
   std::vector<OmplBaselineWeight> results;
   results.reserve(weights.size());
-  for (const double w : weights) {
-    OmplBaselineWeight r;
-    r.weight = w;
-    const auto objective = std::make_shared<PrivacyObjective>(si, labeller, w);
-
-    auto t = Clock::now();
-    data.computeEdgeWeights(*objective);
-    r.weighting_seconds = secondsSince(t);
-    if (const auto* occluders = labeller.kernel().occluders()) occluders->device().throwIfError();
-
-    t = Clock::now();
-    FixedRoadmapPrm planner(data);
-    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-    pdef->setOptimizationObjective(objective);
-    planner.setProblemDefinition(pdef);
-    planner.setup();
-    if (planner.milestoneCount() != graph.vertexCount() || planner.edgeCount() != graph.edgeCount())
-      throw std::logic_error(
-          "runOmplPrivacyBaseline: PRM loaded " + std::to_string(planner.milestoneCount()) +
-          " milestones and " + std::to_string(planner.edgeCount()) + " edges from the roadmap's " +
-          std::to_string(graph.vertexCount()) + " and " + std::to_string(graph.edgeCount()));
-    const auto prm_vertex = planner.roadmapVertices(index, graph.vertexCount(), d);
-    r.loading_seconds = secondsSince(t);
-
-    t = Clock::now();
-    r.found.assign(queries.size(), false);
-    r.cost.assign(queries.size(), 0.0);
-    r.paths.resize(queries.size());
-    for (std::size_t i = 0; i < queries.size(); ++i) {
-      const OmplBaselineQuery& q = queries[i];
-      if (q.start == q.goal) {
-        r.found[i] = true;
-        r.paths[i] = {q.start};
-        continue;
-      }
-      const ob::PathPtr path = planner.cheapestPath(prm_vertex[q.start], prm_vertex[q.goal]);
-      if (!path) continue;
-      std::vector<std::uint32_t>& vertices = r.paths[i];
-      const auto& geometric = static_cast<const og::PathGeometric&>(*path);
-      for (std::size_t k = 0; k < geometric.getStateCount(); ++k)
-        vertices.push_back(index.find(roadmap::omplValues(geometric.getState(k), d)));
-      double cost = 0.0;
-      for (std::size_t k = 1; k < vertices.size(); ++k) {
-        ob::Cost c;
-        if (!data.getEdgeWeight(std::min(vertices[k - 1], vertices[k]),
-                                std::max(vertices[k - 1], vertices[k]), &c))
-          throw std::logic_error("runOmplPrivacyBaseline: OMPL's path leaves the roadmap");
-        cost += c.value();
-      }
-      r.found[i] = true;
-      r.cost[i] = cost;
-    }
-    r.search_seconds = secondsSince(t);
-    r.motion_cost_calls = objective->motionCostCalls();
-    results.push_back(std::move(r));
-  }
+  for (const double w : weights) results.push_back(baselineWeight(m, labeller, w, queries));
   return results;
 }
 
