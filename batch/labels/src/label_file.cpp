@@ -17,6 +17,106 @@ constexpr std::uint32_t kFlagBlockedMask = 1;
 
 std::uint64_t maskBytes(std::uint64_t edges) { return padded8((edges + 7) / 8); }
 
+// The header's counts and flags as read; LabelInfo takes the rest.
+struct LabelHeader {
+  std::uint32_t model = 0, occlusion = 0, flags = 0;
+  std::uint64_t rays = 0, edges = 0, regions = 0, entries = 0, meta_bytes = 0, total = 0;
+  bool masked() const { return (flags & kFlagBlockedMask) != 0; }
+};
+
+// The version, then every header field in file order, then the size and checksum.
+LabelHeader readHeader(BinaryReader& r, LabelFile& out) {
+  r.requireMagic(std::string_view(kLabelMagic, sizeof kLabelMagic), kHeaderBytes, "label");
+  r.seek(sizeof kLabelMagic);
+  const auto version = r.get<std::uint32_t>("version");
+  if (version != kLabelFormatVersion)
+    r.fail("version", "this privmap reads label format " + std::to_string(kLabelFormatVersion) +
+                          ", the file has format " + std::to_string(version) +
+                          " (relabel with privmap label)");
+  LabelHeader h;
+  LabelInfo& info = out.info;
+  h.model = r.get<std::uint32_t>("model");
+  h.occlusion = r.get<std::uint32_t>("occlusion");
+  h.flags = r.get<std::uint32_t>("flags");
+  h.rays = r.get<std::uint64_t>("rays");
+  info.resolution = r.get<double>("resolution");
+  h.edges = r.get<std::uint64_t>("edge count");
+  h.regions = r.get<std::uint64_t>("region count");
+  h.entries = r.get<std::uint64_t>("region entries");
+  h.meta_bytes = r.get<std::uint64_t>("metadata size");
+  info.roadmap_checksum = r.getHash("roadmap checksum");
+  info.visibility_hash = r.getHash("visibility hash");
+  h.total = r.get<std::uint64_t>("file size");
+  out.checksum = r.requireSizeAndChecksum(h.total);
+  return h;
+}
+
+// The checksum holds; the checks below catch a writer bug, not corruption.
+void checkHeader(const BinaryReader& r, const LabelHeader& h, LabelInfo& info) {
+  if (h.model > kModelAnalytic) r.fail("model", "unknown model id " + std::to_string(h.model));
+  info.visibility.model =
+      h.model == kModelRays ? kernels::VisibilityModel::Rays : kernels::VisibilityModel::Analytic;
+  info.visibility.occlusion = h.occlusion != 0;
+  info.visibility.rays = h.rays ? h.rays : kernels::kDefaultRayCount;
+  if (h.model == kModelRays && h.rays == 0) r.fail("rays", "the rays model needs at least 1 ray");
+  if (!(info.resolution > 0.0)) r.fail("resolution", "must be positive");
+  // Bounds first, so that the expected size below cannot overflow.
+  const bool plausible = h.meta_bytes <= h.total && h.edges <= h.total / 24 &&
+                         h.entries <= h.total / 8 && h.regions <= h.meta_bytes / 4;
+  if (h.flags & ~kFlagBlockedMask) r.fail("flags", "unknown flags " + std::to_string(h.flags));
+  const std::uint64_t expected =
+      plausible ? kHeaderBytes + h.meta_bytes + h.edges * 16 + (h.edges + 1) * 8 + h.entries * 8 +
+                      (h.masked() ? maskBytes(h.edges) : 0) + kChecksumBytes
+                : 0;
+  if (!plausible || expected != h.total || h.meta_bytes % 8 != 0)
+    r.fail("counts", "the edge, region and metadata counts do not add up to the file size");
+}
+
+// The region names (metadata), then the arrays and the blocked mask, each in its section.
+void readSections(BinaryReader& r, const LabelHeader& h, LabelFile& out) {
+  r.limit(kHeaderBytes + h.meta_bytes);
+  for (std::uint64_t i = 0; i < h.regions; ++i)
+    out.info.regions.push_back(r.getString("region names"));
+  r.limit(h.total - kChecksumBytes);
+  r.seek(kHeaderBytes + h.meta_bytes);
+  EdgeLabels& l = out.labels;
+  l.segments = r.getArray<std::uint32_t>(h.edges, "segments");
+  l.violating = r.getArray<std::uint32_t>(h.edges, "violating");
+  l.exposed_rays = r.getArray<std::uint64_t>(h.edges, "exposed rays");
+  l.region_offsets = r.getArray<std::uint64_t>(h.edges + 1, "region offsets");
+  l.region_seen = r.getArray<RegionSeen>(h.entries, "region entries");
+  if (h.masked()) {
+    const auto bits = r.getArray<std::uint8_t>(maskBytes(h.edges), "blocked mask");
+    l.blocked.resize(h.edges);
+    for (std::uint64_t e = 0; e < h.edges; ++e) l.blocked[e] = (bits[e / 8] >> (e % 8)) & 1u;
+  }
+}
+
+// One edge's label: segment counts, offsets, mask, and its region entries (sorted, in range).
+void checkEdge(const BinaryReader& r, const LabelHeader& h, const EdgeLabels& l, std::uint64_t e) {
+  if (l.violating[e] > l.segments[e] || l.segments[e] == 0)
+    r.fail("violating", "edge " + std::to_string(e) + " has more violating segments than segments");
+  if (l.region_offsets[e + 1] < l.region_offsets[e])
+    r.fail("region offsets", "decrease at edge " + std::to_string(e));
+  if (h.masked() && l.blocked[e] &&
+      (l.violating[e] != 0 || l.region_offsets[e + 1] != l.region_offsets[e]))
+    r.fail("blocked mask", "blocked edge " + std::to_string(e) + " has a label that sees someone");
+  std::uint64_t previous = 0;
+  for (std::uint64_t i = l.region_offsets[e]; i < l.region_offsets[e + 1]; ++i) {
+    const RegionSeen& s = l.region_seen[i];
+    if (s.region >= h.regions || (i > l.region_offsets[e] && s.region <= previous) ||
+        s.segments == 0 || s.segments > l.violating[e])
+      r.fail("region entries", "edge " + std::to_string(e) + " has an inconsistent region entry");
+    previous = s.region;
+  }
+}
+
+void checkLabels(const BinaryReader& r, const LabelHeader& h, const EdgeLabels& l) {
+  if (l.region_offsets.front() != 0 || l.region_offsets.back() != h.entries)
+    r.fail("region offsets", "do not span the region entries");
+  for (std::uint64_t e = 0; e < h.edges; ++e) checkEdge(r, h, l, e);
+}
+
 }  // namespace
 
 std::string serializeLabels(const LabelInfo& info, const EdgeLabels& labels) {
@@ -27,7 +127,8 @@ std::string serializeLabels(const LabelInfo& info, const EdgeLabels& labels) {
   const std::uint64_t entries = labels.region_seen.size();
   const bool masked = !labels.blocked.empty();
   if (masked && labels.blocked.size() != edges)
-    throw std::invalid_argument("serializeLabels: the blocked mask does not have one flag per edge");
+    throw std::invalid_argument(
+        "serializeLabels: the blocked mask does not have one flag per edge");
   const std::uint64_t total = kHeaderBytes + meta.bytes().size() + edges * 16 + (edges + 1) * 8 +
                               entries * 8 + (masked ? maskBytes(edges) : 0) + kChecksumBytes;
 
@@ -66,83 +167,11 @@ std::string serializeLabels(const LabelInfo& info, const EdgeLabels& labels) {
 
 LabelFile parseLabels(std::string_view bytes, const std::string& label) {
   BinaryReader r(bytes, label);
-  r.requireMagic(std::string_view(kLabelMagic, sizeof kLabelMagic), kHeaderBytes, "label");
-  r.seek(sizeof kLabelMagic);
-  const auto version = r.get<std::uint32_t>("version");
-  if (version != kLabelFormatVersion)
-    r.fail("version", "this privmap reads label format " + std::to_string(kLabelFormatVersion) +
-                          ", the file has format " + std::to_string(version) +
-                          " (relabel with privmap label)");
   LabelFile out;
-  LabelInfo& info = out.info;
-  const auto model = r.get<std::uint32_t>("model");
-  const auto occlusion = r.get<std::uint32_t>("occlusion");
-  const auto flags = r.get<std::uint32_t>("flags");
-  const auto rays = r.get<std::uint64_t>("rays");
-  info.resolution = r.get<double>("resolution");
-  const auto edges = r.get<std::uint64_t>("edge count");
-  const auto regions = r.get<std::uint64_t>("region count");
-  const auto entries = r.get<std::uint64_t>("region entries");
-  const auto meta_bytes = r.get<std::uint64_t>("metadata size");
-  info.roadmap_checksum = r.getHash("roadmap checksum");
-  info.visibility_hash = r.getHash("visibility hash");
-  const auto total = r.get<std::uint64_t>("file size");
-  out.checksum = r.requireSizeAndChecksum(total);
-
-  // The checksum holds; the checks below catch a writer bug, not corruption.
-  if (model > kModelAnalytic) r.fail("model", "unknown model id " + std::to_string(model));
-  info.visibility.model =
-      model == kModelRays ? kernels::VisibilityModel::Rays : kernels::VisibilityModel::Analytic;
-  info.visibility.occlusion = occlusion != 0;
-  info.visibility.rays = rays ? rays : kernels::kDefaultRayCount;
-  if (model == kModelRays && rays == 0) r.fail("rays", "the rays model needs at least 1 ray");
-  if (!(info.resolution > 0.0)) r.fail("resolution", "must be positive");
-  const bool plausible = meta_bytes <= total && edges <= total / 24 && entries <= total / 8 &&
-                         regions <= meta_bytes / 4;
-  const bool masked = (flags & kFlagBlockedMask) != 0;
-  if (flags & ~kFlagBlockedMask) r.fail("flags", "unknown flags " + std::to_string(flags));
-  const std::uint64_t expected =
-      plausible ? kHeaderBytes + meta_bytes + edges * 16 + (edges + 1) * 8 + entries * 8 +
-                      (masked ? maskBytes(edges) : 0) + kChecksumBytes
-                : 0;
-  if (!plausible || expected != total || meta_bytes % 8 != 0)
-    r.fail("counts", "the edge, region and metadata counts do not add up to the file size");
-
-  r.limit(kHeaderBytes + meta_bytes);
-  for (std::uint64_t i = 0; i < regions; ++i) info.regions.push_back(r.getString("region names"));
-  r.limit(total - kChecksumBytes);
-  r.seek(kHeaderBytes + meta_bytes);
-  EdgeLabels& l = out.labels;
-  l.segments = r.getArray<std::uint32_t>(edges, "segments");
-  l.violating = r.getArray<std::uint32_t>(edges, "violating");
-  l.exposed_rays = r.getArray<std::uint64_t>(edges, "exposed rays");
-  l.region_offsets = r.getArray<std::uint64_t>(edges + 1, "region offsets");
-  l.region_seen = r.getArray<RegionSeen>(entries, "region entries");
-  if (masked) {
-    const auto bits = r.getArray<std::uint8_t>(maskBytes(edges), "blocked mask");
-    l.blocked.resize(edges);
-    for (std::uint64_t e = 0; e < edges; ++e) l.blocked[e] = (bits[e / 8] >> (e % 8)) & 1u;
-  }
-
-  if (l.region_offsets.front() != 0 || l.region_offsets.back() != entries)
-    r.fail("region offsets", "do not span the region entries");
-  for (std::uint64_t e = 0; e < edges; ++e) {
-    if (l.violating[e] > l.segments[e] || l.segments[e] == 0)
-      r.fail("violating", "edge " + std::to_string(e) + " has more violating segments than segments");
-    if (l.region_offsets[e + 1] < l.region_offsets[e])
-      r.fail("region offsets", "decrease at edge " + std::to_string(e));
-    if (masked && l.blocked[e] &&
-        (l.violating[e] != 0 || l.region_offsets[e + 1] != l.region_offsets[e]))
-      r.fail("blocked mask", "blocked edge " + std::to_string(e) + " has a label that sees someone");
-    std::uint64_t previous = 0;
-    for (std::uint64_t i = l.region_offsets[e]; i < l.region_offsets[e + 1]; ++i) {
-      const RegionSeen& s = l.region_seen[i];
-      if (s.region >= regions || (i > l.region_offsets[e] && s.region <= previous) ||
-          s.segments == 0 || s.segments > l.violating[e])
-        r.fail("region entries", "edge " + std::to_string(e) + " has an inconsistent region entry");
-      previous = s.region;
-    }
-  }
+  const LabelHeader h = readHeader(r, out);
+  checkHeader(r, h, out.info);
+  readSections(r, h, out);
+  checkLabels(r, h, out.labels);
   return out;
 }
 
@@ -161,9 +190,8 @@ void requireLabelsForRoadmap(const LabelFile& labels, const std::string& labels_
                              const roadmap::Roadmap& roadmap, const std::string& roadmap_label) {
   if (labels.info.roadmap_checksum != roadmap.checksum)
     throw InputError(labels_label + ": roadmap checksum: the labels were computed for another " +
-                     "roadmap (" + labels.info.roadmap_checksum.hex() + ") than " +
-                     roadmap_label + " (" + roadmap.checksum.hex() +
-                     "); relabel with privmap label");
+                     "roadmap (" + labels.info.roadmap_checksum.hex() + ") than " + roadmap_label +
+                     " (" + roadmap.checksum.hex() + "); relabel with privmap label");
   const auto& g = roadmap.graph;
   if (labels.labels.edgeCount() != g.edgeCount())
     throw InputError(labels_label + ": edge count: " + std::to_string(labels.labels.edgeCount()) +
