@@ -1,24 +1,23 @@
 #include "privmap/bench/bench.hpp"
 
-#include "privmap/foundation/thread_arena.hpp"
-
-#include <nlohmann/json.hpp>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
 
 #include <chrono>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <stdexcept>
 
+#include "bench_cases.hpp"
 #include "privmap/bench/bench_crowds.hpp"
 #include "privmap/bench/bench_label.hpp"
 #include "privmap/bench/bench_roadmap.hpp"
 #include "privmap/bench/bench_sweep.hpp"
 #include "privmap/bench/bench_visibility.hpp"
-#include "privmap/scenes/loaded_scene.hpp"
+#include "privmap/foundation/thread_arena.hpp"
 #include "privmap/kernels/kinematic_tree.hpp"
 #include "privmap/scenes/data_dir.hpp"
-#include "bench_cases.hpp"
+#include "privmap/scenes/loaded_scene.hpp"
 
 namespace privmap::batch {
 
@@ -26,7 +25,6 @@ namespace {
 
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
-
 
 std::vector<std::vector<double>> randomConfigurations(const roadmap::PlanningGroup& g,
                                                       std::size_t n, std::uint64_t seed) {

@@ -4,20 +4,19 @@
 
 #include <functional>
 
-#include "privmap/scenes/loaded_scene.hpp"
+#include "bench_cases.hpp"
 #include "privmap/roadmap/roadmap_builder.hpp"
 #include "privmap/roadmap/roadmap_file.hpp"
 #include "privmap/roadmap/roadmap_queries.hpp"
 #include "privmap/scenes/data_dir.hpp"
+#include "privmap/scenes/loaded_scene.hpp"
 #include "privmap/scenes/scene_hash.hpp"
-#include "bench_cases.hpp"
 
 namespace privmap::batch {
 
 namespace {
 
 using nlohmann::json;
-
 
 /// This process's CPU time (all threads), seconds.
 double cpuSeconds() {
