@@ -56,6 +56,7 @@ privmap_test_suite(batch_tests
   batch/sweep_test.cpp
   batch/ompl_privacy_baseline_test.cpp
   batch/privacy_cost_test.cpp
+  batch/stage_api_test.cpp
   batch/experiment_test.cpp
   batch/run_command_test.cpp
   batch/crowd_test.cpp

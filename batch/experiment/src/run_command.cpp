@@ -1,6 +1,5 @@
 #include "privmap/experiment/run_command.hpp"
 
-#include <tbb/global_control.h>
 #include <tbb/task_group.h>
 
 #include <fstream>
