@@ -26,6 +26,9 @@ add_subdirectory(roadmap)             # privmap::roadmap: robot, validity, PRM*,
 add_subdirectory(scenes)              # privmap::scenes: scene files, meshes, crowds, worlds
 add_subdirectory(batch)               # labels, sweep, crowds, experiment; bench and cli
 
+include(cmake/privmap_layers.cmake)
+privmap_check_layers(foundation kernels roadmap scenes labels sweep crowds experiment bench cli)
+
 include(cmake/privmap_install.cmake)
 
 if(PRIVMAP_BUILD_TESTS)
