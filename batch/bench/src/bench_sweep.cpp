@@ -6,6 +6,7 @@
 #include "privmap/bench/ompl_privacy_baseline.hpp"
 #include "privmap/foundation/stopwatch.hpp"
 #include "privmap/labels/edge_labeller.hpp"
+#include "privmap/labels/privacy_cost.hpp"
 #include "privmap/roadmap/roadmap_builder.hpp"
 #include "privmap/roadmap/sampling.hpp"
 #include "privmap/scenes/data_dir.hpp"
@@ -20,7 +21,7 @@ namespace {
 
 using nlohmann::json;
 
-constexpr double kWeights[] = {1, 2, 5, 10, -2, -5, -10};
+const std::vector<double>& kWeights = paperWeights();  // the paper's seven
 
 /// Vertex-pair queries as both tools take them, drawn by seed.
 std::vector<SweepQuery> vertexQueries(const roadmap::RoadmapGraph& graph, std::size_t count,
@@ -135,7 +136,7 @@ ThreadComparison compareThreads(const roadmap::RoadmapGraph& g, const EdgeLabell
 
 json threadsJson(const ThreadComparison& c, std::size_t threads) {
   return {{"queries", c.queries},
-          {"weights", std::size(kWeights)},
+          {"weights", kWeights.size()},
           {"threads", threads},
           {"query_seconds", c.query_seconds},
           {"search_seconds", c.search_seconds},
@@ -168,7 +169,7 @@ json benchSweep(bool quick, std::size_t threads) {
   const auto queries = vertexQueries(g, quick ? 5 : 20, labeller);
 
   WeightComparison w = compareWeights(g, checker, labeller, edges, queries);
-  const double weights = static_cast<double>(std::size(kWeights));
+  const double weights = static_cast<double>(kWeights.size());
   const ThreadComparison t =
       compareThreads(g, labeller, edges, settings.resolution, quick, threads);
 

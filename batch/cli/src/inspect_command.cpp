@@ -4,6 +4,7 @@
 #include "privmap/cli/commands.hpp"
 #include "privmap/cli/inspect.hpp"
 #include "privmap/cli/inspect_visibility.hpp"
+#include "privmap/labels/label_settings.hpp"
 
 namespace privmap::batch {
 
@@ -51,9 +52,7 @@ void addInspectCommand(CLI::App& app) {
   visibility->add_option("--rays", args->visibility.rays, "Rays in the bundle")
       ->capture_default_str();
   visibility->callback([args] {
-    args->visibility.model =
-        args->model == "rays" ? kernels::VisibilityModel::Rays : kernels::VisibilityModel::Analytic;
-    args->visibility.occlusion = args->occlusion == "on";
+    args->visibility = visibilitySettings(args->model, args->occlusion, args->visibility.rays);
     inspectVisibility(args->scene, args->group, args->configs, args->visibility, std::cout);
   });
   fk->callback([args] { inspectFk(args->scene, args->group, args->configs, std::cout); });

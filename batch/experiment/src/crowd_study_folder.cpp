@@ -37,11 +37,9 @@ json crowdManifest(const json& manifest, const ContentHash& inputs,
                    const scenes::LoadedScene& environment, const ContentHash& environment_file,
                    const std::string& group, const roadmap::Roadmap& roadmap,
                    const CrowdStudySettings& settings, const CrowdStudyResult& study) {
-  json m = manifest;
-  m["format"] = "privmap-crowd-study";
-  m["version"] = 1;
+  json m = manifestHeader("privmap-crowd-study", 1);
+  m.update(manifest);
   m["inputs_hash"] = inputs.hex();
-  m["created"] = utcNow();
   m["group"] = group;
   m["inputs"] = {
       {"environment",
@@ -62,8 +60,6 @@ json crowdManifest(const json& manifest, const ContentHash& inputs,
                   {"solved", study.summary.solved},
                   {"envelope_seconds", study.summary.envelope_seconds},
                   {"seconds", study.summary.seconds}};
-  m["build"] = buildInfo();
-  m["machine"] = machineInfo();
   return m;
 }
 

@@ -21,6 +21,16 @@ namespace privmap::batch {
 
 namespace {
 
+/// The paper's weights as a YAML list's items: "1, 2, 5, 10, -2, -5, -10".
+std::string paperWeightItems() {
+  std::string out;
+  for (const double w : paperWeights()) {
+    if (!out.empty()) out += ", ";
+    out += formatPrivacyWeights(std::span(&w, 1));
+  }
+  return out;
+}
+
 using yaml::YamlNode;
 
 std::string shortest(double v) {
@@ -69,7 +79,8 @@ bool readSwitch(const YamlNode& node) {
 
 std::vector<double> readWeights(const YamlNode& node) {
   const std::vector<YamlNode> items = node.items();
-  if (items.empty()) node.fail("list at least one privacy weight, e.g. [1, 2, 5, 10, -2, -5, -10]");
+  if (items.empty())
+    node.fail("list at least one privacy weight, e.g. [" + paperWeightItems() + "]");
   std::vector<double> weights;
   for (const YamlNode& item : items) {
     const double w = item.asDouble();

@@ -70,4 +70,12 @@ std::string utcNow() {
   return text;
 }
 
+nlohmann::json manifestHeader(std::string_view format, int version) {
+  return {{"format", format},
+          {"version", version},
+          {"created", utcNow()},
+          {"build", buildInfo()},
+          {"machine", machineInfo()}};
+}
+
 }  // namespace privmap::batch

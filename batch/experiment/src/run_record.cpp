@@ -104,18 +104,15 @@ RunSummary writeRunRecord(const RunState& st, Clock::time_point start) {
   json stages = json::object();
   for (const auto& [name, seconds] : st.stage_seconds) stages[name] = seconds;
   summary.seconds = secondsSince(start);
-  const json manifest = {{"format", "privmap-run"},
-                         {"version", 1},
-                         {"experiment_name", st.experiment.name},
-                         {"experiment", st.options.experiment.string()},
-                         {"experiment_hash", facts.experiment_hash},
-                         {"command", st.options.command},
-                         {"created", facts.created},
-                         {"wall_seconds", summary.seconds},
-                         {"stage_seconds", stages},
-                         {"studies", studies},
-                         {"build", buildInfo()},
-                         {"machine", machine}};
+  json manifest = manifestHeader("privmap-run", 1);
+  manifest.update({{"experiment_name", st.experiment.name},
+                   {"experiment", st.options.experiment.string()},
+                   {"experiment_hash", facts.experiment_hash},
+                   {"command", st.options.command},
+                   {"created", facts.created},  // the report's own time
+                   {"wall_seconds", summary.seconds},
+                   {"stage_seconds", stages},
+                   {"studies", studies}});
   writeFileAtomically(st.root / "run.json", manifest.dump(2) + "\n");
   summary.report = st.root / "report.md";
   return summary;

@@ -36,28 +36,25 @@ json inputsJson(const SweepFolderInputs& in) {
 
 json manifestJson(const SweepRun& run, const SweepFolderInputs& in) {
   const SweepOptions& o = in.options;
-  return {{"format", "privmap-sweep"},
-          {"version", 1},
-          {"inputs_hash", in.inputs.hex()},
-          {"command", o.command},
-          {"created", utcNow()},
-          {"scene", in.scene.scene.file.stem().string()},
-          {"group", in.roadmap.info.group},
-          {"settings",
-           {{"weights", o.weights},
-            {"queries", o.queries},
-            {"seed", o.seed},
-            {"query_vertices", o.query_vertices},
-            {"save_paths", o.save_paths},
-            {"threads", o.threads}}},
-          {"inputs", inputsJson(in)},
-          {"results",
-           {{"solved", run.solved},
-            {"unattached_queries", run.unattached},
-            {"query_seconds", run.query_seconds},
-            {"search_seconds", run.result.seconds}}},
-          {"build", buildInfo()},
-          {"machine", machineInfo()}};
+  json m = manifestHeader("privmap-sweep", 1);
+  m.update({{"inputs_hash", in.inputs.hex()},
+            {"command", o.command},
+            {"scene", in.scene.scene.file.stem().string()},
+            {"group", in.roadmap.info.group},
+            {"settings",
+             {{"weights", o.weights},
+              {"queries", o.queries},
+              {"seed", o.seed},
+              {"query_vertices", o.query_vertices},
+              {"save_paths", o.save_paths},
+              {"threads", o.threads}}},
+            {"inputs", inputsJson(in)},
+            {"results",
+             {{"solved", run.solved},
+              {"unattached_queries", run.unattached},
+              {"query_seconds", run.query_seconds},
+              {"search_seconds", run.result.seconds}}}});
+  return m;
 }
 
 }  // namespace

@@ -54,6 +54,7 @@
 #include <vector>
 
 #include "privmap/kernels/visibility.hpp"
+#include "privmap/labels/privacy_cost.hpp"
 #include "privmap/scenes/scene.hpp"
 
 namespace privmap::batch {
@@ -88,7 +89,7 @@ struct Study {
   std::string group;
   StudyRoadmap roadmap;
   StudyLabels labels;
-  std::vector<double> weights{1, 2, 5, 10, -2, -5, -10};  ///< in file order, valid, distinct
+  std::vector<double> weights = paperWeights();  ///< in file order, valid, distinct
   std::size_t queries = 100;
   std::uint64_t seed = 1;  ///< the queries' seed
   /// Set for a crowd study. Its labels' model is then rays and labels.visibility.occlusion is

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <string_view>
 
 namespace privmap::batch {
 
@@ -20,5 +21,9 @@ nlohmann::json machineInfo();
 
 /// The current time, UTC, ISO 8601 ("2026-12-12T03:04:05Z").
 std::string utcNow();
+
+/// What every manifest starts with: {"format", "version", "created": utcNow(), "build":
+/// buildInfo(), "machine": machineInfo()}; each output adds its inputs, settings and results.
+nlohmann::json manifestHeader(std::string_view format, int version);
 
 }  // namespace privmap::batch
