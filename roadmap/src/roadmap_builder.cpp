@@ -18,6 +18,7 @@
 #include <mutex>
 
 #include "privmap/foundation/input_error.hpp"
+#include "privmap/foundation/stopwatch.hpp"
 #include "privmap/roadmap/connection_strategy.hpp"
 #include "privmap/roadmap/nearest_neighbors.hpp"
 #include "privmap/roadmap/ompl_adapters.hpp"
@@ -28,22 +29,15 @@ namespace privmap::roadmap {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double secondsSince(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
-
+/// One phase of a build on the caller's Progress: begun on construction, ended on destruction.
 struct Phase {
   const Progress& p;
   Phase(const Progress& progress, std::string_view name, std::uint64_t total) : p(progress) {
-    if (p.begin) p.begin(name, total);
+    p.start(name, total);
   }
-  ~Phase() {
-    if (p.end) p.end();
-  }
+  ~Phase() { p.finish(); }
   void advance(std::uint64_t n) const {
-    if (p.advance && n) p.advance(n);
+    if (n) p.step(n);
     p.throwIfCancelled();
   }
 };

@@ -14,6 +14,7 @@
 #include "privmap/bench/bench_roadmap.hpp"
 #include "privmap/bench/bench_sweep.hpp"
 #include "privmap/bench/bench_visibility.hpp"
+#include "privmap/foundation/stopwatch.hpp"
 #include "privmap/foundation/thread_arena.hpp"
 #include "privmap/kernels/kinematic_tree.hpp"
 #include "privmap/scenes/data_dir.hpp"
@@ -24,7 +25,6 @@ namespace privmap::batch {
 namespace {
 
 using nlohmann::json;
-using Clock = std::chrono::steady_clock;
 
 std::vector<std::vector<double>> randomConfigurations(const roadmap::PlanningGroup& g,
                                                       std::size_t n, std::uint64_t seed) {
@@ -47,7 +47,7 @@ double passesPerSecond(double min_seconds, Pass&& pass) {
   do {
     pass();
     ++passes;
-    elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+    elapsed = secondsSince(start);
   } while (elapsed < min_seconds);
   return static_cast<double>(passes) / elapsed;
 }

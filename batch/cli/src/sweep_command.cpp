@@ -60,11 +60,11 @@ SweepSummaryLine sweepCommand(const SweepOptions& options, std::ostream& out) {
 
   SweepSummaryLine summary{runSweepStage(scene, r, labels, options, progressBars(true), names),
                            options.output};
-  writeSweepFolder(folder, summary.run, inputs);
+  const json table = writeSweepFolder(folder, summary.run, inputs);
   folder.commit();
 
   out << summary.line() << '\n';
-  printWeightTable(sweepFolderSummary(summary.run, labels), out);
+  printWeightTable(table, out);
   return summary;
 }
 

@@ -72,15 +72,17 @@ json sweepFolderSummary(const SweepRun& run, const LabelFile& labels) {
   return sweepSummary(run.result, labels.info.regions, labels.info.bundleRays() > 0);
 }
 
-void writeSweepFolder(OutputFolder& folder, const SweepRun& run, const SweepFolderInputs& in) {
+json writeSweepFolder(OutputFolder& folder, const SweepRun& run, const SweepFolderInputs& in) {
   const LabelInfo& info = in.labels.info;
   const bool has_exposure = info.bundleRays() > 0;
   folder.write("runs.csv", runsCsv(run.result, info.regions, has_exposure));
   folder.write("timings.csv", timingsCsv(run.result));
-  folder.write("summary.json", sweepFolderSummary(run, in.labels).dump(2) + "\n");
+  json summary = sweepFolderSummary(run, in.labels);
+  folder.write("summary.json", summary.dump(2) + "\n");
   if (in.options.save_paths)
     folder.write("paths.jsonl", pathsJsonl(run.result, in.roadmap.graph, run.queries));
   folder.write("manifest.json", manifestJson(run, in).dump(2) + "\n");
+  return summary;
 }
 
 }  // namespace privmap::batch

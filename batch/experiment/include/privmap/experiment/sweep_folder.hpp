@@ -40,7 +40,9 @@ struct SweepFolderInputs {
 /// The summary.json of the run (also what the report reads).
 nlohmann::json sweepFolderSummary(const SweepRun& run, const LabelFile& labels);
 
-/// Writes every file of the folder into `folder` (commit() is the caller's).
-void writeSweepFolder(OutputFolder& folder, const SweepRun& run, const SweepFolderInputs& in);
+/// Writes every file of the folder into `folder` (commit() is the caller's); returns the
+/// summary.json it wrote.
+nlohmann::json writeSweepFolder(OutputFolder& folder, const SweepRun& run,
+                                const SweepFolderInputs& in);
 
 }  // namespace privmap::batch
