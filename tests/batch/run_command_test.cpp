@@ -183,6 +183,25 @@ TEST(RunCommand, CrowdStudyEndToEndWithItsCacheAndFigure) {
   EXPECT_NE(again_log.str().find("[crowd] floor: cached"), std::string::npos);
 }
 
+TEST(RunCommand, AnInterruptedRunResumesIntoItsFolderWithTheSameResults) {
+  MiniExperiment whole;
+  whole.run();
+  MiniExperiment m;
+  RunOptions o;
+  o.experiment = m.experiment;
+  o.output = m.output;
+  o.cancelled = [] { return true; };  // Ctrl-C at the first chance
+  std::ostringstream out, log;
+  EXPECT_THROW(runExperiment(o, out, log), Cancelled);
+  EXPECT_FALSE(fs::exists(m.output / "run.json"));
+  const RunSummary resumed = m.run();  // the same command again: not refused
+  EXPECT_EQ(resumed.stages_run + resumed.stages_cached, 5u);
+  for (const char* study : {"arm_cone", "arm_rays"})
+    EXPECT_EQ(test::readAll(m.output / "studies" / study / "runs.csv"),
+              test::readAll(whole.output / "studies" / study / "runs.csv"))
+        << study;
+}
+
 TEST(RunCommand, RefusesAFolderThatIsNotItsOwn) {
   MiniExperiment m;
   m.dir.write("out/thesis.tex", "mine");

@@ -26,22 +26,41 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using namespace run;
 
-/// The output folder is ours: empty, new, or holding a run of this experiment.
+/// Names the experiment a run folder belongs to from the moment the run claims it, so a run
+/// that is interrupted before it writes run.json can be resumed into the same folder.
+constexpr const char* kRunMarker = ".privmap-run";
+
+/// The experiment recorded in `file` ({"experiment_name": …}); empty when there is none.
+std::string recordedExperiment(const fs::path& file) {
+  std::ifstream in(file);
+  const json record = in ? json::parse(in, nullptr, false) : json();
+  if (!record.is_object() || !record.contains("experiment_name") ||
+      !record["experiment_name"].is_string())
+    return {};
+  return record["experiment_name"].get<std::string>();
+}
+
+/// The output folder is ours: empty, new, or holding a run of this experiment (finished, with
+/// run.json, or interrupted, with the marker only). Claims it by writing the marker.
 void claimOutputFolder(const fs::path& folder, const std::string& experiment) {
   std::error_code ec;
-  if (!fs::exists(folder, ec)) return;
-  if (!fs::is_directory(folder, ec))
-    throw InputError(folder.string() + ": exists and is not a folder");
-  if (fs::is_empty(folder, ec)) return;
-  std::ifstream in(folder / "run.json");
-  const json run = in ? json::parse(in, nullptr, false) : json();
-  if (!run.is_object() || !run.contains("experiment_name"))
-    throw InputError(folder.string() +
-                     ": exists and is not a privmap run folder (no run.json); choose another -o");
-  if (run["experiment_name"] != experiment)
-    throw InputError(folder.string() + ": holds the run of experiment '" +
-                     run["experiment_name"].get<std::string>() + "', not '" + experiment +
-                     "'; choose another -o");
+  if (fs::exists(folder, ec)) {
+    if (!fs::is_directory(folder, ec))
+      throw InputError(folder.string() + ": exists and is not a folder");
+    if (!fs::is_empty(folder, ec)) {
+      std::string owner = recordedExperiment(folder / "run.json");
+      if (owner.empty()) owner = recordedExperiment(folder / kRunMarker);
+      if (owner.empty())
+        throw InputError(folder.string() +
+                         ": exists and is not a privmap run folder (no run.json); choose "
+                         "another -o");
+      if (owner != experiment)
+        throw InputError(folder.string() + ": holds the run of experiment '" + owner + "', not '" +
+                         experiment + "'; choose another -o");
+    }
+  }
+  fs::create_directories(folder);
+  writeFileAtomically(folder / kRunMarker, json{{"experiment_name", experiment}}.dump() + "\n");
 }
 
 /// Runs a stage and records its wall time under `name`.
