@@ -49,6 +49,7 @@ target_link_libraries(scenes_tests PRIVATE privmap::scenes)
 privmap_test_suite(batch_tests
   batch/config_csv_test.cpp
   batch/cli_test.cpp
+  batch/cli_reliability_test.cpp
   batch/visibility_commands_test.cpp
   batch/roadmap_command_test.cpp
   batch/shipped_roadmap_test.cpp

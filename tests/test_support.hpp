@@ -71,6 +71,12 @@ inline std::vector<std::string> splitCsvLine(const std::string& line) {
   return out;
 }
 
+/// A whole file's bytes (empty when it cannot be read).
+inline std::string readAll(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
 inline std::filesystem::path sourceDir() { return PRIVMAP_SOURCE_DIR; }
 inline std::filesystem::path testData() { return PRIVMAP_TEST_DATA_DIR; }
 inline std::filesystem::path sharedDir() { return PRIVMAP_SHARED_DIR; }

@@ -3,6 +3,7 @@
 # library.
 privmap_add_library(cli PRIVATE_TARGET
   src/interrupt.cpp
+  src/option_checks.cpp
   src/progress_bar.cpp
   src/json_output.cpp
   src/config_csv.cpp

@@ -8,6 +8,9 @@ privmap_add_library(foundation
   src/atomic_file.cpp
   src/output_folder.cpp
   src/statistics.cpp
+  src/setting_check.cpp
+  src/folder_lock.cpp
+  src/output_path.cpp
 )
 # xxHash (libxxhash-dev) lives in /usr/include and has no CMake config.
 find_path(PRIVMAP_XXHASH_INCLUDE_DIR xxhash.h REQUIRED)

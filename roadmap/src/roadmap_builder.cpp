@@ -249,10 +249,8 @@ BuildResult buildRoadmap(const ConfigurationChecker& checker, const RoadmapSetti
                          const ContentHash& scene_hash, const Progress& progress) {
   const GroupStateSpace space = GroupStateSpace::fromGroup(checker.robot(), checker.group());
   const std::size_t n = settings.vertices ? settings.vertices : defaultVertexCount(space.group);
-  if (n < 2)
-    throw InputError("--vertices: a roadmap needs at least 2 vertices, found " + std::to_string(n));
-  if (n > 0xffffffffULL)
-    throw InputError("--vertices: at most 4294967295 vertices, found " + std::to_string(n));
+  require(checkVertexCount(static_cast<double>(n), settings.allow_large), "vertices",
+          "set RoadmapSettings::allow_large to build it anyway");
   if (!(settings.resolution > 0.0) || !std::isfinite(settings.resolution))
     throw InputError("resolution: must be a positive number, found " +
                      std::to_string(settings.resolution));

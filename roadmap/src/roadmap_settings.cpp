@@ -21,4 +21,8 @@ std::size_t defaultVertexCount(std::string_view group) noexcept {
   return 1000;
 }
 
+SettingCheck checkVertexCount(double vertices, bool allow_large) {
+  return checkSize(vertices, {2, 2e5, 4294967295.0, "vertices"}, allow_large);
+}
+
 }  // namespace privmap::roadmap

@@ -77,8 +77,13 @@ std::vector<AllowedCollision> classifyPairs(const RobotModel& robot,
 
 }  // namespace
 
+SettingCheck checkSampleCount(double samples) {
+  return checkSize(samples, {10000, 1e8, 1e8, "samples"}, false);
+}
+
 std::vector<AllowedCollision> sampleAllowedCollisions(const RobotModel& robot,
                                                       const SelfCollisionSampling& settings) {
+  require(checkSampleCount(static_cast<double>(settings.samples)), "samples", {});
   const auto& spheres = robot.spheres();
   std::vector<LinkPair> pairs = candidatePairs(robot);
   const std::vector<bool> sampled = sampledVariables(robot);

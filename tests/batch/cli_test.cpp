@@ -2,55 +2,24 @@
 // stderr, a non-zero exit and nothing on stdout.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "../test_support.hpp"
+#include "command_runner.hpp"
 
 namespace privmap::batch {
 namespace {
 
 using nlohmann::json;
 
-struct CommandRun {
-  int status = -1;
-  std::string out, err;
-  std::vector<json> lines() const {
-    std::vector<json> v;
-    std::istringstream in(out);
-    for (std::string line; std::getline(in, line);) v.push_back(json::parse(line));
-    return v;
-  }
-};
-
-CommandRun privmap(const std::string& args) {
-  test::TempDir dir;
-  const auto err_file = dir / "stderr";
-  const std::string command = std::string(PRIVMAP_EXE) + " " + args + " 2>" + err_file.string();
-  CommandRun run;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  std::array<char, 4096> buffer{};
-  while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe))
-    run.out.append(buffer.data(), n);
-  run.status = WEXITSTATUS(::pclose(pipe));
-  std::ifstream err(err_file);
-  run.err.assign(std::istreambuf_iterator<char>(err), {});
-  return run;
-}
+using test::CommandRun;
+using test::expectCleanFailure;
+using test::privmap;
 
 std::string scene(const std::string& name) { return test::shippedScene(name).string(); }
-
-void expectCleanFailure(const CommandRun& run, const std::string& fragment) {
-  EXPECT_NE(run.status, 0);
-  EXPECT_TRUE(run.out.empty()) << run.out;
-  EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
-  EXPECT_NE(run.err.find(fragment), std::string::npos) << run.err;
-}
 
 TEST(Cli, InspectSceneListsGroupsRegionsAndCamera) {
   const CommandRun run = privmap("inspect scene --scene " + scene("navigation_9.yaml"));

@@ -218,7 +218,7 @@ TEST(Experiment, BadStructureNamesFileLineAndField) {
   expectError(dir, "name: t\nstudies: [\n", 3, {"malformed YAML"});
   expectError(dir, "- a\n- b\n", 1, {"(top level): expected a map"});
   expectError(dir, oneStudy() + "study: []\n", 6,
-              {"study: unknown field", "expected one of: name, defaults, studies"});
+              {"study: unknown field", "expected one of: name, allow_large, defaults, studies"});
   expectError(dir, "name: t\ndefaults:\n  querries: 5\n" + oneStudy().substr(8), 3,
               {"defaults.querries: unknown field", "weights, queries, seed, roadmap, labels"});
   expectError(dir, oneStudy("    sceen: x.yaml\n"), 6,
@@ -287,9 +287,9 @@ TEST(Experiment, BadValuesAreRefused) {
   expectError(dir, oneStudy("    labels: {rays: 0}\n"), 6,
               {"studies[0].labels.rays: must be at least 1, found 0"});
   expectError(dir, oneStudy("    labels: {resolution: -1}\n"), 6,
-              {"studies[0].labels.resolution: must be greater than 0, found -1"});
+              {"studies[0].labels.resolution: must be a finite number greater than 0, found -1"});
   expectError(dir, oneStudy("    labels: {resolution: 0}\n"), 6,
-              {"studies[0].labels.resolution: must be greater than 0"});
+              {"studies[0].labels.resolution: must be a finite number greater than 0"});
   expectError(dir, oneStudy("    labels: {model: cone}\n"), 6,
               {"studies[0].labels.model: unknown model 'cone' (expected rays or analytic)"});
   expectError(dir, oneStudy("    labels: {occlusion: maybe}\n"), 6,

@@ -12,11 +12,6 @@
 
 namespace privmap::test {
 
-inline std::string readAll(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
 /// Labels of the tiny scene's arm roadmap, written through `privmap label` (as a function).
 struct LabelledTiny {
   TempDir dir;

@@ -223,8 +223,16 @@ TEST(ParallelBuilder, SameSeedSameGraphForOneAndTwoThreads) {
 TEST(ParallelBuilder, RejectsBadSettings) {
   const auto checker = test::twoLinkChecker("arm");
   test::expectInputError([&] { build(checker, 1, BuilderKind::Parallel); },
-                         {"--vertices", "at least 2", "1"});
+                         {"vertices: must be at least 2, found 1"});
   RoadmapSettings s;
+  s.vertices = 200001;  // over the default limit: refused before any work
+  test::expectInputError(
+      [&] { buildRoadmap(checker, s, kHash); },
+      {"vertices: 200001 vertices is more than the default limit of 200000", "allow_large"});
+  s.vertices = 5000000000;  // more than 32-bit vertex ids, even when large work is allowed
+  s.allow_large = true;
+  test::expectInputError([&] { buildRoadmap(checker, s, kHash); }, {"at most 4294967295"});
+  s.allow_large = false;
   s.vertices = 10;
   s.resolution = 0.0;
   test::expectInputError([&] { buildRoadmap(checker, s, kHash); }, {"resolution"});

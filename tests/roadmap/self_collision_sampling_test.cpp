@@ -17,7 +17,7 @@ std::string reasonFor(const std::vector<AllowedCollision>& list, const RobotMode
 
 TEST(SelfCollisionSampling, FindsAdjacentPairsAndKeepsPairsThatCanCollide) {
   const RobotModel robot = RobotModel::load(test::testData() / "two_link.yaml");
-  const auto list = sampleAllowedCollisions(robot, {2000, 3, 0.99});
+  const auto list = sampleAllowedCollisions(robot, {10000, 3, 0.99});
   EXPECT_EQ(reasonFor(list, robot, "base", "upper"), "adjacent");
   EXPECT_EQ(reasonFor(list, robot, "upper", "lower"), "adjacent");
   // The folded elbow brings the lower link onto the base: that pair must stay tested.
@@ -26,8 +26,8 @@ TEST(SelfCollisionSampling, FindsAdjacentPairsAndKeepsPairsThatCanCollide) {
 
 TEST(SelfCollisionSampling, SameSeedSameList) {
   const RobotModel robot = RobotModel::load(test::sourceDir() / "scenes/robots/fetch.yaml", false);
-  const auto a = sampleAllowedCollisions(robot, {500, 9, 0.99});
-  const auto b = sampleAllowedCollisions(robot, {500, 9, 0.99});
+  const auto a = sampleAllowedCollisions(robot, {10000, 9, 0.99});
+  const auto b = sampleAllowedCollisions(robot, {10000, 9, 0.99});
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a[i].link_a, b[i].link_a);

@@ -5,13 +5,16 @@
 #include <sstream>
 
 #include "privmap/cli/commands.hpp"
+#include "privmap/cli/option_checks.hpp"
 #include "privmap/foundation/atomic_file.hpp"
+#include "privmap/foundation/output_path.hpp"
 
 namespace privmap::batch {
 
 std::size_t writeAllowedCollisions(const std::filesystem::path& robot_description,
                                    const roadmap::SelfCollisionSampling& settings,
                                    const std::filesystem::path& output) {
+  requireSafeOutput("-o", output, {{"--robot", robot_description}});
   const roadmap::RobotModel robot = roadmap::RobotModel::load(robot_description, false);
   const auto allowed = roadmap::sampleAllowedCollisions(robot, settings);
   std::ostringstream yaml;
@@ -39,14 +42,19 @@ void addRobotCommand(CLI::App& app) {
   struct Args {
     std::string robot, output;
     roadmap::SelfCollisionSampling settings;
+    double samples = static_cast<double>(roadmap::SelfCollisionSampling{}.samples);
   };
   auto args = std::make_shared<Args>();
   acm->add_option("--robot", args->robot, "Robot description YAML")->required();
-  acm->add_option("--samples", args->settings.samples, "Random configurations")
+  acm->add_option("--samples", args->samples, "Random configurations (at least 10000)")
       ->capture_default_str();
-  acm->add_option("--seed", args->settings.seed, "Random seed")->capture_default_str();
+  acm->add_option("--seed", args->settings.seed, "Random seed")
+      ->check(wholeNumber())
+      ->capture_default_str();
   acm->add_option("-o,--output", args->output, "Output YAML")->required();
   acm->callback([args] {
+    require(roadmap::checkSampleCount(args->samples), "--samples", {});
+    args->settings.samples = static_cast<std::size_t>(args->samples);
     const std::size_t n = writeAllowedCollisions(args->robot, args->settings, args->output);
     std::cerr << "wrote " << n << " allowed pairs to " << args->output << '\n';
   });

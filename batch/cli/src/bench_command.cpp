@@ -15,7 +15,7 @@ void addBenchCommand(CLI::App& app) {
   bench->add_flag("--quick", options->quick, "Short runs (smoke test)");
   bench->add_option("--threads", options->threads, "Threads for the parallel measurements")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 1024));
   bench->callback([name, options] { runBenchmarks(*name, *options, std::cout); });
 }
 

@@ -7,6 +7,7 @@
 #include "privmap/cli/commands.hpp"
 #include "privmap/foundation/atomic_file.hpp"
 #include "privmap/foundation/input_error.hpp"
+#include "privmap/foundation/output_path.hpp"
 #include "privmap/foundation/text_format.hpp"
 #include "privmap/labels/label_settings.hpp"
 
@@ -158,6 +159,8 @@ void exportCommand(const ExportOptions& options) {
   if (options.format != "graphml" && options.format != "json")
     throw InputError("--format: unknown format '" + options.format +
                      "' (expected graphml or json)");
+  requireSafeOutput("-o", options.output,
+                    {{"--roadmap", options.roadmap}, {"--labels", options.labels}});
   const roadmap::Roadmap r = roadmap::loadRoadmap(options.roadmap);
   std::optional<LabelFile> labels;
   if (!options.labels.empty()) {

@@ -4,6 +4,7 @@
 #include "privmap/cli/commands.hpp"
 #include "privmap/cli/inspect.hpp"
 #include "privmap/cli/inspect_visibility.hpp"
+#include "privmap/cli/option_checks.hpp"
 #include "privmap/labels/label_settings.hpp"
 
 namespace privmap::batch {
@@ -14,6 +15,8 @@ struct InspectArgs {
   std::string scene, group, configs;
   std::string model = "rays", occlusion = "on";
   kernels::VisibilitySettings visibility;
+  double rays = kernels::kDefaultRayCount;
+  bool allow_large = false;
 };
 
 }  // namespace
@@ -49,10 +52,11 @@ void addInspectCommand(CLI::App& app) {
       ->add_option("--occlusion", args->occlusion, "Humans and obstacles hide what is behind them")
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
-  visibility->add_option("--rays", args->visibility.rays, "Rays in the bundle")
-      ->capture_default_str();
+  visibility->add_option("--rays", args->rays, "Rays in the bundle")->capture_default_str();
+  addAllowLargeFlag(*visibility, args->allow_large);
   visibility->callback([args] {
-    args->visibility = visibilitySettings(args->model, args->occlusion, args->visibility.rays);
+    args->visibility =
+        visibilitySettings(args->model, args->occlusion, args->rays, args->allow_large);
     inspectVisibility(args->scene, args->group, args->configs, args->visibility, std::cout);
   });
   fk->callback([args] { inspectFk(args->scene, args->group, args->configs, std::cout); });

@@ -19,6 +19,7 @@ void stopOnInterrupt() {
   action.sa_flags = SA_RESETHAND;  // the second Ctrl-C gets the default: the process ends
   sigemptyset(&action.sa_mask);
   sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);  // a scheduler's or kill's polite stop, the same way
 }
 
 bool interrupted() noexcept { return g_interrupted.load(std::memory_order_relaxed); }

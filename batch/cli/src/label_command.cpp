@@ -4,8 +4,10 @@
 #include <iostream>
 
 #include "privmap/cli/commands.hpp"
+#include "privmap/cli/option_checks.hpp"
 #include "privmap/cli/progress_bar.hpp"
 #include "privmap/foundation/input_error.hpp"
+#include "privmap/foundation/output_path.hpp"
 
 namespace privmap::batch {
 
@@ -16,12 +18,16 @@ std::string LabelSummary::line() const {
 }
 
 LabelSummary labelCommand(const LabelCommandOptions& options, std::ostream& out) {
-  if (options.output == options.roadmap || options.output == options.scene)
-    throw InputError("-o: " + options.output.string() +
-                     " is an input of this command; choose another output file");
+  requireSafeOutput("-o", options.output,
+                    {{"--scene", options.scene}, {"--roadmap", options.roadmap}});
   const scenes::LoadedScene scene = scenes::LoadedScene::load(options.scene);
   const roadmap::Roadmap r = roadmap::loadRoadmap(options.roadmap);
+  if (options.resolution) require(checkResolution(*options.resolution), "--resolution", {});
+  require(checkSegmentCount(r.graph, options.resolution.value_or(r.info.resolution),
+                            options.allow_large),
+          "--resolution", kCommandLineLiftHint);
   LabelSettings settings;
+  settings.allow_large = options.allow_large;
   settings.visibility = options.visibility;
   settings.resolution = options.resolution;
   settings.threads = options.threads;
@@ -42,7 +48,7 @@ void addLabelCommand(CLI::App& app) {
   struct Args {
     LabelCommandOptions options;
     std::string model = "rays", occlusion = "on";
-    std::size_t rays = kernels::kDefaultRayCount;
+    double rays = kernels::kDefaultRayCount;
     double resolution = 0.0;
   };
   auto args = std::make_shared<Args>();
@@ -58,12 +64,13 @@ void addLabelCommand(CLI::App& app) {
   cmd->add_option("--rays", args->rays, "Rays in the bundle")->capture_default_str();
   cmd->add_option("--resolution", args->resolution,
                   "Longest segment (default: the roadmap's motion-check resolution)");
-  cmd->add_option("--threads", args->options.threads, "Threads (0: all cores)")
-      ->capture_default_str();
+  addThreadsOption(*cmd, args->options.threads);
+  addAllowLargeFlag(*cmd, args->options.allow_large);
   cmd->add_flag("--quiet", args->options.quiet, "No progress bar");
   cmd->add_option("-o,--output", args->options.output, "Label file to write")->required();
   cmd->callback([args, cmd] {
-    args->options.visibility = visibilitySettings(args->model, args->occlusion, args->rays);
+    args->options.visibility =
+        visibilitySettings(args->model, args->occlusion, args->rays, args->options.allow_large);
     if (cmd->count("--resolution")) args->options.resolution = args->resolution;
     labelCommand(args->options, std::cout);
   });

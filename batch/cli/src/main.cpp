@@ -1,6 +1,8 @@
 // The privmap command line: one subcommand per file (commands.hpp), each parsing its options
-// and calling the library. Every failure becomes one line on stderr and a non-zero exit
-// status; Ctrl-C stops a long stage cleanly (no partial output) with status 130.
+// and calling the library. Every failure becomes one line on stderr, "privmap: error: …", and
+// an exit status: 1 for bad input or a failed stage, 2 for a usage error (an unknown option, a
+// missing or malformed value), 130 when Ctrl-C or SIGTERM stopped a long stage cleanly (no
+// partial output).
 
 #include <CLI/CLI.hpp>
 #include <iostream>
@@ -10,6 +12,22 @@
 #include "privmap/foundation/input_error.hpp"
 #include "privmap/foundation/progress.hpp"
 #include "privmap/kernels/embree_device.hpp"
+
+namespace {
+
+/// "unknown command 'x' (expected one of: inspect, roadmap, …)" when argv[1] names no
+/// subcommand; CLI11 itself would only say that a subcommand is required.
+std::string unknownCommand(const CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') return {};
+  std::string known;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+    if (sub->get_name() == argv[1]) return {};
+    known += (known.empty() ? "" : ", ") + sub->get_name();
+  }
+  return std::string("unknown command '") + argv[1] + "' (expected one of: " + known + ")";
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace privmap;
@@ -26,10 +44,19 @@ int main(int argc, char** argv) {
   batch::addRobotCommand(app);
   batch::addBenchCommand(app);
   batch::stopOnInterrupt();
+  if (const std::string unknown = unknownCommand(app, argc, argv); !unknown.empty()) {
+    std::cerr << "privmap: error: " << unknown << '\n';
+    return 2;
+  }
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "privmap: error: " << e.what() << " (see privmap --help)\n";
+    return 2;
   } catch (const Cancelled&) {
     std::cerr << "privmap: interrupted; nothing was written by the unfinished stage\n";
     return 130;

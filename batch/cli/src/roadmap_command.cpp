@@ -6,9 +6,11 @@
 #include <sstream>
 
 #include "privmap/cli/commands.hpp"
+#include "privmap/cli/option_checks.hpp"
 #include "privmap/cli/progress_bar.hpp"
 #include "privmap/foundation/atomic_file.hpp"
 #include "privmap/foundation/input_error.hpp"
+#include "privmap/foundation/output_path.hpp"
 #include "privmap/foundation/text_format.hpp"
 #include "privmap/scenes/loaded_scene.hpp"
 #include "privmap/scenes/scene_hash.hpp"
@@ -42,11 +44,12 @@ RoadmapSummary summarize(const roadmap::RoadmapGraph& graph) {
 }
 
 RoadmapSummary buildRoadmapCommand(const RoadmapCommandOptions& options, std::ostream& out) {
+  requireSafeOutput("-o", options.output, {{"--scene", options.scene}});
   roadmap::RoadmapSettings settings;
+  settings.allow_large = options.allow_large;
   if (options.vertices) {
-    if (*options.vertices < 2)
-      throw InputError("--vertices: a roadmap needs at least 2 vertices, found " +
-                       std::to_string(*options.vertices));
+    require(roadmap::checkVertexCount(static_cast<double>(*options.vertices), options.allow_large),
+            "--vertices", kCommandLineLiftHint);
     settings.vertices = *options.vertices;
   }
   settings.seed = options.seed;
@@ -73,22 +76,28 @@ void addRoadmapCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("roadmap", "Build a PRM* roadmap of a group in a scene");
   struct Args {
     RoadmapCommandOptions options;
-    std::size_t vertices = 0;
+    double vertices = 0;  // checked as a number, so "-5" and "1e12" get the same clear words
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("--scene", args->options.scene, "Scene YAML")->required();
   cmd->add_option("--group", args->options.group, "Planning group")->required();
   cmd->add_option("--vertices", args->vertices, "Milestones (default: per group, see README)");
-  cmd->add_option("--seed", args->options.seed, "Random seed")->capture_default_str();
+  cmd->add_option("--seed", args->options.seed, "Random seed")
+      ->check(wholeNumber())
+      ->capture_default_str();
   cmd->add_option("--builder", args->options.builder, "parallel (TBB) or ompl (PRMstar)")
       ->check(CLI::IsMember({"parallel", "ompl"}))
       ->capture_default_str();
-  cmd->add_option("--threads", args->options.threads, "Threads (0: all cores)")
-      ->capture_default_str();
+  addThreadsOption(*cmd, args->options.threads);
+  addAllowLargeFlag(*cmd, args->options.allow_large);
   cmd->add_flag("--quiet", args->options.quiet, "No progress bar");
   cmd->add_option("-o,--output", args->options.output, "Roadmap file to write")->required();
   cmd->callback([args, cmd] {
-    if (cmd->count("--vertices")) args->options.vertices = args->vertices;
+    if (cmd->count("--vertices")) {
+      require(roadmap::checkVertexCount(args->vertices, args->options.allow_large), "--vertices",
+              kCommandLineLiftHint);
+      args->options.vertices = static_cast<std::size_t>(args->vertices);
+    }
     buildRoadmapCommand(args->options, std::cout);
   });
 }

@@ -5,6 +5,7 @@
 
 #include "privmap/cli/commands.hpp"
 #include "privmap/cli/interrupt.hpp"
+#include "privmap/cli/option_checks.hpp"
 
 namespace privmap::batch {
 
@@ -16,7 +17,7 @@ void addRunCommand(CLI::App& app, const std::string& command_line) {
   options->cancelled = interrupted;
   cmd->add_option("experiment", options->experiment, "Experiment YAML")->required();
   cmd->add_option("-o,--output", options->output, "Output folder (default: out/<experiment name>)");
-  cmd->add_option("--threads", options->threads, "Threads (0: all cores)")->capture_default_str();
+  addThreadsOption(*cmd, options->threads);
   cmd->add_flag("!--no-plots", options->plots, "Do not draw figures");
   cmd->callback([options] { runExperiment(*options, std::cout, std::cerr); });
 }

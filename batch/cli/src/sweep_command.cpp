@@ -7,7 +7,9 @@
 #include <nlohmann/json.hpp>
 
 #include "privmap/cli/commands.hpp"
+#include "privmap/cli/option_checks.hpp"
 #include "privmap/cli/progress_bar.hpp"
+#include "privmap/foundation/output_path.hpp"
 #include "privmap/labels/privacy_cost.hpp"
 
 namespace privmap::batch {
@@ -40,6 +42,9 @@ std::string SweepSummaryLine::line() const {
 
 SweepSummaryLine sweepCommand(const SweepOptions& options, std::ostream& out) {
   requireValidSweepSettings(options);
+  requireSafeOutput(
+      "-o", options.output,
+      {{"--scene", options.scene}, {"--roadmap", options.roadmap}, {"--labels", options.labels}});
   const SweepInputNames names{options.scene.string(), options.roadmap.string(),
                               options.labels.string()};
   const scenes::LoadedScene scene = scenes::LoadedScene::load(options.scene);
@@ -74,6 +79,7 @@ void addSweepCommand(CLI::App& app, const std::string& command_line) {
   struct Args {
     SweepOptions options;
     std::string weights = formatPrivacyWeights(paperWeights());
+    double queries = 100;  // checked as a number, so "-5" and "1e12" get the same clear words
   };
   auto args = std::make_shared<Args>();
   args->options.command = command_line;
@@ -82,17 +88,21 @@ void addSweepCommand(CLI::App& app, const std::string& command_line) {
   cmd->add_option("--labels", args->options.labels, "Label file of the roadmap")->required();
   cmd->add_option("--weights", args->weights, "Privacy weights, |w| >= 1, comma-separated")
       ->capture_default_str();
-  cmd->add_option("--queries", args->options.queries, "Random start/goal pairs")
+  cmd->add_option("--queries", args->queries, "Random start/goal pairs")->capture_default_str();
+  cmd->add_option("--seed", args->options.seed, "Seed of the queries")
+      ->check(wholeNumber())
       ->capture_default_str();
-  cmd->add_option("--seed", args->options.seed, "Seed of the queries")->capture_default_str();
   cmd->add_flag("--query-vertices", args->options.query_vertices,
                 "Start and goal among roadmap vertices (no connection edges)");
   cmd->add_flag("--save-paths", args->options.save_paths, "Also write paths.jsonl");
-  cmd->add_option("--threads", args->options.threads, "Threads (0: all cores)")
-      ->capture_default_str();
+  addThreadsOption(*cmd, args->options.threads);
+  addAllowLargeFlag(*cmd, args->options.allow_large);
   cmd->add_option("-o,--output", args->options.output, "Output folder")->required();
   cmd->callback([args] {
     args->options.weights = parsePrivacyWeights(args->weights, "--weights");
+    require(checkQueryCount(args->queries, args->options.allow_large), "--queries",
+            kCommandLineLiftHint);
+    args->options.queries = static_cast<std::size_t>(args->queries);
     sweepCommand(args->options, std::cout);
   });
 }

@@ -3,11 +3,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <charconv>
 #include <map>
 #include <optional>
 #include <string>
-#include <system_error>
 #include <utility>
 #include <vector>
 
@@ -15,7 +13,9 @@
 #include "privmap/foundation/yaml_input.hpp"
 #include "privmap/labels/label_settings.hpp"
 #include "privmap/labels/privacy_cost.hpp"
+#include "privmap/roadmap/roadmap_settings.hpp"
 #include "privmap/scenes/crowd.hpp"
+#include "privmap/sweep/sweep_stage.hpp"
 
 namespace privmap::batch {
 
@@ -32,12 +32,6 @@ std::string paperWeightItems() {
 }
 
 using yaml::YamlNode;
-
-std::string shortest(double v) {
-  char buffer[64];
-  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return ec == std::errc() ? std::string(buffer, end) : std::string("?");
-}
 
 /// A name that becomes a folder: [A-Za-z0-9_-]+.
 std::string readName(const YamlNode& node) {
@@ -60,6 +54,20 @@ std::size_t readCount(const YamlNode& node, long long minimum) {
   return static_cast<std::size_t>(v);
 }
 
+/// Fails at `node` with the problem, saying how to lift a size limit when that would help.
+void failOn(const YamlNode& node, const SettingCheck& problem) {
+  if (!problem) return;
+  node.fail(problem->message +
+            (problem->liftable ? "; " + std::string(kExperimentLiftHint) : std::string()));
+}
+
+/// A work size, checked as the command line checks it (`allow_large` lifts the default limit).
+std::size_t readSize(const YamlNode& node, SettingCheck (*check)(double, bool), bool allow_large) {
+  const double value = node.asDouble();
+  failOn(node, check(value, allow_large));
+  return static_cast<std::size_t>(value);
+}
+
 std::uint64_t readSeed(const YamlNode& node) {
   const long long v = node.asInteger();
   if (v < 0) node.fail("must not be negative, found " + std::to_string(v));
@@ -77,10 +85,11 @@ bool readSwitch(const YamlNode& node) {
   }
 }
 
-std::vector<double> readWeights(const YamlNode& node) {
+std::vector<double> readWeights(const YamlNode& node, bool allow_large) {
   const std::vector<YamlNode> items = node.items();
   if (items.empty())
     node.fail("list at least one privacy weight, e.g. [" + paperWeightItems() + "]");
+  failOn(node, checkWeightCount(static_cast<double>(items.size()), allow_large));
   std::vector<double> weights;
   for (const YamlNode& item : items) {
     const double w = item.asDouble();
@@ -93,19 +102,20 @@ std::vector<double> readWeights(const YamlNode& node) {
       item.fail(message.rfind(prefix, 0) == 0 ? message.substr(prefix.size()) : message);
     }
     if (std::find(weights.begin(), weights.end(), w) != weights.end())
-      item.fail("privacy weight " + shortest(w) + " is listed twice");
+      item.fail("privacy weight " + shortestText(w) + " is listed twice");
     weights.push_back(w);
   }
   return weights;
 }
 
-void readRoadmap(const YamlNode& node, StudyRoadmap& roadmap) {
+void readRoadmap(const YamlNode& node, StudyRoadmap& roadmap, bool allow_large) {
   node.allowOnly({"vertices", "seed"});
-  if (const auto vertices = node.optional("vertices")) roadmap.vertices = readCount(*vertices, 2);
+  if (const auto vertices = node.optional("vertices"))
+    roadmap.vertices = readSize(*vertices, roadmap::checkVertexCount, allow_large);
   if (const auto seed = node.optional("seed")) roadmap.seed = readSeed(*seed);
 }
 
-void readLabels(const YamlNode& node, StudyLabels& labels) {
+void readLabels(const YamlNode& node, StudyLabels& labels, bool allow_large) {
   node.allowOnly({"model", "occlusion", "rays", "resolution"});
   if (const auto model = node.optional("model")) {
     const std::string m = model->asString();
@@ -115,22 +125,26 @@ void readLabels(const YamlNode& node, StudyLabels& labels) {
   }
   if (const auto occlusion = node.optional("occlusion"))
     labels.visibility.occlusion = readSwitch(*occlusion);
-  if (const auto rays = node.optional("rays")) labels.visibility.rays = readCount(*rays, 1);
+  if (const auto rays = node.optional("rays"))
+    labels.visibility.rays = readSize(*rays, checkRayCount, allow_large);
   if (const auto resolution = node.optional("resolution")) {
     const double r = resolution->asDouble();
-    if (!(r > 0.0)) resolution->fail("must be greater than 0, found " + shortest(r));
+    failOn(*resolution, checkResolution(r));
     labels.resolution = r;
   }
 }
 
 /// The fields `defaults` and a study share; each one given replaces (roadmap and labels:
 /// merges over) what `study` holds.
-void readSettings(const YamlNode& node, Study& study) {
-  if (const auto weights = node.optional("weights")) study.weights = readWeights(*weights);
-  if (const auto queries = node.optional("queries")) study.queries = readCount(*queries, 1);
+void readSettings(const YamlNode& node, Study& study, bool allow_large) {
+  if (const auto weights = node.optional("weights"))
+    study.weights = readWeights(*weights, allow_large);
+  if (const auto queries = node.optional("queries"))
+    study.queries = readSize(*queries, checkQueryCount, allow_large);
   if (const auto seed = node.optional("seed")) study.seed = readSeed(*seed);
-  if (const auto roadmap = node.optional("roadmap")) readRoadmap(*roadmap, study.roadmap);
-  if (const auto labels = node.optional("labels")) readLabels(*labels, study.labels);
+  if (const auto roadmap = node.optional("roadmap"))
+    readRoadmap(*roadmap, study.roadmap, allow_large);
+  if (const auto labels = node.optional("labels")) readLabels(*labels, study.labels, allow_large);
 }
 
 /// The scene file's top level, for the few fields checked here; nullopt when it does not parse
@@ -231,7 +245,7 @@ void checkCrowdLabels(const YamlNode& node, Study& study) {
   study.labels.visibility.occlusion = true;
 }
 
-Study readStudy(const YamlNode& node, const Study& defaults, std::size_t line) {
+Study readStudy(const YamlNode& node, const Study& defaults, std::size_t line, bool allow_large) {
   node.allowOnly({"name", "title", "scene", "group", "weights", "queries", "seed", "roadmap",
                   "labels", "crowd"});
   Study study = defaults;
@@ -250,7 +264,7 @@ Study readStudy(const YamlNode& node, const Study& defaults, std::size_t line) {
   study.group = group.asString();
   checkGroup(group, study, scene_root);
 
-  readSettings(node, study);
+  readSettings(node, study, allow_large);
   if (const auto crowd = node.optional("crowd")) {
     if (scene_root && scene_root->has("crowd"))
       crowd->fail("study '" + study.name + "': the scene " + study.scene.filename().string() +
@@ -281,15 +295,17 @@ std::vector<std::size_t> studyLines(const std::filesystem::path& file, std::size
 
 Experiment loadExperiment(const std::filesystem::path& file) {
   const YamlNode root = YamlNode::loadFile(file);
-  root.allowOnly({"name", "defaults", "studies"});
+  root.allowOnly({"name", "allow_large", "defaults", "studies"});
   Experiment experiment;
   experiment.file = file;
   experiment.name = readName(root["name"]);
+  if (const auto allow_large = root.optional("allow_large"))
+    experiment.allow_large = readSwitch(*allow_large);
 
   Study defaults;
   if (const auto node = root.optional("defaults")) {
     node->allowOnly({"weights", "queries", "seed", "roadmap", "labels"});
-    readSettings(*node, defaults);
+    readSettings(*node, defaults, experiment.allow_large);
   }
 
   const YamlNode studies = root["studies"];
@@ -298,7 +314,7 @@ Experiment loadExperiment(const std::filesystem::path& file) {
   const std::vector<std::size_t> lines = studyLines(file, items.size());
   std::map<std::string, std::size_t> index;
   for (std::size_t i = 0; i < items.size(); ++i) {
-    Study study = readStudy(items[i], defaults, lines[i]);
+    Study study = readStudy(items[i], defaults, lines[i], experiment.allow_large);
     const auto [it, fresh] = index.emplace(study.name, i);
     if (!fresh) {
       const Study& first = experiment.studies[it->second];

@@ -1,10 +1,12 @@
 #include "privmap/experiment/python_scripts.hpp"
 
 #include <fcntl.h>
-#include <spawn.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <csignal>
 #include <cstdlib>
 #include <mutex>
 
@@ -14,24 +16,34 @@ namespace privmap::batch {
 
 namespace {
 
+/// Opens /dev/null onto `fd` in a forked child (async-signal-safe calls only).
+void silence(int fd) {
+  const int null = ::open("/dev/null", O_WRONLY);
+  if (null >= 0) ::dup2(null, fd);
+}
+
 /// Runs argv[0] with argv, stdout to /dev/null when quiet_stdout (and stderr with quiet_all).
+/// The child dies with the thread that waits for it (PR_SET_PDEATHSIG), so a killed run never
+/// leaves plot processes running: the thread blocks in waitpid until the child ends, so the
+/// signal can only come from the whole process ending.
 int spawnAndWait(const std::vector<std::string>& argv, bool quiet_stdout, bool quiet_all) {
   std::vector<char*> args;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  if (quiet_stdout || quiet_all)
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  if (quiet_all)
-    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
-  pid_t pid = 0;
-  const int started = ::posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (started != 0) return 127;
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0) {
+  const pid_t parent = ::getpid();
+  const pid_t pid = ::fork();
+  if (pid < 0) return 127;
+  if (pid == 0) {
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) ::_exit(127);  // the parent ended before the line above
+    if (quiet_stdout || quiet_all) silence(STDOUT_FILENO);
+    if (quiet_all) silence(STDERR_FILENO);
+    ::execve(args[0], args.data(), environ);
+    ::_exit(127);
   }
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return 128;
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128;
 }
 

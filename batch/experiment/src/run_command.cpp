@@ -10,7 +10,9 @@
 #include "privmap/experiment/run_manifest.hpp"
 #include "privmap/experiment/run_report.hpp"
 #include "privmap/foundation/atomic_file.hpp"
+#include "privmap/foundation/folder_lock.hpp"
 #include "privmap/foundation/input_error.hpp"
+#include "privmap/foundation/output_path.hpp"
 #include "privmap/foundation/stopwatch.hpp"
 #include "privmap/foundation/text_format.hpp"
 #include "privmap/foundation/thread_arena.hpp"
@@ -40,27 +42,51 @@ std::string recordedExperiment(const fs::path& file) {
   return record["experiment_name"].get<std::string>();
 }
 
-/// The output folder is ours: empty, new, or holding a run of this experiment (finished, with
-/// run.json, or interrupted, with the marker only). Claims it by writing the marker.
-void claimOutputFolder(const fs::path& folder, const std::string& experiment) {
+/// Removes what a killed run left half-written in its own folder: the hidden temporary files
+/// of atomic writes (".<name>.XXXXXX") and of study links. (Temporary sweep folders are
+/// OutputFolder's to clean.) Only called while holding the run folder's lock.
+void removeAbandonedTemporaries(const fs::path& root) {
   std::error_code ec;
-  if (fs::exists(folder, ec)) {
-    if (!fs::is_directory(folder, ec))
-      throw InputError(folder.string() + ": exists and is not a folder");
-    if (!fs::is_empty(folder, ec)) {
-      std::string owner = recordedExperiment(folder / "run.json");
-      if (owner.empty()) owner = recordedExperiment(folder / kRunMarker);
-      if (owner.empty())
-        throw InputError(folder.string() +
-                         ": exists and is not a privmap run folder (no run.json); choose "
-                         "another -o");
-      if (owner != experiment)
-        throw InputError(folder.string() + ": holds the run of experiment '" + owner + "', not '" +
-                         experiment + "'; choose another -o");
-    }
+  std::vector<fs::path> stale;
+  for (auto it = fs::recursive_directory_iterator(root, ec); !ec && it != decltype(it)(); ++it) {
+    const std::string name = it->path().filename().string();
+    const bool hidden_temporary = name.size() > 8 && name[0] == '.' && name != kRunMarker &&
+                                  (name[name.size() - 7] == '.' || name.ends_with(".link")) &&
+                                  !it->is_directory(ec);
+    if (hidden_temporary) stale.push_back(it->path());
+    if (it->is_directory(ec) && name.find(".partial-") != std::string::npos)
+      it.disable_recursion_pending();
   }
+  for (const fs::path& p : stale) fs::remove(p, ec);
+}
+
+/// The output folder is ours: empty, new, or holding a run of this experiment (finished, with
+/// run.json, or interrupted, with the marker only), and no other run is writing into it.
+/// Claims it by locking it (for as long as the returned lock lives) and writing the marker.
+FolderLock claimOutputFolder(const fs::path& folder, const std::string& experiment) {
+  std::error_code ec;
+  if (fs::exists(folder, ec) && !fs::is_directory(folder, ec))
+    throw InputError(folder.string() + ": exists and is not a folder");
   fs::create_directories(folder);
+  std::optional<FolderLock> lock = FolderLock::tryExclusive(folder);
+  if (!lock)
+    throw InputError(folder.string() +
+                     ": another privmap run is writing into this folder; wait for it to finish "
+                     "or choose another -o");
+  if (!fs::is_empty(folder, ec)) {
+    std::string owner = recordedExperiment(folder / "run.json");
+    if (owner.empty()) owner = recordedExperiment(folder / kRunMarker);
+    if (owner.empty())
+      throw InputError(folder.string() +
+                       ": exists and is not a privmap run folder (no run.json); choose "
+                       "another -o");
+    if (owner != experiment)
+      throw InputError(folder.string() + ": holds the run of experiment '" + owner + "', not '" +
+                       experiment + "'; choose another -o");
+  }
+  removeAbandonedTemporaries(folder);
   writeFileAtomically(folder / kRunMarker, json{{"experiment_name", experiment}}.dump() + "\n");
+  return std::move(*lock);
 }
 
 /// Runs a stage and records its wall time under `name`.
@@ -77,7 +103,8 @@ RunSummary runExperiment(const RunOptions& options, std::ostream& out, std::ostr
   const auto start = Clock::now();
   Experiment experiment = loadExperiment(options.experiment);
   fs::path root = options.output.empty() ? fs::path("out") / experiment.name : options.output;
-  claimOutputFolder(root, experiment.name);
+  requireSafeOutput("-o", root, {{"experiment", options.experiment}});
+  const FolderLock claim = claimOutputFolder(root, experiment.name);
   for (const char* sub :
        {"cache/roadmaps", "cache/labels", "cache/sweeps", "cache/crowds", "studies", "figures"})
     fs::create_directories(root / sub);

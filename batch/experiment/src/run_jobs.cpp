@@ -89,6 +89,7 @@ void runJob(LabelJob& job, StageContext& log) {
   settings.visibility = job.visibility;
   settings.resolution = job.resolution;
   settings.threads = r.settings.threads;
+  settings.allow_large = job.allow_large;
   const LabelResult result = computeLabels(scene, *r.roadmap, settings, log.progress,
                                            scene.scene.file.string(), r.file.string());
   const std::string bytes = serializeLabels(result.info, result.labels);

@@ -24,6 +24,12 @@ void linkStudy(const fs::path& root, const std::string& name, const fs::path& fo
   fs::rename(temp, link);
 }
 
+/// "<experiment file>:<line>: study '<name>': <field>", for a problem found while planning.
+std::string studyField(const RunState& st, const Study& s, const std::string& field) {
+  return st.experiment.file.string() + ":" + std::to_string(s.line) + ": study '" + s.name +
+         "': " + field;
+}
+
 /// Runs the jobs concurrently as TBB tasks (they share the pool with their own inner loops).
 template <class Jobs, class Run>
 void runAll(Jobs& jobs, Run&& run) {
@@ -59,6 +65,7 @@ void runRoadmapStage(RunState& st) {
     settings.vertices = s.roadmap.vertices.value_or(roadmap::defaultVertexCount(s.group));
     settings.seed = s.roadmap.seed;
     settings.threads = st.options.threads;
+    settings.allow_large = st.experiment.allow_large;
     Hasher h;
     h.string("privmap run roadmap v1").hash(scenes::validityHash(scene.loaded.scene, s.group));
     h.string(s.group).u64(settings.vertices).u64(settings.seed);
@@ -90,6 +97,8 @@ void runLabelStage(RunState& st) {
     }
     const RoadmapJob& r = *st.study_roadmap[i];
     const double resolution = s.labels.resolution.value_or(r.settings.resolution);
+    require(checkSegmentCount(r.roadmap->graph, resolution, st.experiment.allow_large),
+            studyField(st, s, "labels.resolution"), kExperimentLiftHint);
     Hasher h;
     h.string("privmap run labels v1").hash(r.checksum);
     h.hash(scenes::visibilityHash(r.scene->loaded.scene, s.labels.visibility)).f64(resolution);
@@ -100,6 +109,7 @@ void runLabelStage(RunState& st) {
       job.roadmap = &r;
       job.visibility = s.labels.visibility;
       job.resolution = s.labels.resolution;
+      job.allow_large = st.experiment.allow_large;
       job.key = key;
       job.file = st.root / "cache/labels" /
                  (r.scene->stem + "_" + r.group + "_" +
@@ -146,6 +156,7 @@ void runStudyStage(RunState& st) {
     o.queries = s.queries;
     o.seed = s.seed;
     o.threads = st.options.threads;
+    o.allow_large = st.experiment.allow_large;
     o.command = command;
     job.key = sweepInputsHash(st.scenes.at(s.scene).file_hash, job.labels->roadmap->checksum,
                               job.labels->checksum, o);

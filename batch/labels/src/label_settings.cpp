@@ -1,5 +1,7 @@
 #include "privmap/labels/label_settings.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "privmap/foundation/input_error.hpp"
@@ -16,8 +18,35 @@ const char* visibilityModelName(kernels::VisibilityModel model) noexcept {
   return model == kernels::VisibilityModel::Rays ? "rays" : "analytic";
 }
 
+SettingCheck checkRayCount(double rays, bool allow_large) {
+  return checkSize(rays, {1, 16384, 4194304, "rays"}, allow_large);
+}
+
+SettingCheck checkResolution(double resolution) {
+  if (std::isfinite(resolution) && resolution > 0.0) return std::nullopt;
+  return SettingProblem{"must be a finite number greater than 0, found " +
+                        shortestText(resolution)};
+}
+
+SettingCheck checkSegmentCount(const roadmap::RoadmapGraph& graph, double resolution,
+                               bool allow_large) {
+  if (auto bad = checkResolution(resolution)) return bad;
+  double total = 0.0, longest = 0.0;
+  for (std::size_t e = 0; e < graph.edgeCount(); ++e) {
+    const double n = std::ceil(graph.length(e) / resolution);
+    total += n;
+    longest = std::max(longest, n);
+  }
+  const std::string at = "at resolution " + shortestText(resolution);
+  if (longest > 4294967295.0)
+    return SettingProblem{at + " one edge alone has " + shortestText(longest) +
+                          " segments, more than a label can count (4294967295)"};
+  return checkSize(total, {0, 2e8, 1e13, "segments"}, allow_large, at);
+}
+
 kernels::VisibilitySettings visibilitySettings(const std::string& model,
-                                               const std::string& occlusion, std::size_t rays) {
+                                               const std::string& occlusion, double rays,
+                                               bool allow_large) {
   kernels::VisibilitySettings s;
   const auto parsed = parseVisibilityModel(model);
   if (!parsed)
@@ -26,8 +55,8 @@ kernels::VisibilitySettings visibilitySettings(const std::string& model,
   if (occlusion != "on" && occlusion != "off")
     throw InputError("--occlusion: expected on or off, found '" + occlusion + "'");
   s.occlusion = occlusion == "on";
-  if (rays == 0) throw InputError("--rays: the bundle needs at least 1 ray");
-  s.rays = rays;
+  require(checkRayCount(rays, allow_large), "--rays", kCommandLineLiftHint);
+  s.rays = static_cast<std::size_t>(rays);
   return s;
 }
 

@@ -22,8 +22,11 @@ LabelResult computeLabels(const scenes::LoadedScene& scene, const roadmap::Roadm
   roadmap::requireRoadmapMatches(roadmap, roadmap_label, scenes::validityHash(scene.scene, group),
                                  scene_label, group);
   const double resolution = settings.resolution.value_or(roadmap.info.resolution);
-  if (!(resolution > 0.0))
-    throw InputError("--resolution: must be positive, found " + std::to_string(resolution));
+  constexpr std::string_view lift = "set LabelSettings::allow_large to label it anyway";
+  if (settings.visibility.model == kernels::VisibilityModel::Rays)
+    require(checkRayCount(static_cast<double>(settings.visibility.rays), settings.allow_large),
+            "rays", lift);
+  require(checkSegmentCount(roadmap.graph, resolution, settings.allow_large), "resolution", lift);
 
   const roadmap::ConfigurationChecker checker = scene.checker(group);
   const kernels::VisibilityKernel kernel =

@@ -2,6 +2,7 @@
 
 #include <cassert>
 #include <charconv>
+#include <cmath>
 #include <cstddef>
 #include <system_error>
 
@@ -20,8 +21,11 @@ std::string shortest(double w) {
   return ec == std::errc() ? std::string(buffer, end) : std::string("?");
 }
 
-[[noreturn]] void rejectWeight(const std::string& field, std::string_view text, bool finite) {
-  const char* why = finite ? "|w| must be at least 1 " : "it must be finite, with |w| at least 1 ";
+[[noreturn]] void rejectWeight(const std::string& field, double w, std::string_view text) {
+  const char* why = !std::isfinite(w)   ? "it must be finite, with |w| at least 1 "
+                    : std::abs(w) < 1.0 ? "|w| must be at least 1 "
+                                        : "|w| must be at most 1e6, beyond which no path ranks "
+                                          "differently (docs/limits.md) ";
   throw InputError(field + ": privacy weight " + std::string(text) + " is not allowed: " + why +
                    std::string(kRule));
 }
@@ -60,7 +64,7 @@ std::string formatPrivacyWeights(std::span<const double> weights) {
 }
 
 void requireValidPrivacyWeight(double w, const std::string& field) {
-  if (!isValidPrivacyWeight(w)) rejectWeight(field, shortest(w), std::isfinite(w));
+  if (!isValidPrivacyWeight(w)) rejectWeight(field, w, shortest(w));
 }
 
 void privacyCosts(double w, std::span<const double> lengths, std::span<const double> violations,
@@ -105,7 +109,7 @@ std::vector<double> parsePrivacyWeights(std::string_view list, const std::string
       throw InputError(field + ": weight " + quoted + " is out of range");
     if (ec != std::errc() || end != digits.data() + digits.size())
       throw InputError(field + ": " + quoted + " is not a number (" + listHint() + ")");
-    if (!isValidPrivacyWeight(w)) rejectWeight(field, quoted, std::isfinite(w));
+    if (!isValidPrivacyWeight(w)) rejectWeight(field, w, quoted);
     for (std::size_t k = 0; k < weights.size(); ++k)
       if (weights[k] == w)
         throw InputError(field + ": weight " + quoted + " is repeated (item " +

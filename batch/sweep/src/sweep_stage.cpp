@@ -10,10 +10,20 @@
 
 namespace privmap::batch {
 
-void requireValidSweepSettings(const SweepSettings& settings) {
-  if (settings.weights.empty()) throw InputError("--weights: at least one weight is needed");
+SettingCheck checkQueryCount(double queries, bool allow_large) {
+  return checkSize(queries, {1, 1e5, 1e8, "queries"}, allow_large);
+}
+
+SettingCheck checkWeightCount(double weights, bool allow_large) {
+  return checkSize(weights, {1, 1e4, 1e6, "weights"}, allow_large);
+}
+
+void requireValidSweepSettings(const SweepSettings& settings, std::string_view lift_hint) {
+  require(checkWeightCount(static_cast<double>(settings.weights.size()), settings.allow_large),
+          "--weights", lift_hint);
   for (const double w : settings.weights) requireValidPrivacyWeight(w, "--weights");
-  if (settings.queries == 0) throw InputError("--queries: at least one query is needed");
+  require(checkQueryCount(static_cast<double>(settings.queries), settings.allow_large), "--queries",
+          lift_hint);
 }
 
 void requireSweepInputsMatch(const scenes::LoadedScene& scene, const roadmap::Roadmap& roadmap,

@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 
+#include "privmap/foundation/setting_check.hpp"
 #include "privmap/roadmap/motion_validation.hpp"
 
 namespace privmap::roadmap {
@@ -26,7 +27,13 @@ struct RoadmapSettings {
   BuilderKind builder = BuilderKind::Parallel;
   std::size_t threads = 0;  ///< 0 = every hardware thread; never changes the result
   double resolution = kDefaultMotionResolution;  ///< motion-check spacing, roadmap metric
+  bool allow_large = false;  ///< lift the default vertex limit (checkVertexCount)
 };
+
+/// Vertices: 2 to 200000 by default (about 4 million edges and a few minutes on 2 cores; the
+/// largest roadmap the benchmarks build has 64000), at most 4294967295 with allow_large (the
+/// roadmap file's vertex ids are 32-bit).
+SettingCheck checkVertexCount(double vertices, bool allow_large);
 
 /// Vertices for a group when none are asked for. In the shipped scenes 100 random valid
 /// start/goal pairs all connect from about 300 (arm_torso) and 200 (base_head) vertices on;

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "privmap/foundation/setting_check.hpp"
 #include "privmap/roadmap/robot_model.hpp"
 
 namespace privmap::roadmap {
@@ -17,6 +18,10 @@ struct SelfCollisionSampling {
   /// A pair colliding in at least this share of samples counts as always colliding.
   double always_fraction = 0.99;
 };
+
+/// Samples: 10000 to 100 million. Fewer samples miss rare collisions and so exempt pairs that
+/// do collide (with 0 every pair looks collision-free and is exempt).
+SettingCheck checkSampleCount(double samples);
 
 /// Adjacent, "always", "default" and "never" pairs, sorted by link index. Variables of the planning
 /// groups are drawn uniformly within their limits, except the planar base (it cannot change

@@ -5,10 +5,10 @@
 
 namespace privmap::batch {
 
-/// Installs the SIGINT handler (once per process).
+/// Installs the SIGINT and SIGTERM handler (once per process).
 void stopOnInterrupt();
 
-/// Whether SIGINT arrived since stopOnInterrupt().
+/// Whether SIGINT or SIGTERM arrived since stopOnInterrupt().
 bool interrupted() noexcept;
 
 }  // namespace privmap::batch

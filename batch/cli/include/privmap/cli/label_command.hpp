@@ -18,6 +18,7 @@ struct LabelCommandOptions {
   std::optional<double> resolution;  ///< unset: the roadmap's motion-validation resolution
   std::size_t threads = 0;           ///< 0: all cores
   bool quiet = false;                ///< no progress bar
+  bool allow_large = false;          ///< lift the default ray and segment limits
 };
 
 struct LabelSummary {

@@ -24,6 +24,7 @@ struct RoadmapCommandOptions {
   std::string builder = "parallel";  ///< "parallel" or "ompl"
   std::size_t threads = 0;           ///< 0: all cores
   bool quiet = false;                ///< no progress bar
+  bool allow_large = false;          ///< lift the default vertex limit
 };
 
 struct RoadmapSummary {

@@ -5,14 +5,17 @@
 // weights and queries. A crowd study adds generated crowds of several sizes to its scene.
 //
 //   name: paper                        # required, [A-Za-z0-9_-]+; the default output folder
+//   allow_large: false                 # optional: lift the default work-size limits on
+//                                      # vertices, queries, rays and segments (docs/limits.md)
 //   defaults:                          # optional; every study starts from these
 //     weights: [1, 2, 5, 10, -2, -5, -10]   # |w| >= 1, no repeats (default: these seven)
-//     queries: 100                     # >= 1 (default 100)
+//     queries: 100                     # 1 to 100000 (default 100)
 //     seed: 1                          # the queries' seed (default 1)
-//     roadmap: {vertices: 4000, seed: 1}    # vertices >= 2 (default: the group's), seed 1
+//     roadmap: {vertices: 4000, seed: 1}    # vertices 2 to 200000 (default: the group's),
+//                                      # seed 1
 //     labels: {model: rays, occlusion: true, rays: 1024, resolution: 0.05}
 //                                      # model rays|analytic (rays), occlusion true/false or
-//                                      # on/off (true), rays >= 1 (1024), resolution > 0
+//                                      # on/off (true), rays 1 to 16384 (1024), resolution > 0
 //                                      # (default: the roadmap's motion resolution)
 //   studies:                           # required, a non-empty list
 //     - name: manipulation_1_cone      # required, unique, [A-Za-z0-9_-]+ (the study's folder)
@@ -101,8 +104,13 @@ struct Study {
 struct Experiment {
   std::filesystem::path file;  ///< as passed to loadExperiment
   std::string name;            ///< [A-Za-z0-9_-]+
+  bool allow_large = false;    ///< work sizes over the default limits were asked for
   std::vector<Study> studies;  ///< in file order, at least one
 };
+
+/// How an experiment file lifts a size limit, for messages.
+inline constexpr std::string_view kExperimentLiftHint =
+    "add 'allow_large: true' at the top of the experiment file to run it anyway";
 
 /// Reads and validates an experiment file (format above). Throws privmap::InputError, one
 /// line "<file>:<line>: <field>: <problem>", for an unreadable or malformed file, an unknown

@@ -36,9 +36,14 @@ inline const std::vector<double>& paperWeights() {
 /// A weight list as the command line writes it: "1,2,5,10,-2,-5,-10".
 std::string formatPrivacyWeights(std::span<const double> weights);
 
-/// True iff w is finite and |w| ≥ 1 (the weights the cost model defines).
+/// The largest |w| allowed. Beyond it a cost's two terms, |w|·V and U/|w| (or the reverse),
+/// differ by more than double precision resolves on a path (2e-16 · 1e12), so larger weights
+/// could not rank paths any differently, and at 1e308 the products overflow to infinity.
+inline constexpr double kMaxPrivacyWeight = 1e6;
+
+/// True iff w is finite and 1 ≤ |w| ≤ kMaxPrivacyWeight (the weights the cost model defines).
 inline bool isValidPrivacyWeight(double w) noexcept {
-  return std::isfinite(w) && std::abs(w) >= 1.0;
+  return std::isfinite(w) && std::abs(w) >= 1.0 && std::abs(w) <= kMaxPrivacyWeight;
 }
 
 /// Throws privmap::InputError "<field>: privacy weight <w> is not allowed: ..." unless

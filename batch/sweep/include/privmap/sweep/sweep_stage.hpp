@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "privmap/foundation/progress.hpp"
+#include "privmap/foundation/setting_check.hpp"
 #include "privmap/labels/label_file.hpp"
 #include "privmap/labels/privacy_cost.hpp"
 #include "privmap/scenes/loaded_scene.hpp"
@@ -24,7 +25,14 @@ struct SweepSettings {
   std::uint64_t seed = 1;       ///< the queries' seed
   bool query_vertices = false;  ///< query ends are roadmap vertices (no connections)
   std::size_t threads = 0;      ///< 0: all cores
+  bool allow_large = false;     ///< lift the default work-size limits (checkQueryCount)
 };
+
+/// Queries: 1 to 100000 by default (1000 times the paper's), at most 100 million with
+/// allow_large (every query's ends and paths are held in memory).
+SettingCheck checkQueryCount(double queries, bool allow_large);
+/// Weights: 1 to 10000 in a list by default, at most 1 million with allow_large.
+SettingCheck checkWeightCount(double weights, bool allow_large);
 
 struct SweepRun {
   std::vector<SweepQuery> queries;
@@ -39,8 +47,10 @@ struct SweepInputNames {
   std::string scene = "scene", roadmap = "roadmap", labels = "labels";
 };
 
-/// InputError "--weights: …" / "--queries: …" for settings the sweep cannot run.
-void requireValidSweepSettings(const SweepSettings& settings);
+/// InputError "--weights: …" / "--queries: …" for settings the sweep cannot run; a size
+/// over its default limit says how to lift it with `lift_hint`.
+void requireValidSweepSettings(const SweepSettings& settings,
+                               std::string_view lift_hint = kCommandLineLiftHint);
 
 /// Refuses (InputError naming both files) a roadmap not built in this scene, or labels not
 /// computed for this roadmap or for this scene's regions, camera and occluders.

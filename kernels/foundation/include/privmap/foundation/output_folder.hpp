@@ -6,12 +6,21 @@
 // "inputs_hash" (the same computation, redone); any other existing folder is refused with an
 // InputError, so results computed from other inputs are never overwritten. If the work fails
 // before commit(), the temporary folder is removed and the destination is untouched.
+//
+// Concurrent writers: the destination's parent folder is locked (FolderLock) while a writer
+// checks the destination, creates its temporary folder and commits, and each writer holds a
+// lock on its own temporary folder while it works. So a second writer of other inputs into the
+// same destination is refused (on construction, or at commit() when the first committed while
+// both worked) and never silently replaces the first; and a temporary folder left by a killed
+// writer (no lock) is removed by the next writer of that destination.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 
 #include "privmap/foundation/content_hash.hpp"
+#include "privmap/foundation/folder_lock.hpp"
 
 namespace privmap {
 
@@ -33,7 +42,12 @@ class OutputFolder {
   const std::filesystem::path& destination() const noexcept { return destination_; }
 
  private:
+  /// InputError when the destination holds results of other inputs.
+  void requireReplaceable() const;
+
   std::filesystem::path destination_, temporary_;
+  std::string inputs_hash_;
+  std::optional<FolderLock> temporary_lock_;
   bool committed_ = false;
 };
 

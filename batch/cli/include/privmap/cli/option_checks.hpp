@@ -1,0 +1,26 @@
+#pragma once
+// Option checks every subcommand shares, so that no option silently wraps, truncates or
+// accepts what its command cannot use.
+
+#include <cstddef>
+#include <string>
+
+namespace CLI {
+class App;
+class Option;
+class Validator;
+}  // namespace CLI
+
+namespace privmap::batch {
+
+/// For options read into std::size_t or std::uint64_t: refuses a negative number (which would
+/// wrap to 18446744073709551611), a fraction or anything that is not a whole number.
+const CLI::Validator& wholeNumber();
+
+/// --threads: 0 (every core) to 1024.
+CLI::Option* addThreadsOption(CLI::App& cmd, std::size_t& threads);
+
+/// --allow-large: run work sizes over privmap's default limits (docs/limits.md).
+CLI::Option* addAllowLargeFlag(CLI::App& cmd, bool& allow_large);
+
+}  // namespace privmap::batch
