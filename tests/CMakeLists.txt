@@ -14,6 +14,13 @@ function(privmap_test_suite name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+privmap_test_suite(foundation_tests
+  foundation/setting_check_test.cpp
+  foundation/output_path_test.cpp
+  foundation/output_folder_test.cpp
+)
+target_link_libraries(foundation_tests PRIVATE privmap::foundation)
+
 privmap_test_suite(kernels_tests
   kernels/kinematic_tree_test.cpp
   kernels/collision_primitives_test.cpp
@@ -60,6 +67,7 @@ privmap_test_suite(batch_tests
   batch/stage_api_test.cpp
   batch/experiment_test.cpp
   batch/run_command_test.cpp
+  batch/run_kill_test.cpp
   batch/crowd_test.cpp
 )
 target_link_libraries(batch_tests PRIVATE privmap_cli privmap_bench TBB::tbb)

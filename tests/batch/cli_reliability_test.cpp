@@ -89,30 +89,29 @@ TEST_F(CliReliability, AnOutputThatIsAnInputIsRefusedAndTheInputKept) {
   for (const char* file : {"fetch.yaml", "fetch.urdf", "fetch_allowed_collisions.yaml"})
     fs::copy_file(test::sourceDir() / "scenes/robots" / file, dir / file);
   const std::string robot_text = test::readAll(robot);
-  expectCleanFailure(privmap("robot allowed-collisions --robot " + robot.string() + " -o " +
-                             robot.string()),
-                     "is the --robot input");
+  expectCleanFailure(
+      privmap("robot allowed-collisions --robot " + robot.string() + " -o " + robot.string()),
+      "is the --robot input");
   EXPECT_EQ(test::readAll(robot), robot_text);
   // A sweep folder that would replace (and so delete) one of its own inputs.
   const fs::path folder = dir / "inputs";
   fs::create_directory(folder);
   fs::copy_file(labels(), folder / "m3.labels");
-  expectCleanFailure(privmap("sweep --scene " + scene() + " --roadmap " + roadmap() +
-                             " --labels " + (folder / "m3.labels").string() + " -o " +
-                             folder.string()),
+  expectCleanFailure(privmap("sweep --scene " + scene() + " --roadmap " + roadmap() + " --labels " +
+                             (folder / "m3.labels").string() + " -o " + folder.string()),
                      "holds the --labels input");
 }
 
 TEST_F(CliReliability, WeightsBeyondWhatTheCostsResolveAreRefused) {
   test::TempDir dir;
   for (const char* w : {"-1e308", "1e308", "1e7"})
-    expectCleanFailure(privmap(sweepArgs() + " --queries 5 --weights 1," + w + " -o " +
-                               (dir / "x").string()),
-                       "must be at most 1e6");
+    expectCleanFailure(
+        privmap(sweepArgs() + " --queries 5 --weights 1," + w + " -o " + (dir / "x").string()),
+        "must be at most 1e6");
   EXPECT_FALSE(fs::exists(dir / "x"));
   // The largest weights allowed still solve every query with finite costs.
-  const CommandRun ok = privmap(sweepArgs() + " --queries 5 --weights 1e6,-1e6 -o " +
-                                (dir / "ok").string());
+  const CommandRun ok =
+      privmap(sweepArgs() + " --queries 5 --weights 1e6,-1e6 -o " + (dir / "ok").string());
   ASSERT_EQ(ok.status, 0) << ok.err;
   const json summary = json::parse(test::readAll(dir / "ok/summary.json"));
   for (const json& w : summary["weights"]) EXPECT_EQ(w["solved"], 5) << w.dump();
@@ -133,9 +132,9 @@ TEST_F(CliReliability, WorkSizesOverTheLimitsAreRefusedBeforeAnyWork) {
   expectCleanFailure(privmap(label + " --resolution 1e-9 --allow-large" + out),
                      "more than a label can count");
   expectCleanFailure(privmap(label + " --rays 100000000" + out), "--rays: 100000000 rays");
-  expectCleanFailure(privmap("roadmap --scene " + scene() + " --group arm_torso --vertices 1e12" +
-                             out),
-                     "at most 4294967295");
+  expectCleanFailure(
+      privmap("roadmap --scene " + scene() + " --group arm_torso --vertices 1e12" + out),
+      "at most 4294967295");
   expectCleanFailure(privmap("robot allowed-collisions --robot " + test::sourceDir().string() +
                              "/scenes/robots/fetch.yaml --samples 0" + out),
                      "--samples: must be at least 10000, found 0");
@@ -148,14 +147,14 @@ TEST_F(CliReliability, EveryFailureIsOneErrorLineWithItsStatus) {
   expectCleanFailure(privmap("roadmap --scene " + scene() + " --group arm_torso --no-such" + out),
                      "--no-such", 2);
   expectCleanFailure(privmap("bogus"), "unknown command 'bogus' (expected one of: inspect,", 2);
-  expectCleanFailure(privmap("roadmap --scene " + scene() + " --group arm_torso --vertices -5" +
-                             out),
-                     "--vertices: must be at least 2, found -5", 1);
+  expectCleanFailure(
+      privmap("roadmap --scene " + scene() + " --group arm_torso --vertices -5" + out),
+      "--vertices: must be at least 2, found -5", 1);
   expectCleanFailure(privmap(sweepArgs() + " --seed -3" + out), "--seed", 2);
   expectCleanFailure(privmap(sweepArgs() + " --threads -1" + out), "--threads", 2);
-  expectCleanFailure(privmap("label --scene " + scene() + " --roadmap " + roadmap() +
-                             " --rays -1" + out),
-                     "--rays: must be at least 1, found -1", 1);
+  expectCleanFailure(
+      privmap("label --scene " + scene() + " --roadmap " + roadmap() + " --rays -1" + out),
+      "--rays: must be at least 1, found -1", 1);
   const CommandRun bench = privmap("bench --threads 0");
   expectCleanFailure(bench, "--threads", 2);
   EXPECT_LT(bench.err.size(), 120u) << bench.err;

@@ -300,6 +300,30 @@ TEST(Experiment, BadValuesAreRefused) {
               {"defaults.labels.rays: must be at least 1"});
 }
 
+TEST(Experiment, WorkSizesOverTheLimitsAreRefusedWithTheirFileLineAndField) {
+  TempDir dir;
+  const std::string lift = "add 'allow_large: true' at the top of the experiment file";
+  expectError(dir, oneStudy("    roadmap: {vertices: 1e12}\n"), 6,
+              {"studies[0].roadmap.vertices: 1000000000000 vertices is more than privmap can "
+               "hold (at most 4294967295)"});
+  expectError(dir, oneStudy("    roadmap: {vertices: 1000000}\n"), 6,
+              {"studies[0].roadmap.vertices: 1000000 vertices is more than the default limit "
+               "of 200000",
+               lift});
+  expectError(dir, oneStudy("    queries: 1e11\n"), 6,
+              {"studies[0].queries: 100000000000 queries is more than privmap can hold"});
+  expectError(dir, oneStudy("    labels: {rays: 100000000}\n"), 6,
+              {"studies[0].labels.rays: 100000000 rays is more than privmap can hold"});
+  expectError(dir, oneStudy("    labels: {rays: 20000}\n"), 6, {"default limit of 16384", lift});
+  // allow_large lifts the default limits, not the hard ones.
+  const auto lifted =
+      dir.write("lifted.yaml", "allow_large: true\n" + oneStudy("    labels: {rays: 20000}\n"));
+  EXPECT_EQ(loadExperiment(lifted).studies[0].labels.visibility.rays, 20000u);
+  EXPECT_TRUE(loadExperiment(lifted).allow_large);
+  expectError(dir, "allow_large: true\n" + oneStudy("    queries: 1e11\n"), 7,
+              {"more than privmap can hold"});
+}
+
 TEST(Experiment, ScenesMustExistAndSetUpTheGroup) {
   TempDir dir;
   expectError(dir,

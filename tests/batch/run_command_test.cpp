@@ -202,6 +202,15 @@ TEST(RunCommand, AnInterruptedRunResumesIntoItsFolderWithTheSameResults) {
         << study;
 }
 
+TEST(RunCommand, ABadExperimentCreatesNoFolder) {
+  MiniExperiment m;
+  std::string text = test::readAll(m.experiment);
+  text.replace(text.find("{vertices: 60}"), 14, "{vertices: 1e12}");
+  m.dir.write("mini.yaml", text);
+  test::expectInputError([&] { m.run(); }, {"mini.yaml:4: defaults.roadmap.vertices: "});
+  EXPECT_FALSE(fs::exists(m.output));
+}
+
 TEST(RunCommand, RefusesAFolderThatIsNotItsOwn) {
   MiniExperiment m;
   m.dir.write("out/thesis.tex", "mine");

@@ -5,7 +5,9 @@
 // partial output).
 
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <iostream>
+#include <new>
 
 #include "privmap/cli/commands.hpp"
 #include "privmap/cli/interrupt.hpp"
@@ -58,13 +60,22 @@ int main(int argc, char** argv) {
     std::cerr << "privmap: error: " << e.what() << " (see privmap --help)\n";
     return 2;
   } catch (const Cancelled&) {
-    std::cerr << "privmap: interrupted; nothing was written by the unfinished stage\n";
+    std::cerr << "privmap: error: interrupted; the unfinished stage wrote nothing (the same "
+                 "command again resumes)\n";
     return 130;
   } catch (const InputError& e) {
     std::cerr << "privmap: error: " << e.what() << '\n';
     return 1;
   } catch (const kernels::EmbreeError& e) {
-    std::cerr << "privmap: embree error: " << e.what() << '\n';
+    std::cerr << "privmap: error: embree: " << e.what() << '\n';
+    return 1;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // The library's own wording ("filesystem error: cannot …: Permission denied [p]") in ours.
+    std::cerr << "privmap: error: " << e.path1().string() << ": " << e.code().message() << '\n';
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "privmap: error: out of memory (docs/limits.md lists the work sizes privmap "
+                 "checks before it starts)\n";
     return 1;
   } catch (const std::exception& e) {
     std::cerr << "privmap: error: " << e.what() << '\n';

@@ -16,8 +16,8 @@ namespace {
 int openFolder(const std::filesystem::path& folder) {
   const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd < 0)
-    throw std::runtime_error(folder.string() + ": cannot open the folder to lock it: " +
-                             std::strerror(errno));
+    throw std::runtime_error(folder.string() +
+                             ": cannot open the folder to lock it: " + std::strerror(errno));
   return fd;
 }
 
