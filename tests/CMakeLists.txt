@@ -14,6 +14,13 @@ function(privmap_test_suite name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+privmap_test_suite(foundation_tests
+  kernels/foundation/utf8_text_test.cpp
+  kernels/foundation/number_range_test.cpp
+  kernels/foundation/yaml_input_test.cpp
+)
+target_link_libraries(foundation_tests PRIVATE privmap::foundation)
+
 privmap_test_suite(kernels_tests
   kernels/kinematic_tree_test.cpp
   kernels/collision_primitives_test.cpp

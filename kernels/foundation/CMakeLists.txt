@@ -5,6 +5,8 @@ privmap_add_library(foundation
   src/content_hash.cpp
   src/binary_io.cpp
   src/yaml_input.cpp
+  src/utf8_text.cpp
+  src/number_range.cpp
   src/atomic_file.cpp
   src/output_folder.cpp
   src/statistics.cpp

@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <sstream>
+#include <unordered_map>
 
 #include "privmap/foundation/input_error.hpp"
+#include "privmap/foundation/utf8_text.hpp"
 
 namespace privmap::yaml {
 
@@ -13,7 +16,70 @@ namespace {
 
 std::string describeFile(const std::filesystem::path& file) { return file.string(); }
 
+std::string childField(const std::string& parent, const std::string& key) {
+  return parent.empty() ? key : parent + "." + key;
+}
+
+/// 1-based line of the last `---` separator between byte `after` and byte `pos` (where the
+/// second document starts), or of `pos` itself when there is none.
+int separatorLine(const std::string& text, std::size_t after, std::size_t pos) {
+  int line = 1, separator = 0, pos_line = 1;
+  for (std::size_t begin = 0; begin < text.size() && begin <= pos; ++line) {
+    if (begin > after && text.compare(begin, 3, "---") == 0) separator = line;
+    pos_line = line;
+    const std::size_t end = text.find('\n', begin);
+    if (end == std::string::npos) break;
+    begin = end + 1;
+  }
+  return separator ? separator : pos_line;
+}
+
 }  // namespace
+
+/// Walks the whole tree once (iteratively, and each aliased container once, so neither deep
+/// nesting nor alias bombs make it costly): every key unique in its map, every scalar UTF-8.
+void YamlNode::checkTree() const {
+  std::vector<YamlNode> pending{*this};
+  std::set<std::size_t> visited;  // container positions: an alias shares its anchor's mark
+  while (!pending.empty()) {
+    const YamlNode node = std::move(pending.back());
+    pending.pop_back();
+    if (node.node_.IsScalar()) {
+      if (const std::string problem = utf8Problem(node.node_.Scalar()); !problem.empty())
+        node.fail("the value " + problem);
+      continue;
+    }
+    if (!node.node_.IsMap() && !node.node_.IsSequence()) continue;
+    if (!visited.insert(static_cast<std::size_t>(node.node_.Mark().pos)).second) continue;
+    if (node.node_.IsSequence()) {
+      const std::vector<YamlNode> children = node.items();
+      pending.insert(pending.end(), children.rbegin(), children.rend());
+      continue;
+    }
+    checkMapKeys(node, pending);
+  }
+}
+
+void YamlNode::checkMapKeys(const YamlNode& map, std::vector<YamlNode>& pending) {
+  std::unordered_map<std::string, int> first_line;
+  std::vector<YamlNode> children;
+  for (const auto& kv : map.node_) {
+    if (!kv.first.IsScalar()) {
+      children.push_back(YamlNode(map.file_, kv.second, map.field_));
+      continue;
+    }
+    const std::string& key = kv.first.Scalar();
+    const YamlNode key_node(map.file_, kv.first, map.field_);
+    if (const std::string problem = utf8Problem(key); !problem.empty())
+      key_node.fail("a key " + problem);
+    const YamlNode named(map.file_, kv.first, childField(map.field_, key));
+    const auto [it, inserted] = first_line.emplace(key, named.line());
+    if (!inserted)
+      named.fail("duplicate key '" + key + "' (first at line " + std::to_string(it->second) + ")");
+    children.push_back(YamlNode(map.file_, kv.second, childField(map.field_, key)));
+  }
+  pending.insert(pending.end(), children.rbegin(), children.rend());
+}
 
 YamlNode::YamlNode(std::shared_ptr<const std::filesystem::path> file, YAML::Node node,
                    std::string field)
@@ -30,17 +96,33 @@ YamlNode YamlNode::loadFile(const std::filesystem::path& file) {
 
 YamlNode YamlNode::loadString(const std::string& text, const std::string& file_label) {
   auto file = std::make_shared<const std::filesystem::path>(file_label);
+  std::vector<YAML::Node> documents;
   try {
-    return YamlNode(file, YAML::Load(text), "");
+    documents = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
     throw InputError(file_label + ":" + std::to_string(e.mark.line + 1) +
                      ": malformed YAML: " + e.msg);
   }
+  if (documents.size() > 1) {
+    const auto start = [&](std::size_t i) {
+      return static_cast<std::size_t>(std::max(0, documents[i].Mark().pos));
+    };
+    throw InputError(file_label + ":" + std::to_string(separatorLine(text, start(0), start(1))) +
+                     ": (top level): a second YAML document starts here (a privmap file holds "
+                     "one document: remove the '---' and what follows it, or merge the two)");
+  }
+  YamlNode root(file, documents.empty() ? YAML::Node() : documents.front(), "");
+  root.checkTree();
+  return root;
+}
+
+int YamlNode::line() const noexcept {
+  return node_ && node_.Mark().line >= 0 ? node_.Mark().line + 1 : 0;
 }
 
 void YamlNode::fail(const std::string& message) const {
   std::string where = describeFile(*file_);
-  if (node_ && node_.Mark().line >= 0) where += ":" + std::to_string(node_.Mark().line + 1);
+  if (line() > 0) where += ":" + std::to_string(line());
   throw InputError(where + ": " + (field_.empty() ? std::string("(top level)") : field_) + ": " +
                    message);
 }
@@ -100,6 +182,12 @@ double YamlNode::asDouble() const {
   double value = 0.0;
   if (!node_.IsScalar() || !YAML::convert<double>::decode(node_, value)) fail("expected a number");
   if (!std::isfinite(value)) fail("expected a finite number, found '" + node_.Scalar() + "'");
+  return value;
+}
+
+double YamlNode::asDoubleIn(const NumberRange& range) const {
+  const double value = asDouble();
+  if (const std::string problem = rangeProblem(value, range); !problem.empty()) fail(problem);
   return value;
 }
 

@@ -3,6 +3,10 @@
 //
 // Every YamlNode knows its file and its dotted field path ("humans[2].pose.xyz"), so any
 // complaint comes out as one line: "<file>:<line>: <field>: <what is wrong>".
+//
+// Loading is strict, once for the whole tree: a file holds one document, a map holds each key
+// once (yaml-cpp keeps both entries of a repeated key and lookups see only the first, so a
+// second `camera:` would be silently ignored), and every key and string is UTF-8.
 
 #include <yaml-cpp/yaml.h>
 
@@ -15,17 +19,22 @@
 #include <utility>
 #include <vector>
 
+#include "privmap/foundation/number_range.hpp"
+
 namespace privmap::yaml {
 
 class YamlNode {
  public:
-  /// Parses a file; throws InputError for a missing, unreadable or malformed file.
+  /// Parses a file; throws InputError for a missing, unreadable or malformed file, a second
+  /// document, a key repeated in one map, or a key or string that is not UTF-8.
   static YamlNode loadFile(const std::filesystem::path& file);
   /// Parses text, reported as coming from `file_label`.
   static YamlNode loadString(const std::string& text, const std::string& file_label);
 
   const std::filesystem::path& file() const noexcept { return *file_; }
   const std::string& field() const noexcept { return field_; }
+  /// 1-based line of the node in its file (0 when yaml-cpp does not know it).
+  int line() const noexcept;
 
   bool isMap() const noexcept { return node_.IsMap(); }
   bool isSequence() const noexcept { return node_.IsSequence(); }
@@ -45,6 +54,8 @@ class YamlNode {
   void allowOnly(std::initializer_list<const char*> allowed) const;
 
   double asDouble() const;  ///< finite numbers only
+  /// A number within `range`, else fails naming the limit (privmap/foundation/number_range.hpp).
+  double asDoubleIn(const NumberRange& range) const;
   long long asInteger() const;
   bool asBool() const;
   std::string asString() const;
@@ -64,6 +75,8 @@ class YamlNode {
 
  private:
   YamlNode(std::shared_ptr<const std::filesystem::path> file, YAML::Node node, std::string field);
+  void checkTree() const;
+  static void checkMapKeys(const YamlNode& map, std::vector<YamlNode>& pending);
   std::shared_ptr<const std::filesystem::path> file_;
   YAML::Node node_;
   std::string field_;
