@@ -1,11 +1,15 @@
 #include "privmap/scenes/crowd.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <random>
+#include <unordered_map>
 
 #include "privmap/foundation/input_error.hpp"
+#include "privmap/foundation/text_format.hpp"
 #include "privmap/scenes/mesh_loader.hpp"
 
 namespace privmap::scenes {
@@ -41,15 +45,75 @@ double footprintDistance(const Obstacle& o, const Eigen::Vector2d& p) {
   return 0.0;
 }
 
+/// The people placed so far, bucketed in square cells of side min_spacing: someone too close to
+/// a candidate stands in its cell or one of the 8 around it, so a check costs O(1) instead of
+/// O(people), and placing a crowd costs what its attempts cost.
+class SpacingGrid {
+ public:
+  explicit SpacingGrid(double spacing) : spacing_(spacing) {}
+
+  void add(const Eigen::Vector2d& p) { cells_[key(cell(p.x()), cell(p.y()))].push_back(p); }
+
+  bool clear(const Eigen::Vector2d& p) const {
+    const std::int64_t cx = cell(p.x()), cy = cell(p.y());
+    for (std::int64_t dx = -1; dx <= 1; ++dx)
+      for (std::int64_t dy = -1; dy <= 1; ++dy) {
+        const auto it = cells_.find(key(cx + dx, cy + dy));
+        if (it == cells_.end()) continue;
+        for (const Eigen::Vector2d& q : it->second)
+          if ((p - q).norm() < spacing_) return false;
+      }
+    return true;
+  }
+
+ private:
+  std::int64_t cell(double v) const {
+    return static_cast<std::int64_t>(std::clamp(std::floor(v / spacing_), -1e15, 1e15));
+  }
+  // Cells that share a key share a bucket: more points to compare, never a missed one.
+  static std::uint64_t key(std::int64_t x, std::int64_t y) {
+    return (static_cast<std::uint64_t>(x) << 32) ^ static_cast<std::uint64_t>(y);
+  }
+
+  double spacing_;
+  std::unordered_map<std::uint64_t, std::vector<Eigen::Vector2d>> cells_;
+};
+
+std::string metres(double v) {
+  std::string out;
+  appendNumber(out, v);
+  return out + " m";
+}
+
 }  // namespace
+
+std::size_t crowdCapacity(const Workspace& region, double min_spacing) {
+  const double w = region.x_max - region.x_min, h = region.y_max - region.y_min;
+  const double d = min_spacing;
+  const double bound = 2.0 * w * h / (std::sqrt(3.0) * d * d) + (w + h) / d + 1.0;
+  return static_cast<std::size_t>(std::min(std::floor(bound), 1e15));
+}
+
+std::string crowdCapacityProblem(const CrowdSpec& spec) {
+  const std::size_t fit = crowdCapacity(spec.region, spec.min_spacing);
+  if (spec.count <= fit) return {};
+  return "cannot place " + std::to_string(spec.count) + " people at least " +
+         metres(spec.min_spacing) + " apart in the " +
+         metres(spec.region.x_max - spec.region.x_min) + " x " +
+         metres(spec.region.y_max - spec.region.y_min) + " region: at most " + std::to_string(fit) +
+         " fit (lower the count, enlarge the region or reduce min_spacing)";
+}
 
 std::vector<Human> generateCrowd(const CrowdSpec& spec, const std::vector<Human>& existing,
                                  const std::string& source, std::span<const Obstacle> avoid) {
+  if (const std::string problem = crowdCapacityProblem(spec); !problem.empty())
+    throw InputError(source + ": " + problem);
   std::mt19937_64 rng(spec.seed);
-  std::vector<Eigen::Vector2d> taken;
-  for (const Human& h : existing) taken.emplace_back(h.pose.translation().head<2>());
+  SpacingGrid taken(spec.min_spacing);
+  for (const Human& h : existing) taken.add(h.pose.translation().head<2>());
 
   std::vector<Human> crowd;
+  // The count is at most what fits, so this bounds the work by the region, not by the count.
   const std::size_t max_attempts = 1000 * spec.count + 1000;
   std::size_t attempts = 0;
   while (crowd.size() < spec.count) {
@@ -62,8 +126,7 @@ std::vector<Human> generateCrowd(const CrowdSpec& spec, const std::vector<Human>
     // Draw yaw and height for every candidate, so a rejection never shifts later draws' roles.
     double yaw = uniform(rng, -std::numbers::pi, std::numbers::pi);
     const double height = uniform(rng, spec.height_min, spec.height_max);
-    bool free = true;
-    for (const auto& q : taken) free = free && (p - q).norm() >= spec.min_spacing;
+    bool free = taken.clear(p);
     for (const Obstacle& o : avoid) free = free && footprintDistance(o, p) >= kPersonRadius;
     if (!free) continue;
     if (spec.face_point) {
@@ -79,7 +142,7 @@ std::vector<Human> generateCrowd(const CrowdSpec& spec, const std::vector<Human>
     h.head_local = shippedHumanHead();
     h.privacy_radius = spec.privacy_radius;
     crowd.push_back(std::move(h));
-    taken.push_back(p);
+    taken.add(p);
   }
   return crowd;
 }

@@ -5,6 +5,7 @@
 #include <assimp/version.h>
 
 #include <assimp/Importer.hpp>
+#include <charconv>
 #include <map>
 #include <mutex>
 
@@ -35,6 +36,25 @@ void appendNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& par
     appendNode(scene, *node.mChildren[c], transform, out);
 }
 
+// Beyond this a vertex is garbage in any unit (a kilometre in millimetres is 1e6), and scaled and
+// placed it would leave float range.
+constexpr float kMaxCoordinate = 1e7f;
+
+/// Refuses a vertex that is NaN, infinite or absurdly far (assimp reads "nan" and "1e39"),
+/// naming the file and the point.
+void requireFiniteVertices(const std::filesystem::path& file, const kernels::TriangleMesh& mesh) {
+  for (const Eigen::Vector3f& v : mesh.vertices) {
+    if (v.allFinite() && v.cwiseAbs().maxCoeff() <= kMaxCoordinate) continue;
+    std::string point;
+    for (int k = 0; k < 3; ++k) {
+      char text[32];
+      point.append(k ? ", " : "").append(text, std::to_chars(text, text + 32, v[k]).ptr);
+    }
+    throw InputError(file.string() + ": vertices: (" + point +
+                     ") is not a finite point within 1e7 of the mesh's origin");
+  }
+}
+
 kernels::TriangleMesh readMesh(const std::filesystem::path& file) {
   Assimp::Importer importer;
   const aiScene* scene =
@@ -45,6 +65,7 @@ kernels::TriangleMesh readMesh(const std::filesystem::path& file) {
   kernels::TriangleMesh mesh;
   appendNode(*scene, *scene->mRootNode, aiMatrix4x4(), mesh);
   if (mesh.triangles.empty()) throw InputError(file.string() + ": the mesh has no triangles");
+  requireFiniteVertices(file, mesh);
   return mesh;
 }
 

@@ -2,12 +2,14 @@
 #include <cmath>
 #include <fstream>
 #include <initializer_list>
+#include <map>
 #include <numbers>
-#include <set>
 #include <string>
 #include <vector>
 
 #include "privmap/foundation/input_error.hpp"
+#include "privmap/foundation/number_range.hpp"
+#include "privmap/foundation/utf8_text.hpp"
 #include "privmap/foundation/yaml_input.hpp"
 #include "privmap/scenes/crowd.hpp"
 #include "privmap/scenes/data_dir.hpp"
@@ -19,20 +21,52 @@ namespace {
 
 using yaml::YamlNode;
 
-double positive(const YamlNode& node) {
-  const double v = node.asDouble();
-  if (!(v > 0.0)) node.fail("must be greater than 0, found " + std::to_string(v));
-  return v;
-}
+// What is meaningful in a room-scale robot scene. A value beyond is a typo or garbage, and
+// left in it would overflow the geometry (a size of 1e308) or the work (a crowd's region).
+constexpr NumberRange kCoordinate = closedRange(-1000, 1000, "m");
+constexpr NumberRange kExtent = positiveUpTo(100, "m");  ///< sizes, radii, lengths, ranges
+constexpr NumberRange kAngle = closedRange(-2 * std::numbers::pi, 2 * std::numbers::pi, "rad");
+constexpr NumberRange kPersonHeight = positiveUpTo(3, "m");
+constexpr NumberRange kMeshScale = positiveUpTo(1000);
+constexpr NumberRange kJointValue = closedRange(-1000, 1000);  ///< before the joint's own limits
+constexpr NumberRange kSpacing = closedRange(0.1, 100, "m");
+
+/// Names of one kind of thing in the outputs, each with where the file gave it, so that a name
+/// used twice is refused naming both places.
+class NameRegistry {
+ public:
+  /// Fails at `where` when `name` is no fine name (privmap/foundation/utf8_text.hpp) or is
+  /// taken already.
+  void claim(const std::string& name, const YamlNode& where) {
+    if (const std::string problem = nameProblem(name); !problem.empty())
+      where.fail("the name " + problem);
+    const auto [it, inserted] = first_.emplace(name, where);
+    if (!inserted)
+      where.fail("the name '" + name + "' is used twice: first by " + it->second.field() +
+                 " (line " + std::to_string(it->second.line()) + ")");
+  }
+
+ private:
+  std::map<std::string, YamlNode> first_;
+};
+
+/// Obstacles and humans share one namespace (they name hits in the outputs); privacy regions,
+/// the humans' and the free-standing ones, another (they name `seen:` columns and JSON keys).
+struct SceneNames {
+  NameRegistry bodies, regions;
+};
+
+/// Where a listed item's name comes from: its `name` field, else the item (a default name).
+YamlNode nameSource(const YamlNode& item) { return item.has("name") ? item["name"] : item; }
 
 /// {xyz: [x, y, z], rpy: [r, p, y]} or {xyz: [...], yaw: y}; both parts optional.
 Eigen::Isometry3d readPose(const YamlNode& node) {
   node.allowOnly({"xyz", "rpy", "yaw"});
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  if (const auto xyz = node.optional("xyz")) pose.translation() = xyz->asVector3();
+  if (const auto xyz = node.optional("xyz")) pose.translation() = xyz->asVector3In(kCoordinate);
   if (node.has("rpy") && node.has("yaw")) node["yaw"].fail("give either rpy or yaw, not both");
   if (const auto rpy = node.optional("rpy")) {
-    const Eigen::Vector3d a = rpy->asVector3();
+    const Eigen::Vector3d a = rpy->asVector3In(kAngle);
     // URDF convention: fixed-axis roll, pitch, yaw, i.e. R = Rz(yaw) Ry(pitch) Rx(roll).
     pose.linear() = (Eigen::AngleAxisd(a.z(), Eigen::Vector3d::UnitZ()) *
                      Eigen::AngleAxisd(a.y(), Eigen::Vector3d::UnitY()) *
@@ -40,21 +74,24 @@ Eigen::Isometry3d readPose(const YamlNode& node) {
                         .toRotationMatrix();
   }
   if (const auto yaw = node.optional("yaw"))
-    pose.linear() = Eigen::AngleAxisd(yaw->asDouble(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    pose.linear() =
+        Eigen::AngleAxisd(yaw->asDoubleIn(kAngle), Eigen::Vector3d::UnitZ()).toRotationMatrix();
   return pose;
 }
 
-std::pair<double, double> readRange(const YamlNode& node) {
-  const std::vector<double> v = node.asDoubles();
+/// [min, max], both within `limits`.
+std::pair<double, double> readRange(const YamlNode& node, const NumberRange& limits) {
+  const std::vector<YamlNode> v = node.items();
   if (v.size() != 2) node.fail("expected [min, max]");
-  if (!(v[0] < v[1])) node.fail("expected min < max");
-  return {v[0], v[1]};
+  const double lo = v[0].asDoubleIn(limits), hi = v[1].asDoubleIn(limits);
+  if (!(lo < hi)) node.fail("expected min < max");
+  return {lo, hi};
 }
 
 Workspace readRectangle(const YamlNode& node) {
   node.allowOnly({"x", "y"});
-  const auto [x0, x1] = readRange(node["x"]);
-  const auto [y0, y1] = readRange(node["y"]);
+  const auto [x0, x1] = readRange(node["x"], kCoordinate);
+  const auto [y0, y1] = readRange(node["y"], kCoordinate);
   return {x0, x1, y0, y1};
 }
 
@@ -78,22 +115,21 @@ Obstacle readObstacle(const YamlNode& node, std::size_t index) {
   if (t == "box") {
     forbid({"radius", "length", "path", "scale"});
     o.shape = Shape::Box;
-    o.size = node["size"].asVector3();
-    if ((o.size.array() <= 0.0).any()) node["size"].fail("every extent must be greater than 0");
+    o.size = node["size"].asVector3In(kExtent);
   } else if (t == "sphere") {
     forbid({"size", "length", "path", "scale"});
     o.shape = Shape::Sphere;
-    o.radius = positive(node["radius"]);
+    o.radius = node["radius"].asDoubleIn(kExtent);
   } else if (t == "cylinder") {
     forbid({"size", "path", "scale"});
     o.shape = Shape::Cylinder;
-    o.radius = positive(node["radius"]);
-    o.length = positive(node["length"]);
+    o.radius = node["radius"].asDoubleIn(kExtent);
+    o.length = node["length"].asDoubleIn(kExtent);
   } else if (t == "mesh") {
     forbid({"size", "radius", "length"});
     o.shape = Shape::Mesh;
     o.mesh = readMeshPath(node["path"]);
-    if (const auto scale = node.optional("scale")) o.scale = positive(*scale);
+    if (const auto scale = node.optional("scale")) o.scale = scale->asDoubleIn(kMeshScale);
   } else {
     type.fail("unknown obstacle type '" + t + "' (expected box, sphere, cylinder or mesh)");
   }
@@ -107,11 +143,11 @@ Human readHuman(const YamlNode& node, std::size_t index) {
   h.mesh = node.has("mesh") ? readMeshPath(node["mesh"]) : shippedHumanMesh();
   if (const auto pose = node.optional("pose")) h.pose = readPose(*pose);
   if (const auto height = node.optional("height"))
-    h.scale = positive(*height) / kShippedHumanHeight;
-  h.head_local = node.has("head") ? node["head"].asVector3() : shippedHumanHead();
+    h.scale = height->asDoubleIn(kPersonHeight) / kShippedHumanHeight;
+  h.head_local = node.has("head") ? node["head"].asVector3In(kCoordinate) : shippedHumanHead();
   if (node.has("mesh") && !node.has("head"))
     node["mesh"].fail("a human with its own mesh needs 'head' (head centre in the mesh frame)");
-  if (const auto r = node.optional("privacy_radius")) h.privacy_radius = positive(*r);
+  if (const auto r = node.optional("privacy_radius")) h.privacy_radius = r->asDoubleIn(kExtent);
   return h;
 }
 
@@ -176,12 +212,14 @@ Eigen::VectorXd readFixedConfiguration(const YamlNode& root, const roadmap::Robo
     q[var] = value;
   };
   if (const auto joints = root.optional("joints"))
-    for (const auto& [name, value] : joints->entries()) setVariable(value, name, value.asDouble());
+    for (const auto& [name, value] : joints->entries())
+      setVariable(value, name, value.asDoubleIn(kJointValue));
   if (const auto base = root.optional("base_pose")) {
     base->allowOnly({"x", "y", "yaw"});
     for (const char* key : {"x", "y", "yaw"})
       if (const auto v = base->optional(key))
-        setVariable(*v, std::string("base_") + key, v->asDouble());
+        setVariable(*v, std::string("base_") + key,
+                    v->asDoubleIn(std::string(key) == "yaw" ? kAngle : kCoordinate));
   }
   return q;
 }
@@ -202,56 +240,61 @@ void requireWorkspaceForBase(const YamlNode& root, const Scene& scene) {
 void readCamera(const YamlNode& node, CameraSpec& camera) {
   node.allowOnly({"fov_deg", "range"});
   if (const auto fov = node.optional("fov_deg")) {
-    camera.fov_deg = positive(*fov);
+    camera.fov_deg = fov->asDoubleIn(positiveUpTo(180, "degrees"));
     if (camera.fov_deg >= 180.0) fov->fail("must be below 180 degrees");
   }
-  if (const auto range = node.optional("range")) camera.range = positive(*range);
+  if (const auto range = node.optional("range")) camera.range = range->asDoubleIn(kExtent);
+}
+
+/// A human's name is a body's and its privacy region's.
+void claimHuman(SceneNames& names, const std::string& name, const YamlNode& where) {
+  names.bodies.claim(name, where);
+  names.regions.claim(name, where);
 }
 
 /// Obstacles, listed humans, then the crowd, which is placed clear of both.
-void readObstaclesAndPeople(const YamlNode& root, Scene& scene) {
+void readObstaclesAndPeople(const YamlNode& root, Scene& scene, SceneNames& names) {
   if (const auto obstacles = root.optional("obstacles")) {
     const auto items = obstacles->items();
-    for (std::size_t i = 0; i < items.size(); ++i)
+    for (std::size_t i = 0; i < items.size(); ++i) {
       scene.obstacles.push_back(readObstacle(items[i], i));
+      names.bodies.claim(scene.obstacles.back().name, nameSource(items[i]));
+    }
   }
   if (const auto humans = root.optional("humans")) {
     const auto items = humans->items();
-    for (std::size_t i = 0; i < items.size(); ++i) scene.humans.push_back(readHuman(items[i], i));
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      scene.humans.push_back(readHuman(items[i], i));
+      claimHuman(names, scene.humans.back().name, nameSource(items[i]));
+    }
   }
   if (const auto crowd = root.optional("crowd")) {
     scene.crowd = readCrowdSpec(*crowd);
     for (Human& h : generateCrowd(*scene.crowd, scene.humans, scene.file.string() + ": crowd",
-                                  scene.obstacles))
+                                  scene.obstacles)) {
+      claimHuman(names, h.name, *crowd);
       scene.humans.push_back(std::move(h));
+    }
   }
 }
 
-/// Obstacle and human names share one namespace (they name hits in the outputs); each human
-/// gets its privacy region, in the humans' order.
+/// Each human's privacy region, in the humans' order.
 void addHumanRegions(Scene& scene) {
-  const std::string file = scene.file.string();
-  std::set<std::string> names;
-  for (const auto& o : scene.obstacles)
-    if (!names.insert(o.name).second)
-      throw InputError(file + ": obstacles: the name '" + o.name + "' is used twice");
-  for (const auto& h : scene.humans) {
-    if (!names.insert(h.name).second)
-      throw InputError(file + ": humans: the name '" + h.name + "' is used twice");
+  for (const auto& h : scene.humans)
     scene.regions.push_back({h.name, h.headCenter(), h.privacy_radius,
                              static_cast<std::int32_t>(&h - scene.humans.data())});
-  }
 }
 
 /// `privacy_regions:` spheres owned by no human, after the humans' own regions.
-void addFreeRegions(const YamlNode& node, Scene& scene) {
+void addFreeRegions(const YamlNode& node, Scene& scene, SceneNames& names) {
   const auto items = node.items();
   for (std::size_t i = 0; i < items.size(); ++i) {
     items[i].allowOnly({"name", "center", "radius"});
     PrivacyRegion r;
     r.name = items[i].get("name", "region_" + std::to_string(i));
-    r.center = items[i]["center"].asVector3();
-    r.radius = items[i].has("radius") ? positive(items[i]["radius"]) : 0.4;
+    names.regions.claim(r.name, nameSource(items[i]));
+    r.center = items[i]["center"].asVector3In(kCoordinate);
+    r.radius = items[i].has("radius") ? items[i]["radius"].asDoubleIn(kExtent) : 0.4;
     scene.regions.push_back(std::move(r));
   }
 }
@@ -268,31 +311,32 @@ CrowdSpec readCrowdSpec(const YamlNode& node, std::initializer_list<const char*>
     c.count = static_cast<std::size_t>(count);
   }
   c.region = readRectangle(node["region"]);
-  if (const auto s = node.optional("min_spacing")) c.min_spacing = positive(*s);
+  if (const auto s = node.optional("min_spacing")) c.min_spacing = s->asDoubleIn(kSpacing);
   if (const auto seed = node.optional("seed")) {  // allowed only with count_and_seed
     const long long v = seed->asInteger();
     if (v < 0) seed->fail("must not be negative");
     c.seed = static_cast<std::uint64_t>(v);
   }
   if (const auto height = node.optional("height")) {
-    if (height->isSequence()) {
-      std::tie(c.height_min, c.height_max) = readRange(*height);
-      if (c.height_min <= 0.0) height->fail("heights must be greater than 0");
-    } else {
-      c.height_min = c.height_max = positive(*height);
-    }
+    if (height->isSequence())
+      std::tie(c.height_min, c.height_max) = readRange(*height, kPersonHeight);
+    else
+      c.height_min = c.height_max = height->asDoubleIn(kPersonHeight);
   }
   if (const auto facing = node.optional("facing")) {
     if (facing->isSequence()) {
-      const std::vector<double> p = facing->asDoubles();
+      const std::vector<YamlNode> p = facing->items();
       if (p.size() != 2) facing->fail("expected 'random' or a point [x, y] to face");
-      c.face_point = Eigen::Vector2d(p[0], p[1]);
+      c.face_point = Eigen::Vector2d(p[0].asDoubleIn(kCoordinate), p[1].asDoubleIn(kCoordinate));
     } else if (facing->asString() != "random") {
       facing->fail("expected 'random' or a point [x, y] to face");
     }
   }
-  if (const auto r = node.optional("privacy_radius")) c.privacy_radius = positive(*r);
+  if (const auto r = node.optional("privacy_radius")) c.privacy_radius = r->asDoubleIn(kExtent);
   c.mesh = node.has("mesh") ? readMeshPath(node["mesh"]) : shippedHumanMesh();
+  if (count_and_seed)
+    if (const std::string problem = crowdCapacityProblem(c); !problem.empty())
+      node["count"].fail(problem);
   return c;
 }
 
@@ -339,9 +383,10 @@ Scene loadScene(const std::filesystem::path& file) {
   requireWorkspaceForBase(root, scene);
   if (const auto floor = root.optional("floor")) scene.floor = floor->asBool();
   if (const auto cam = root.optional("camera")) readCamera(*cam, scene.camera);
-  readObstaclesAndPeople(root, scene);
+  SceneNames names;
+  readObstaclesAndPeople(root, scene, names);
   addHumanRegions(scene);
-  if (const auto regions = root.optional("privacy_regions")) addFreeRegions(*regions, scene);
+  if (const auto regions = root.optional("privacy_regions")) addFreeRegions(*regions, scene, names);
   return scene;
 }
 

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cmath>
+
 #include "../test_support.hpp"
 
 namespace privmap::scenes {
@@ -97,6 +100,45 @@ TEST(Crowd, ImpossibleCrowdIsAClearError) {
   s.min_spacing = 1.0;
   test::expectInputError([&] { generateCrowd(s, {}, "scene.yaml: crowd"); },
                          {"scene.yaml: crowd", "cannot place 200"});
+}
+
+TEST(Crowd, ACountBeyondWhatFitsIsRefusedAtOnceSayingHowManyFit) {
+  const auto start = std::chrono::steady_clock::now();
+  test::expectInputError([&] { generateCrowd(spec(1000000, 1), {}, "scene.yaml: crowd"); },
+                         {"scene.yaml: crowd: cannot place 1000000 people at least 0.8 m apart",
+                          "6 m x 4 m region: at most 56 fit"});
+  // It used to try 10^9 placements, each against everyone placed so far.
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(1));
+}
+
+TEST(Crowd, CapacityBoundsEveryPackingAndIsNotFarAboveTheDensest) {
+  // The densest packing, a hexagonal lattice at the spacing, never exceeds the bound; on a
+  // large region the bound is within a few percent of it.
+  for (const double d : {0.5, 0.8, 1.0, 2.5}) {
+    for (const auto& [w, h] : {std::pair{4.0, 4.0}, {6.0, 2.0}, {30.0, 20.0}, {1.0, 1.0}}) {
+      std::size_t lattice = 0;
+      for (int row = 0; row * d * std::sqrt(3.0) / 2 <= h; ++row)
+        for (double x = (row % 2) * d / 2; x <= w; x += d) ++lattice;
+      const std::size_t bound = crowdCapacity({0, w, 0, h}, d);
+      EXPECT_GE(bound, lattice) << d << " " << w << "x" << h;
+      if (w * h / (d * d) > 500) EXPECT_LT(bound, 1.15 * static_cast<double>(lattice));
+    }
+  }
+  EXPECT_EQ(crowdCapacity({0, 1, 0, 1}, 2.0), 2u);  // 1 fits; the bound allows for the border
+}
+
+TEST(Crowd, LargeCrowdsArePlacedInTimeLinearInTheirAttempts) {
+  CrowdSpec big = spec(3000, 2);
+  big.region = {0, 100, 0, 100};
+  const auto start = std::chrono::steady_clock::now();
+  const auto crowd = generateCrowd(big, {}, "test");
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));
+  ASSERT_EQ(crowd.size(), 3000u);
+  // Spot-check the spacing against everyone (the placement only compares neighbouring cells).
+  for (std::size_t i = 0; i < crowd.size(); i += 97)
+    for (std::size_t j = 0; j < crowd.size(); ++j)
+      if (i != j)
+        ASSERT_GE((crowd[i].pose.translation() - crowd[j].pose.translation()).norm(), 0.8);
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <chrono>
+
 #include "../test_support.hpp"
 #include "privmap/scenes/data_dir.hpp"
 #include "privmap/scenes/mesh_loader.hpp"
@@ -171,8 +173,125 @@ TEST(SceneLoader, BadCrowdBlockNamesFileLineAndField) {
                    {":5: crowd.region.x: expected min < max"});
   expectCrowdError("  count: 2\n  " + region + "\n  mesh: gone.obj\n",
                    {":6: crowd.mesh: cannot read mesh file", "gone.obj"});
+  // More than can ever fit is refused at once, at the count, saying how many fit; a count
+  // that could fit but that random placement does not reach fails after bounded attempts.
   expectCrowdError("  count: 200\n  " + region + "\n  min_spacing: 1.0\n",
-                   {"crowd_", ".yaml: crowd: cannot place 200 people"});
+                   {":4: crowd.count: cannot place 200 people at least 1 m apart in the 6 m x 4 m "
+                    "region: at most 38 fit"});
+  expectCrowdError("  count: 38\n  " + region + "\n  min_spacing: 1.0\n",
+                   {"crowd_", ".yaml: crowd: cannot place 38 people"});
+  expectCrowdError("  count: 2\n  " + region + "\n  min_spacing: 0.01\n",
+                   {":6: crowd.min_spacing: must be within [0.1, 100] m, found 0.01"});
+  expectCrowdError("  count: 2\n  region: {x: [-3, 1e308], y: [-2, 2]}\n",
+                   {":5: crowd.region.x[1]: must be within [-1000, 1000] m, found 1e+308"});
+  expectCrowdError("  count: 2\n  " + region + "\n  height: [0, 1.6]\n",
+                   {":6: crowd.height[0]: must be greater than 0 and at most 3 m, found 0"});
+  expectCrowdError("  count: 2\n  " + region + "\n  facing: [0, .inf]\n",
+                   {":6: crowd.facing[1]: expected a finite number"});
+}
+
+TEST(SceneLoader, AHugeCrowdIsRefusedAtOnceNotAfterMinutes) {
+  TempDir dir;
+  dir.write("huge.yaml", "robot: " + (test::testData() / "two_link.yaml").string() +
+                             "\ngroups: [arm]\ncrowd: {count: 1000000, region: {x: [0, 4], y: "
+                             "[0, 4]}}\n");
+  const auto start = std::chrono::steady_clock::now();
+  expectInputError([&] { loadScene(dir / "huge.yaml"); },
+                   {"huge.yaml:3: crowd.count: cannot place 1000000 people", "at most 39 fit"});
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));
+}
+
+/// A scene of the two-link robot with `body` after its groups line (line 3 on).
+class SceneChecks : public ::testing::Test {
+ protected:
+  void refuse(const std::string& body, std::initializer_list<std::string> fragments) {
+    const std::string name = "s" + std::to_string(++count_) + ".yaml";
+    dir_.write(name, "robot: " + (test::testData() / "two_link.yaml").string() +
+                         "\ngroups: [arm]\n" + body);
+    SCOPED_TRACE(body);
+    expectInputError([&] { loadScene(dir_ / name); }, fragments);
+  }
+  TempDir dir_;
+  int count_ = 0;
+};
+
+TEST_F(SceneChecks, PrivacyRegionNamesAreUniqueAcrossHumansAndFreeRegions) {
+  refuse("humans:\n  - {name: alice}\nprivacy_regions:\n  - {name: alice, center: [0, 0, 1]}\n",
+         {":6: privacy_regions[0].name: the name 'alice' is used twice: first by "
+          "humans[0].name (line 4)"});
+  refuse(
+      "privacy_regions:\n  - {name: desk, center: [0, 0, 1]}\n  - {name: desk, center: [1, 0, "
+      "1]}\n",
+      {":5: privacy_regions[1].name: the name 'desk' is used twice: first by "
+       "privacy_regions[0].name (line 4)"});
+  // Default names count too: the first human is human_0.
+  refuse(
+      "humans:\n  - {pose: {xyz: [1, 0, 0]}}\nprivacy_regions:\n  - {name: human_0, center: "
+      "[0, 0, 1]}\n",
+      {":6: privacy_regions[0].name: the name 'human_0' is used twice: first by humans[0] "
+       "(line 4)"});
+  refuse("humans:\n  - {name: crowd_0}\ncrowd: {count: 1, region: {x: [2, 3], y: [2, 3]}}\n",
+         {":5: crowd: the name 'crowd_0' is used twice: first by humans[0].name (line 4)"});
+  // Obstacles and humans share their own namespace.
+  refuse("obstacles:\n  - {name: bo, type: sphere, radius: 0.1}\nhumans:\n  - {name: bo}\n",
+         {":6: humans[0].name: the name 'bo' is used twice: first by obstacles[0].name (line 4)"});
+}
+
+TEST_F(SceneChecks, NamesMustBeVisibleUtf8) {
+  refuse("humans:\n  - {name: \"\"}\n", {":4: humans[0].name: the name is empty"});
+  refuse("humans:\n  - {name: \"a\\tb\"}\n",
+         {":4: humans[0].name: the name holds the control character U+0009"});
+  refuse("privacy_regions:\n  - {name: \"caf\xe9\", center: [0, 0, 1]}\n",
+         {":4: privacy_regions[0].name: the value is not valid UTF-8 (byte 0xe9"});
+  refuse("obstacles:\n  - {name: \"x\\ny\", type: sphere, radius: 0.1}\n",
+         {":4: obstacles[0].name: the name holds the control character U+000A"});
+}
+
+TEST_F(SceneChecks, NumbersStayWithinARoomScaleScene) {
+  refuse("humans:\n  - {pose: {xyz: [1e308, 0, 0]}}\n",
+         {":4: humans[0].pose.xyz[0]: must be within [-1000, 1000] m, found 1e+308"});
+  refuse("obstacles:\n  - {type: box, size: [1, 1e308, 1]}\n",
+         {":4: obstacles[0].size[1]: must be greater than 0 and at most 100 m, found 1e+308"});
+  refuse("obstacles:\n  - {type: sphere, radius: 0}\n",
+         {":4: obstacles[0].radius: must be greater than 0 and at most 100 m, found 0"});
+  refuse("obstacles:\n  - {type: cylinder, radius: 1, length: 500}\n",
+         {":4: obstacles[0].length: must be greater than 0 and at most 100 m, found 500"});
+  refuse("humans:\n  - {height: 1e308}\n",
+         {":4: humans[0].height: must be greater than 0 and at most 3 m, found 1e+308"});
+  refuse("humans:\n  - {privacy_radius: -1}\n", {":4: humans[0].privacy_radius: must be"});
+  refuse("humans:\n  - {pose: {yaw: 100}}\n", {":4: humans[0].pose.yaw: must be within [-6.28"});
+  refuse("obstacles:\n  - {type: box, size: [1, 1, 1], pose: {rpy: [0, 7, 0]}}\n",
+         {":4: obstacles[0].pose.rpy[1]: must be within"});
+  refuse("camera: {range: 1e308}\n",
+         {":3: camera.range: must be greater than 0 and at most 100 m"});
+  refuse("camera: {fov_deg: 0}\n", {":3: camera.fov_deg: must be greater than 0 and at most 180"});
+  refuse("privacy_regions:\n  - {center: [0, 0, -2000]}\n",
+         {":4: privacy_regions[0].center[2]: must be within [-1000, 1000] m"});
+  refuse("privacy_regions:\n  - {center: [0, 0, 1], radius: 101}\n",
+         {":4: privacy_regions[0].radius: must be greater than 0 and at most 100 m, found 101"});
+  refuse("joints: {shoulder: 1e308}\n", {":3: joints.shoulder: must be within [-1000, 1000]"});
+  refuse("workspace: {x: [-1e308, 2], y: [-2, 2]}\n",
+         {":3: workspace.x[0]: must be within [-1000, 1000] m"});
+  refuse("obstacles:\n  - {type: mesh, path: " +
+             (test::sourceDir() / "scenes/assets/human.obj").string() + ", scale: 1e9}\n",
+         {":4: obstacles[0].scale: must be greater than 0 and at most 1000, found 1e+09"});
+}
+
+TEST(SceneLoader, MeshWithNonFiniteVerticesIsRefusedNamingTheMesh) {
+  TempDir dir;
+  dir.write("nan.obj", "v 0 0 0\nv 1 0 0\nv 0 nan 0\nf 1 2 3\n");
+  dir.write("huge.obj", "v 0 0 0\nv 1 0 0\nv 0 1e39 0\nf 1 2 3\n");
+  dir.write("good.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  expectInputError([&] { loadMeshCached(dir / "nan.obj"); },
+                   {"nan.obj: vertices:", "nan", "not a finite point"});
+  expectInputError([&] { loadMeshCached(dir / "huge.obj"); },
+                   {"huge.obj: vertices:", "not a finite point"});
+  EXPECT_EQ(loadMeshCached(dir / "good.obj").vertices.size(), 3u);
+  dir.write("s.yaml", "robot: " + (test::testData() / "two_link.yaml").string() +
+                          "\ngroups: [arm]\nobstacles:\n  - {type: mesh, path: nan.obj}\n");
+  const Scene s = loadScene(dir / "s.yaml");
+  expectInputError([&] { buildWorld(s, std::make_shared<const kernels::EmbreeDevice>()); },
+                   {"nan.obj: vertices:"});
 }
 
 TEST(SceneLoader, MeshAssimpCannotReadIsRefusedWhenTheWorldIsBuilt) {

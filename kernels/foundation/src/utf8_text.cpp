@@ -56,8 +56,8 @@ std::optional<std::size_t> firstInvalidUtf8(std::string_view text) noexcept {
 std::string utf8Problem(std::string_view text) {
   const auto bad = firstInvalidUtf8(text);
   if (!bad) return {};
-  return "is not valid UTF-8 (byte " + hexByte(text[*bad]) + " at offset " +
-         std::to_string(*bad) + "; save the file as UTF-8)";
+  return "is not valid UTF-8 (byte " + hexByte(text[*bad]) + " at offset " + std::to_string(*bad) +
+         "; save the file as UTF-8)";
 }
 
 std::string nameProblem(std::string_view name) {
@@ -66,14 +66,13 @@ std::string nameProblem(std::string_view name) {
   for (std::size_t i = 0; i < name.size(); ++i) {
     const auto c = static_cast<std::uint8_t>(name[i]);
     // C1 controls U+0080..U+009F are encoded as 0xC2 0x80..0x9F.
-    const bool c1 = c == 0xC2 && i + 1 < name.size() &&
-                    static_cast<std::uint8_t>(name[i + 1]) <= 0x9F;
+    const bool c1 =
+        c == 0xC2 && i + 1 < name.size() && static_cast<std::uint8_t>(name[i + 1]) <= 0x9F;
     if (c < 0x20 || c == 0x7F || c1) {
       char code[16];
       std::snprintf(code, sizeof code, "U+%04X",
                     c1 ? static_cast<unsigned>(static_cast<std::uint8_t>(name[i + 1])) : c);
-      return std::string("holds the control character ") + code + " at offset " +
-             std::to_string(i);
+      return std::string("holds the control character ") + code + " at offset " + std::to_string(i);
     }
   }
   return {};

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <unordered_map>
@@ -223,9 +224,14 @@ std::vector<std::string> YamlNode::asStrings() const {
 }
 
 Eigen::Vector3d YamlNode::asVector3() const {
-  const std::vector<double> v = asDoubles();
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  return asVector3In(closedRange(-kInf, kInf));
+}
+
+Eigen::Vector3d YamlNode::asVector3In(const NumberRange& range) const {
+  const std::vector<YamlNode> v = items();
   if (v.size() != 3) fail("expected 3 numbers [x, y, z], found " + std::to_string(v.size()));
-  return {v[0], v[1], v[2]};
+  return {v[0].asDoubleIn(range), v[1].asDoubleIn(range), v[2].asDoubleIn(range)};
 }
 
 double YamlNode::get(const std::string& key, double fallback) const {

@@ -22,14 +22,13 @@ TEST(YamlInput, DuplicateKeyAnywhereIsAnErrorNamingBothLines) {
          {"f.yaml:3: humans[0].pose.xyz: duplicate key 'xyz' (first at line 3)"});
   refuse("a:\n  b:\n    c: 1\n    d: 2\n    c: 3\n", {"f.yaml:5: a.b.c: duplicate key 'c'"});
   // The same key in two different maps is fine, and so is an alias of a map.
-  const YamlNode ok = YamlNode::loadString(
-      "x: &shared {k: 1}\ny: *shared\nlist: [{k: 1}, {k: 2}]\n", "f.yaml");
+  const YamlNode ok =
+      YamlNode::loadString("x: &shared {k: 1}\ny: *shared\nlist: [{k: 1}, {k: 2}]\n", "f.yaml");
   EXPECT_EQ(ok["y"]["k"].asInteger(), 1);
 }
 
 TEST(YamlInput, SecondDocumentIsAnErrorAtItsSeparator) {
-  refuse("a: 1\n---\nb: 2\n",
-         {"f.yaml:2: (top level): a second YAML document starts here"});
+  refuse("a: 1\n---\nb: 2\n", {"f.yaml:2: (top level): a second YAML document starts here"});
   refuse("---\na: 1\n# notes\n---\n", {"f.yaml:4:", "second YAML document"});
   // One document, with its optional start and end markers, is fine.
   EXPECT_EQ(YamlNode::loadString("---\na: 1\n...\n", "f.yaml")["a"].asInteger(), 1);

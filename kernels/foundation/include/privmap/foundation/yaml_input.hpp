@@ -60,6 +60,8 @@ class YamlNode {
   bool asBool() const;
   std::string asString() const;
   Eigen::Vector3d asVector3() const;
+  /// [x, y, z], each within `range` (a bad one fails at its own item).
+  Eigen::Vector3d asVector3In(const NumberRange& range) const;
   std::vector<double> asDoubles() const;
   std::vector<std::string> asStrings() const;
 
