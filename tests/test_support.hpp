@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -11,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "privmap/foundation/content_hash.hpp"
 #include "privmap/foundation/input_error.hpp"
 
 namespace privmap::test {
@@ -76,6 +78,13 @@ inline std::filesystem::path testData() { return PRIVMAP_TEST_DATA_DIR; }
 inline std::filesystem::path sharedDir() { return PRIVMAP_SHARED_DIR; }
 inline std::filesystem::path shippedScene(const std::string& name) {
   return sourceDir() / "scenes" / name;
+}
+
+/// Recomputes the trailing XXH3-128 checksum of a privmap binary file after a test forged some
+/// of its bytes, so that only the forged meaning is wrong.
+inline void reseal(std::string& bytes) {
+  const auto seal = hashBytes(std::string_view(bytes).substr(0, bytes.size() - 16)).bytes();
+  std::copy(seal.begin(), seal.end(), bytes.end() - 16);
 }
 
 }  // namespace privmap::test

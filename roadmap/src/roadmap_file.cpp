@@ -1,16 +1,83 @@
 #include "privmap/roadmap/roadmap_file.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <set>
 #include <span>
 #include <stdexcept>
 
 #include "privmap/foundation/atomic_file.hpp"
 #include "privmap/foundation/binary_io.hpp"
+#include "privmap/foundation/text_format.hpp"
+#include "privmap/foundation/utf8_text.hpp"
+#include "privmap/roadmap/state_space.hpp"
 
 namespace privmap::roadmap {
 
 namespace {
 
 constexpr std::size_t kHeaderBytes = 96;
+
+// A stored length is euclideanDistance of its endpoints, bit for bit; the tolerance only
+// forgives another machine's rounding, never a forged or stale length.
+constexpr double kLengthRelativeTolerance = 1e-9, kLengthAbsoluteTolerance = 1e-12;
+
+// The checks below run once the checksum holds: they catch a file forged with a valid
+// checksum (or written by a bug), so each names the first bad record.
+
+/// The group's name and joint names are fine names, the joints distinct; the resolution and
+/// the bounds are finite, and every lower bound at most its upper.
+void checkInfo(const BinaryReader& r, const RoadmapInfo& info) {
+  if (!std::isfinite(info.resolution) || !(info.resolution > 0.0))
+    r.fail("resolution",
+           "must be a finite length greater than 0, found " + numberText(info.resolution));
+  if (const std::string problem = nameProblem(info.group); !problem.empty())
+    r.fail("group", "the group name " + problem);
+  std::set<std::string> joints;
+  for (std::size_t j = 0; j < info.joints.size(); ++j) {
+    const std::string& name = info.joints[j];
+    if (const std::string problem = nameProblem(name); !problem.empty())
+      r.fail("joint names", "joint " + std::to_string(j) + ": the name " + problem);
+    if (!joints.insert(name).second) r.fail("joint names", "'" + name + "' appears twice");
+    const double lo = info.lower[j], hi = info.upper[j];
+    if (!std::isfinite(lo) || !std::isfinite(hi) || !(lo <= hi))
+      r.fail("bounds", "joint '" + name + "': [" + numberText(lo) + ", " + numberText(hi) +
+                           "] are not finite bounds with lower <= upper");
+  }
+}
+
+/// Every state finite and within the file's bounds.
+void checkStates(const BinaryReader& r, const RoadmapInfo& info, const RoadmapGraph& graph) {
+  for (std::size_t v = 0; v < graph.vertexCount(); ++v) {
+    const std::span<const double> q = graph.state(v);
+    for (std::size_t j = 0; j < q.size(); ++j) {
+      if (q[j] >= info.lower[j] && q[j] <= info.upper[j]) continue;
+      r.fail(
+          "vertex " + std::to_string(v),
+          "joint '" + info.joints[j] + "' = " + numberText(q[j]) +
+              (std::isfinite(q[j]) ? " is outside the file's bounds [" + numberText(info.lower[j]) +
+                                         ", " + numberText(info.upper[j]) + "]"
+                                   : " is not finite"));
+    }
+  }
+}
+
+/// Every edge has a positive length equal to its endpoints' distance.
+void checkEdgeLengths(const BinaryReader& r, const RoadmapGraph& graph) {
+  for (std::size_t e = 0; e < graph.edgeCount(); ++e) {
+    const std::uint32_t a = graph.source(e), b = graph.target(e);
+    const double length = graph.length(e);
+    const double distance = euclideanDistance(graph.state(a), graph.state(b));
+    const double slack =
+        kLengthRelativeTolerance * std::max(length, distance) + kLengthAbsoluteTolerance;
+    if (length > 0.0 && std::abs(length - distance) <= slack) continue;
+    const std::string edge =
+        "edge " + std::to_string(e) + " (" + std::to_string(a) + "-" + std::to_string(b) + ")";
+    if (!(length > 0.0)) r.fail(edge, "length " + numberText(length) + " is not positive");
+    r.fail(edge, "length " + numberText(length) + " does not match its endpoints' distance " +
+                     numberText(distance));
+  }
+}
 
 }  // namespace
 
@@ -118,6 +185,9 @@ Roadmap parseRoadmap(std::string_view bytes, const std::string& label) {
     r.fail("adjacency", e.what());
   }
   if (out.graph.edgeCount() != edges) r.fail("edge count", "does not match the adjacency");
+  checkInfo(r, out.info);
+  checkStates(r, out.info, out.graph);
+  checkEdgeLengths(r, out.graph);
   return out;
 }
 

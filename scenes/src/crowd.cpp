@@ -79,11 +79,7 @@ class SpacingGrid {
   std::unordered_map<std::uint64_t, std::vector<Eigen::Vector2d>> cells_;
 };
 
-std::string metres(double v) {
-  std::string out;
-  appendNumber(out, v);
-  return out + " m";
-}
+std::string metres(double v) { return numberText(v) + " m"; }
 
 }  // namespace
 

@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "../test_support.hpp"
 #include "privmap/foundation/content_hash.hpp"
@@ -13,12 +15,14 @@
 namespace privmap::roadmap {
 namespace {
 
-RoadmapGraph square() {
+std::vector<double> squareStates() { return {0, 0, 1, 0, 1, 1, 0, 1, 1.2, 2.5}; }
+
+RoadmapGraph square(std::vector<double> states = squareStates(), double edge_12 = 1.0) {
   // 0 - 1
   // |   |     plus a lone vertex 4
   // 3 - 2
-  std::vector<double> states = {0, 0, 1, 0, 1, 1, 0, 1, 5, 5};
-  return RoadmapGraph::fromEdges(2, states, {{1, 0, 1.0}, {1, 2, 1.0}, {3, 2, 1.0}, {0, 3, 1.0}});
+  return RoadmapGraph::fromEdges(2, std::move(states),
+                                 {{1, 0, 1.0}, {1, 2, edge_12}, {3, 2, 1.0}, {0, 3, 1.0}});
 }
 
 RoadmapInfo info() {
@@ -121,6 +125,74 @@ TEST(RoadmapFile, RefusesDamagedFiles) {
   std::string body = good;
   body[200] = static_cast<char>(body[200] ^ 1);
   refuse(body, {"checksum", "corrupt"});
+}
+
+/// A file the writer wrote for a forged roadmap, its checksum valid.
+void refuseForged(const RoadmapInfo& i, const RoadmapGraph& g,
+                  std::initializer_list<std::string> fragments) {
+  const std::string bytes = serializeRoadmap(i, g);
+  test::expectInputError([&] { parseRoadmap(bytes, "r.roadmap"); }, fragments);
+}
+
+TEST(RoadmapFile, ForgedButChecksummedStatesAndLengthsAreRefusedNamingTheRecord) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  auto states = [](std::size_t k, double v) {
+    std::vector<double> s = squareStates();
+    s[k] = v;
+    return s;
+  };
+  refuseForged(info(), square(states(8, kNaN)),
+               {"r.roadmap: vertex 4: joint 'shoulder' = nan is not finite"});
+  refuseForged(
+      info(), square(states(9, 5.0)),
+      {"r.roadmap: vertex 4: joint 'elbow' = 5 is outside the file's bounds [-3.14, 3.14]"});
+  refuseForged(info(), square(squareStates(), 0.5),
+               {"r.roadmap: edge 2 (1-2): length 0.5 does not match its endpoints' distance 1"});
+  refuseForged(info(), square(squareStates(), 0.0),
+               {"r.roadmap: edge 2 (1-2): length 0 is not positive"});
+  // A state moved under its edges leaves their lengths stale.
+  refuseForged(info(), square(states(2, 1.1)),
+               {"r.roadmap: edge 0 (0-1): length 1 does not match its endpoints' distance 1.1"});
+  // Rounding of another machine is forgiven.
+  EXPECT_NO_THROW(
+      parseRoadmap(serializeRoadmap(info(), square(squareStates(), 1.0 + 1e-13)), "r.roadmap"));
+}
+
+TEST(RoadmapFile, ForgedButChecksummedHeaderAndNamesAreRefused) {
+  auto with = [](auto change) {
+    RoadmapInfo i = info();
+    change(i);
+    return i;
+  };
+  refuseForged(with([](RoadmapInfo& i) { i.lower[1] = 4.0; }), square(),
+               {"r.roadmap: bounds: joint 'elbow': [4, 3.14] are not finite bounds"});
+  refuseForged(with([](RoadmapInfo& i) { i.upper[0] = std::numeric_limits<double>::infinity(); }),
+               square(), {"r.roadmap: bounds: joint 'shoulder': [-1.5, inf]"});
+  refuseForged(with([](RoadmapInfo& i) { i.resolution = std::nan(""); }), square(),
+               {"r.roadmap: resolution: must be a finite length greater than 0, found nan"});
+  refuseForged(with([](RoadmapInfo& i) { i.resolution = 0.0; }), square(),
+               {"r.roadmap: resolution:"});
+  refuseForged(with([](RoadmapInfo& i) { i.group = "ar\xffm"; }), square(),
+               {"r.roadmap: group: the group name is not valid UTF-8"});
+  refuseForged(with([](RoadmapInfo& i) { i.group = ""; }), square(),
+               {"r.roadmap: group: the group name is empty"});
+  refuseForged(with([](RoadmapInfo& i) { i.joints[1] = "el\nbow"; }), square(),
+               {"r.roadmap: joint names: joint 1: the name holds the control character U+000A"});
+  refuseForged(with([](RoadmapInfo& i) { i.joints[1] = "shoulder"; }), square(),
+               {"r.roadmap: joint names: 'shoulder' appears twice"});
+}
+
+TEST(RoadmapFile, ForgedButChecksummedAdjacencyIsRefused) {
+  // Bytes the writer cannot produce: a neighbour out of range, the checksum recomputed.
+  std::string bytes = serializeRoadmap(info(), square());
+  std::uint64_t meta = 0;
+  std::memcpy(&meta, bytes.data() + 32, 8);
+  const std::size_t targets = 96 + meta + 5 * 2 * 8 + 6 * 8;
+  const std::uint32_t far = 9;
+  std::memcpy(bytes.data() + targets, &far, 4);
+  test::reseal(bytes);
+  test::expectInputError([&] { parseRoadmap(bytes, "r.roadmap"); },
+                         {"r.roadmap: adjacency: targets: vertex index out of range at vertex 0"});
 }
 
 TEST(RoadmapFile, MismatchedSceneOrGroupIsRefused) {

@@ -55,7 +55,13 @@ std::string serializeRoadmap(const RoadmapInfo& info, const RoadmapGraph& graph)
 
 /// Parses and checks a file's bytes. Throws InputError "<label>: <field>: <problem>" for a
 /// wrong magic or version, a truncated or oversized file, a checksum mismatch, inconsistent
-/// counts or a malformed graph.
+/// counts or a malformed graph; and, since a checksum proves only that the bytes are whole,
+/// for any record a writer could not have written, naming the first: a resolution that is not
+/// a finite positive length, bounds that are not finite with lower <= upper, a group or joint
+/// name that is empty, not UTF-8 or holds a control character, a repeated joint, a state that
+/// is not finite or outside the bounds ("vertex 12: joint 'elbow' = 4 is outside ..."), or an
+/// edge whose length is not positive or not its endpoints' distance (within 1e-9 relative:
+/// "edge 17 (3-9): length 0.5 does not match its endpoints' distance 0.41"). One linear pass.
 Roadmap parseRoadmap(std::string_view bytes, const std::string& label);
 
 /// Throws InputError naming both files when the roadmap was not built for `group` of a scene

@@ -16,6 +16,12 @@ inline void appendNumber(std::string& out, double v) {
   const auto r = std::to_chars(text, text + sizeof text, v);
   out.append(text, r.ptr);
 }
+/// The same text as a string, for messages.
+inline std::string numberText(double v) {
+  std::string out;
+  appendNumber(out, v);
+  return out;
+}
 inline void putNumber(std::ostream& out, double v) {
   char text[32];
   const auto r = std::to_chars(text, text + sizeof text, v);
