@@ -60,6 +60,7 @@ privmap_test_suite(batch_tests
   batch/roadmap_command_test.cpp
   batch/shipped_roadmap_test.cpp
   batch/edge_labels_test.cpp
+  batch/label_file_test.cpp
   batch/sweep_test.cpp
   batch/ompl_privacy_baseline_test.cpp
   batch/privacy_cost_test.cpp

@@ -1,10 +1,14 @@
 #include "privmap/labels/label_file.hpp"
 
+#include <cmath>
+#include <set>
 #include <stdexcept>
 
 #include "privmap/foundation/atomic_file.hpp"
 #include "privmap/foundation/binary_io.hpp"
 #include "privmap/foundation/input_error.hpp"
+#include "privmap/foundation/text_format.hpp"
+#include "privmap/foundation/utf8_text.hpp"
 #include "privmap/roadmap/motion_validation.hpp"
 
 namespace privmap::batch {
@@ -54,12 +58,19 @@ LabelHeader readHeader(BinaryReader& r, LabelFile& out) {
 // The checksum holds; the checks below catch a writer bug, not corruption.
 void checkHeader(const BinaryReader& r, const LabelHeader& h, LabelInfo& info) {
   if (h.model > kModelAnalytic) r.fail("model", "unknown model id " + std::to_string(h.model));
+  if (h.occlusion > 1 || (h.occlusion == 1 && h.model != kModelRays))
+    r.fail("occlusion", "flag " + std::to_string(h.occlusion) + " is not 0 or 1 (1 only with " +
+                            "the rays model)");
+  if (h.model == kModelAnalytic && h.rays != 0)
+    r.fail("rays", "the analytic model has no rays, found " + std::to_string(h.rays));
   info.visibility.model =
       h.model == kModelRays ? kernels::VisibilityModel::Rays : kernels::VisibilityModel::Analytic;
   info.visibility.occlusion = h.occlusion != 0;
   info.visibility.rays = h.rays ? h.rays : kernels::kDefaultRayCount;
   if (h.model == kModelRays && h.rays == 0) r.fail("rays", "the rays model needs at least 1 ray");
-  if (!(info.resolution > 0.0)) r.fail("resolution", "must be positive");
+  if (!(std::isfinite(info.resolution) && info.resolution > 0.0))
+    r.fail("resolution",
+           "must be a finite length greater than 0, found " + numberText(info.resolution));
   // Bounds first, so that the expected size below cannot overflow.
   const bool plausible = h.meta_bytes <= h.total && h.edges <= h.total / 24 &&
                          h.entries <= h.total / 8 && h.regions <= h.meta_bytes / 4;
@@ -92,10 +103,32 @@ void readSections(BinaryReader& r, const LabelHeader& h, LabelFile& out) {
   }
 }
 
+// Region names become `seen:<name>` columns and JSON keys: fine names, each once.
+void checkRegionNames(const BinaryReader& r, const LabelInfo& info) {
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < info.regions.size(); ++i) {
+    if (const std::string problem = nameProblem(info.regions[i]); !problem.empty())
+      r.fail("region names", "region " + std::to_string(i) + ": the name " + problem);
+    if (!names.insert(info.regions[i]).second)
+      r.fail("region names", "'" + info.regions[i] + "' appears twice");
+  }
+}
+
+// At most the bundle's N rays per violating segment see someone (none without rays).
+bool exposureInRange(const LabelHeader& h, const EdgeLabels& l, std::uint64_t e) {
+  const std::uint64_t exposed = l.exposed_rays[e];
+  if (h.rays == 0) return exposed == 0;
+  return exposed / h.rays + (exposed % h.rays != 0) <= l.violating[e];
+}
+
 // One edge's label: segment counts, offsets, mask, and its region entries (sorted, in range).
 void checkEdge(const BinaryReader& r, const LabelHeader& h, const EdgeLabels& l, std::uint64_t e) {
   if (l.violating[e] > l.segments[e] || l.segments[e] == 0)
     r.fail("violating", "edge " + std::to_string(e) + " has more violating segments than segments");
+  if (!exposureInRange(h, l, e))
+    r.fail("exposed rays", "edge " + std::to_string(e) + ": " + std::to_string(l.exposed_rays[e]) +
+                               " exposed rays exceed " + std::to_string(h.rays) +
+                               " per violating segment (" + std::to_string(l.violating[e]) + ")");
   if (l.region_offsets[e + 1] < l.region_offsets[e])
     r.fail("region offsets", "decrease at edge " + std::to_string(e));
   if (h.masked() && l.blocked[e] &&
@@ -171,6 +204,7 @@ LabelFile parseLabels(std::string_view bytes, const std::string& label) {
   const LabelHeader h = readHeader(r, out);
   checkHeader(r, h, out.info);
   readSections(r, h, out);
+  checkRegionNames(r, out.info);
   checkLabels(r, h, out.labels);
   return out;
 }

@@ -54,7 +54,13 @@ struct LabelFile {
 std::string serializeLabels(const LabelInfo& info, const EdgeLabels& labels);
 
 /// Parses and checks a file's bytes: InputError "<label>: <field>: <problem>" for a wrong
-/// magic or version, truncation, a checksum mismatch, or counts that do not add up.
+/// magic or version, truncation, a checksum mismatch, or counts that do not add up; and, since
+/// a checksum proves only that the bytes are whole, for any record a writer could not have
+/// written, naming the first: a model or occlusion flag out of range (occlusion only with
+/// rays, no rays with the analytic model), a resolution that is not a finite positive length,
+/// a region name that is empty, not UTF-8, holds a control character or repeats, more
+/// violating segments than segments (V > L) or per region more than the violating ones, or
+/// more exposed rays than N per violating segment.
 LabelFile parseLabels(std::string_view bytes, const std::string& label);
 
 /// Writes atomically; returns the size in bytes.
