@@ -117,7 +117,7 @@ TEST(Cli, BadInputFailsCleanly) {
                              "0,0,0,0,0\nnan,0,0,0,0\n");
   expectCleanFailure(privmap("inspect fk --scene " + scene("navigation_9.yaml") +
                              " --group base_head --configs " + nan.string()),
-                     "nan.csv:3: column 'base_x'");
+                     "nan.csv:3:1: column 'base_x'");
   expectCleanFailure(privmap("inspect fk --scene " + scene("navigation_9.yaml") +
                              " --group arm_torso --configs " + nan.string()),
                      "arm_torso");

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "../test_support.hpp"
 
 namespace privmap::batch {
@@ -45,9 +47,40 @@ TEST_F(ConfigCsv, BadFilesNameTheLineAndColumn) {
   dir_.write("text.csv", "shoulder,elbow\n0,abc\n");
   expectInputError([&] { readConfigurations(dir_ / "text.csv", robot_, arm()); },
                    {"text.csv:2", "column 'elbow'", "'abc' is not a number"});
+  dir_.write("column.csv", "shoulder, elbow\n0.5,  x1\n");
+  expectInputError([&] { readConfigurations(dir_ / "column.csv", robot_, arm()); },
+                   {"column.csv:2:7: column 'elbow': 'x1' is not a number"});
   dir_.write("empty.csv", "");
   expectInputError([&] { readConfigurations(dir_ / "empty.csv", robot_, arm()); },
                    {"empty.csv", "empty"});
+}
+
+TEST_F(ConfigCsv, ValuesOutsideTheGroupsBoundsNameLineColumnAndBounds) {
+  // shoulder is limited to [-1.5, 1.5]; the continuous elbow to [-pi, pi].
+  dir_.write("far.csv", "shoulder,elbow\n0,0\n1.5,0.25\n1e308,0\n");
+  expectInputError([&] { readConfigurations(dir_ / "far.csv", robot_, arm()); },
+                   {"far.csv:4:1: column 'shoulder': the value must be within [-1.5, 1.5], found "
+                    "1e+308 (the joint's bounds)"});
+  dir_.write("elbow.csv", "shoulder,elbow\n0, -3.5\n");
+  expectInputError([&] { readConfigurations(dir_ / "elbow.csv", robot_, arm()); },
+                   {"elbow.csv:2:4: column 'elbow': the value must be within [-3.14159"});
+  dir_.write("inf.csv", "elbow,shoulder\n0,inf\n");
+  expectInputError([&] { readConfigurations(dir_ / "inf.csv", robot_, arm()); },
+                   {"inf.csv:2:3: column 'shoulder': inf is not a finite number"});
+  // The bounds themselves are inside.
+  dir_.write("edge.csv", "shoulder,elbow\n-1.5,0\n1.5,0\n");
+  EXPECT_EQ(readConfigurations(dir_ / "edge.csv", robot_, arm()).size(), 2u);
+}
+
+TEST_F(ConfigCsv, AGroupWithoutBoundsTakesAnyFiniteValue) {
+  // Unbounded until a scene gives a workspace: the robot's own base x and y.
+  const roadmap::PlanningGroup& mobile = robot_.group("mobile");
+  ASSERT_TRUE(std::isinf(mobile.upper[0]));
+  dir_.write("base.csv", "base_x,base_y,base_yaw\n250,-300,0.5\n");
+  EXPECT_EQ(readConfigurations(dir_ / "base.csv", robot_, mobile)[0][1], -300.0);
+  dir_.write("yaw.csv", "base_x,base_y,base_yaw\n0,0,4\n");
+  expectInputError([&] { readConfigurations(dir_ / "yaw.csv", robot_, mobile); },
+                   {"yaw.csv:2:5: column 'base_yaw': the value must be within"});
 }
 
 }  // namespace

@@ -1,27 +1,57 @@
 #include "privmap/cli/config_csv.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
-#include <sstream>
 
 #include "privmap/foundation/input_error.hpp"
+#include "privmap/foundation/number_range.hpp"
 
 namespace privmap::batch {
 
 namespace {
 
-std::vector<std::string> splitCells(const std::string& line) {
-  std::vector<std::string> cells;
-  std::string cell;
-  std::istringstream in(line);
-  while (std::getline(in, cell, ',')) {
+/// A cell without its surrounding blanks, and the 1-based column where its text starts.
+struct Cell {
+  std::string text;
+  std::size_t column = 1;
+};
+
+std::vector<Cell> splitCells(const std::string& line) {
+  std::vector<Cell> cells;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t end = std::min(line.find(',', start), line.size());
+    const std::string cell = line.substr(start, end - start);
     const auto b = cell.find_first_not_of(" \t\r");
     const auto e = cell.find_last_not_of(" \t\r");
-    cells.push_back(b == std::string::npos ? std::string() : cell.substr(b, e - b + 1));
+    if (b == std::string::npos)
+      cells.push_back({std::string(), start + 1});
+    else
+      cells.push_back({cell.substr(b, e - b + 1), start + b + 1});
+    if (end == line.size()) break;
+    start = end + 1;
   }
-  if (!line.empty() && line.back() == ',') cells.emplace_back();
   return cells;
+}
+
+/// One cell's value: a finite number within the joint's bounds (the group's limits, which a
+/// scene narrows to its workspace for the base; an unbounded joint has infinite ones).
+double readValue(const Cell& cell, const std::string& line_where, const std::string& joint,
+                 double lower, double upper) {
+  const std::string where =
+      line_where + ":" + std::to_string(cell.column) + ": column '" + joint + "': ";
+  double value = 0.0;
+  const char* first = cell.text.data();
+  const char* last = first + cell.text.size();
+  const auto [end, ec] = std::from_chars(first, last, value);
+  if (ec != std::errc() || end != last || cell.text.empty())
+    throw InputError(where + "'" + cell.text + "' is not a number");
+  if (!std::isfinite(value)) throw InputError(where + cell.text + " is not a finite number");
+  if (const std::string problem = rangeProblem(value, closedRange(lower, upper)); !problem.empty())
+    throw InputError(where + "the value " + problem + " (the joint's bounds)");
+  return value;
 }
 
 bool isBlank(const std::string& line) {
@@ -43,7 +73,8 @@ std::vector<std::vector<double>> readConfigurations(const std::filesystem::path&
   }
   if (in.fail() && line_no == 0)
     throw InputError(name + ": empty file (expected a header of joint names)");
-  const std::vector<std::string> header = splitCells(line);
+  std::vector<std::string> header;
+  for (Cell& cell : splitCells(line)) header.push_back(std::move(cell.text));
 
   // column -> position in the group
   std::vector<std::size_t> slot(header.size());
@@ -70,25 +101,16 @@ std::vector<std::vector<double>> readConfigurations(const std::filesystem::path&
   while (std::getline(in, line)) {
     ++line_no;
     if (isBlank(line) || line[0] == '#') continue;
-    const std::vector<std::string> cells = splitCells(line);
+    const std::vector<Cell> cells = splitCells(line);
     const std::string where = name + ":" + std::to_string(line_no);
     if (cells.size() != header.size())
       throw InputError(where + ": expected " + std::to_string(header.size()) + " values, found " +
                        std::to_string(cells.size()));
     std::vector<double> row(group.dimension());
-    for (std::size_t c = 0; c < cells.size(); ++c) {
-      double value = 0.0;
-      const char* first = cells[c].data();
-      const char* last = first + cells[c].size();
-      const auto [end, ec] = std::from_chars(first, last, value);
-      if (ec != std::errc() || end != last || cells[c].empty())
-        throw InputError(where + ": column '" + header[c] + "': '" + cells[c] +
-                         "' is not a number");
-      if (!std::isfinite(value))
-        throw InputError(where + ": column '" + header[c] + "': " + cells[c] +
-                         " is not a finite number");
-      row[slot[c]] = value;
-    }
+    for (std::size_t c = 0; c < cells.size(); ++c)
+      row[slot[c]] =
+          readValue(cells[c], where, header[c], group.lower[static_cast<Eigen::Index>(slot[c])],
+                    group.upper[static_cast<Eigen::Index>(slot[c])]);
     rows.push_back(std::move(row));
   }
   return rows;

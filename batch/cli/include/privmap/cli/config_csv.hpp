@@ -9,8 +9,10 @@
 namespace privmap::batch {
 
 /// Rows of group values, in the group's joint order (columns may come in any order).
-/// Throws InputError naming the file, line and column for a missing, unknown or repeated joint,
-/// a wrong number of values, a value that is not a number, or a NaN/infinity.
+/// Throws InputError naming the file and line for a missing, unknown or repeated joint or a
+/// wrong number of values, and "<file>:<line>:<column>: column '<joint>': …" for a value that
+/// is not a number, a NaN/infinity, or one outside the group's bounds (group.lower/upper: the
+/// joint limits, narrowed by a scene's workspace; an unbounded joint takes any finite value).
 std::vector<std::vector<double>> readConfigurations(const std::filesystem::path& file,
                                                     const roadmap::RobotModel& robot,
                                                     const roadmap::PlanningGroup& group);
