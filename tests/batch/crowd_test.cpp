@@ -100,6 +100,19 @@ struct WorkfloorCrowd {
   }
 };
 
+TEST(CrowdScene, AGeneratedNameThatTakesARegionOfTheSceneIsRefused) {
+  test::TempDir dir;
+  const auto file =
+      dir.write("env.yaml", "robot: " + (test::testData() / "two_link.yaml").string() +
+                                "\ngroups: [mobile]\nworkspace: {x: [-2, 2], y: [-2, 2]}\n"
+                                "privacy_regions:\n  - {name: crowd_1, center: [0, 0, 1]}\n");
+  const scenes::Scene environment = scenes::loadScene(file);
+  EXPECT_EQ(sceneWithCrowd(environment, crowdIn(-2, 2, -2, 2, 1)).regions.size(), 2u);
+  test::expectInputError([&] { sceneWithCrowd(environment, crowdIn(-2, 2, -2, 2, 2)); },
+                         {"env.yaml: crowd: the generated person 'crowd_1' takes the name of a "
+                          "privacy region"});
+}
+
 TEST(CrowdMask, EqualsCheckingEveryVertexAndEdgeAmongTheCrowd) {
   const WorkfloorCrowd w;
   const scenes::LoadedScene crowd = withCrowd(w.environment, crowdIn(-3.0, 3.0, -2.0, 2.0, 10));

@@ -4,7 +4,10 @@
 #include <tbb/parallel_for.h>
 
 #include <chrono>
+#include <set>
+#include <string>
 
+#include "privmap/foundation/input_error.hpp"
 #include "privmap/foundation/stopwatch.hpp"
 #include "privmap/foundation/thread_arena.hpp"
 #include "privmap/kernels/kinematic_tree.hpp"
@@ -142,6 +145,12 @@ scenes::Scene sceneWithCrowd(const scenes::Scene& environment, const scenes::Cro
   }
   for (const scenes::PrivacyRegion& r : environment.regions)
     if (r.human < 0) s.regions.push_back(r);
+  // The environment's names are unique (loadScene); a generated one may still take one of them.
+  std::set<std::string> names;
+  for (const scenes::PrivacyRegion& r : s.regions)
+    if (!names.insert(r.name).second)
+      throw InputError(environment.file.string() + ": crowd: the generated person '" + r.name +
+                       "' takes the name of a privacy region of the scene (rename that one)");
   s.crowd = crowd;
   return s;
 }

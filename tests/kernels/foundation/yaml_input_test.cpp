@@ -53,5 +53,17 @@ TEST(YamlInput, BoundedNumbersNameTheirLimit) {
   EXPECT_EQ(root["c"].line(), 3);
 }
 
+TEST(YamlInput, EveryShippedYamlFileIsStrict) {
+  std::size_t files = 0;
+  for (const char* folder : {"scenes", "experiments", "tests/data"})
+    for (const auto& entry :
+         std::filesystem::recursive_directory_iterator(test::sourceDir() / folder))
+      if (entry.path().extension() == ".yaml") {
+        EXPECT_NO_THROW(YamlNode::loadFile(entry.path())) << entry.path();
+        ++files;
+      }
+  EXPECT_GE(files, 10u);
+}
+
 }  // namespace
 }  // namespace privmap::yaml
