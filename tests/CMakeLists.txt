@@ -15,9 +15,12 @@ function(privmap_test_suite name)
 endfunction()
 
 privmap_test_suite(foundation_tests
-  foundation/setting_check_test.cpp
-  foundation/output_path_test.cpp
-  foundation/output_folder_test.cpp
+  kernels/foundation/utf8_text_test.cpp
+  kernels/foundation/number_range_test.cpp
+  kernels/foundation/yaml_input_test.cpp
+  kernels/foundation/setting_check_test.cpp
+  kernels/foundation/output_path_test.cpp
+  kernels/foundation/output_folder_test.cpp
 )
 target_link_libraries(foundation_tests PRIVATE privmap::foundation)
 
@@ -61,6 +64,7 @@ privmap_test_suite(batch_tests
   batch/roadmap_command_test.cpp
   batch/shipped_roadmap_test.cpp
   batch/edge_labels_test.cpp
+  batch/label_file_test.cpp
   batch/sweep_test.cpp
   batch/ompl_privacy_baseline_test.cpp
   batch/privacy_cost_test.cpp

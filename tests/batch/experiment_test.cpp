@@ -554,7 +554,7 @@ TEST(Experiment, BadCrowdBlocksNameFileLineAndField) {
   expectError(dir, crowdStudy(sizes + "      region: {x: [-3, 3]}\n"), 8,
               {"studies[0].crowd.region: missing required field 'y'"});
   expectError(dir, crowdStudy(sizes + kRegion + "      min_spacing: 0\n"), 9,
-              {"studies[0].crowd.min_spacing: must be greater than 0"});
+              {"studies[0].crowd.min_spacing: must be within [0.1, 100] m, found 0"});
   expectError(dir, crowdStudy(sizes + kRegion + "      height: [1.9, 1.6]\n"), 9,
               {"studies[0].crowd.height: expected min < max"});
   expectError(dir, crowdStudy(sizes + kRegion + "      facing: north\n"), 9,
@@ -567,7 +567,7 @@ TEST(Experiment, BadCrowdBlocksNameFileLineAndField) {
   expectError(dir,
               crowdStudy("      sizes: [2, 50]\n      seeds: 2\n" +
                          std::string("      region: {x: [0, 2], y: [0, 2]}\n")),
-              7, {"studies[0].crowd.sizes[1]: seed 1: cannot place 50 people", "placed"});
+              7, {"studies[0].crowd.sizes[1]: seed 1: cannot place 50 people", "at most 13 fit"});
   // Crowds are not defaults.
   expectError(dir, "name: t\ndefaults:\n  crowd: {sizes: [1]}\n" + oneStudy().substr(8), 3,
               {"defaults.crowd: unknown field"});

@@ -3,8 +3,8 @@
 // temporaries, and its results are byte-identical to an uninterrupted run's. Also: a second
 // run into a folder that a live run holds is refused, and plot processes die with privmap.
 
-#include <gtest/gtest.h>
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -34,8 +34,7 @@ using Clock = std::chrono::steady_clock;
 /// Two weight studies on the tiny scene and a crowd study on the work floor.
 fs::path writeExperiment(const test::TempDir& dir) {
   dir.write("tiny.yaml", test::readAll(test::testData() / "tiny_scene.yaml"));
-  for (const char* f : {"two_link.yaml", "two_link.urdf"})
-    fs::copy(test::testData() / f, dir / f);
+  for (const char* f : {"two_link.yaml", "two_link.urdf"}) fs::copy(test::testData() / f, dir / f);
   return dir.write("mini.yaml",
                    "name: mini\n"
                    "defaults: {queries: 30, roadmap: {vertices: 300}}\n"
@@ -120,7 +119,9 @@ TEST(RunKill, KilledAtAnyPointTheSameCommandFinishesWithTheSameBytes) {
   const std::vector<KillPoint> points{
       {"claimed", [](const fs::path& r) { return fs::exists(r / ".privmap-run"); }},
       {"roadmap written",
-       [](const fs::path& r) { return anyEntry(r / "cache/roadmaps", [](auto&) { return true; }); }},
+       [](const fs::path& r) {
+         return anyEntry(r / "cache/roadmaps", [](auto&) { return true; });
+       }},
       {"labels written",
        [](const fs::path& r) { return anyEntry(r / "cache/labels", [](auto&) { return true; }); }},
       {"sweep half-written",
@@ -129,7 +130,8 @@ TEST(RunKill, KilledAtAnyPointTheSameCommandFinishesWithTheSameBytes) {
        }},
       {"a sweep committed",
        [](const fs::path& r) {
-         return anyEntry(r / "cache/sweeps", [](const fs::path& p) { return named(p, "runs.csv"); });
+         return anyEntry(r / "cache/sweeps",
+                         [](const fs::path& p) { return named(p, "runs.csv"); });
        }},
   };
   for (const KillPoint& point : points) {
@@ -150,9 +152,12 @@ TEST(RunKill, KilledAtAnyPointTheSameCommandFinishesWithTheSameBytes) {
     for (const auto& [name, bytes] : expected)
       EXPECT_TRUE(resumed.count(name) && resumed.at(name) == bytes) << name << " differs";
     EXPECT_TRUE(fs::exists(out / "run.json"));
-    EXPECT_FALSE(anyEntry(out, [](const fs::path& p) {
-      return named(p, ".partial-") || (p.filename().string()[0] == '.' && !named(p, "privmap-run"));
-    })) << "no temporaries left in " << out;
+    EXPECT_FALSE(anyEntry(out,
+                          [](const fs::path& p) {
+                            return named(p, ".partial-") ||
+                                   (p.filename().string()[0] == '.' && !named(p, "privmap-run"));
+                          }))
+        << "no temporaries left in " << out;
   }
 }
 
@@ -161,7 +166,8 @@ TEST(RunKill, ASecondRunIntoAFolderALiveRunHoldsIsRefused) {
   const fs::path experiment = writeExperiment(dir);
   const fs::path out = dir / "out";
   const pid_t first = start({"run", experiment.string(), "-o", out.string(), "--no-plots"});
-  while (!fs::exists(out / ".privmap-run")) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  while (!fs::exists(out / ".privmap-run"))
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
   const test::CommandRun second =
       test::privmap("run " + experiment.string() + " -o " + out.string() + " --no-plots");
   const bool first_still_running = ::waitpid(first, nullptr, WNOHANG) == 0;

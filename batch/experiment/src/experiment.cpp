@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "privmap/foundation/input_error.hpp"
+#include "privmap/foundation/text_format.hpp"
 #include "privmap/foundation/yaml_input.hpp"
 #include "privmap/labels/label_settings.hpp"
 #include "privmap/labels/privacy_cost.hpp"
@@ -102,7 +103,7 @@ std::vector<double> readWeights(const YamlNode& node, bool allow_large) {
       item.fail(message.rfind(prefix, 0) == 0 ? message.substr(prefix.size()) : message);
     }
     if (std::find(weights.begin(), weights.end(), w) != weights.end())
-      item.fail("privacy weight " + shortestText(w) + " is listed twice");
+      item.fail("privacy weight " + numberText(w) + " is listed twice");
     weights.push_back(w);
   }
   return weights;

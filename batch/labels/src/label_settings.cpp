@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "privmap/foundation/input_error.hpp"
+#include "privmap/foundation/text_format.hpp"
 
 namespace privmap::batch {
 
@@ -24,8 +25,7 @@ SettingCheck checkRayCount(double rays, bool allow_large) {
 
 SettingCheck checkResolution(double resolution) {
   if (std::isfinite(resolution) && resolution > 0.0) return std::nullopt;
-  return SettingProblem{"must be a finite number greater than 0, found " +
-                        shortestText(resolution)};
+  return SettingProblem{"must be a finite number greater than 0, found " + numberText(resolution)};
 }
 
 SettingCheck checkSegmentCount(const roadmap::RoadmapGraph& graph, double resolution,
@@ -37,9 +37,9 @@ SettingCheck checkSegmentCount(const roadmap::RoadmapGraph& graph, double resolu
     total += n;
     longest = std::max(longest, n);
   }
-  const std::string at = "at resolution " + shortestText(resolution);
+  const std::string at = "at resolution " + numberText(resolution);
   if (longest > 4294967295.0)
-    return SettingProblem{at + " one edge alone has " + shortestText(longest) +
+    return SettingProblem{at + " one edge alone has " + numberText(longest) +
                           " segments, more than a label can count (4294967295)"};
   return checkSize(total, {0, 2e8, 1e13, "segments"}, allow_large, at);
 }

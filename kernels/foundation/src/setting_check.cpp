@@ -1,17 +1,11 @@
 #include "privmap/foundation/setting_check.hpp"
 
-#include <charconv>
 #include <cmath>
 
 #include "privmap/foundation/input_error.hpp"
+#include "privmap/foundation/text_format.hpp"
 
 namespace privmap {
-
-std::string shortestText(double value) {
-  char buffer[64];
-  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return ec == std::errc() ? std::string(buffer, end) : std::string("?");
-}
 
 namespace {
 
@@ -19,7 +13,7 @@ namespace {
 std::string countText(double value) {
   if (value == std::floor(value) && std::abs(value) < 1e15)
     return std::to_string(static_cast<long long>(value));
-  return shortestText(value);
+  return numberText(value);
 }
 
 }  // namespace

@@ -41,7 +41,4 @@ void require(const SettingCheck& check, std::string_view field, std::string_view
 /// How the command line lifts a size limit, for require().
 inline constexpr std::string_view kCommandLineLiftHint = "pass --allow-large to run it anyway";
 
-/// A value's shortest round-trip text ("1e+12", "0.05").
-std::string shortestText(double value);
-
 }  // namespace privmap

@@ -6,7 +6,7 @@
 
 #include <filesystem>
 
-#include "../test_support.hpp"
+#include "../../test_support.hpp"
 
 namespace privmap {
 namespace {
@@ -21,11 +21,18 @@ TEST(OutputPath, RefusesAnInputUnderAnyNameAndAFolderHoldingOne) {
   fs::create_directory(dir / "sub");
   for (const fs::path& out : {input, dir / "hard.roadmap", dir / "soft.roadmap",
                               dir / "." / "r.roadmap", dir / "sub/../r.roadmap"})
-    test::expectInputError([&] { requireSafeOutput("-o", out, {{"--roadmap", input}}); },
-                           {"-o: ", "is the --roadmap input"});
-  test::expectInputError([&] { requireSafeOutput("-o", dir.path(), {{"--roadmap", input}}); },
-                         {"holds the --roadmap input"});
-  test::expectInputError([&] { requireSafeOutput("-o", "", {}); }, {"-o: the output path is empty"});
+    test::expectInputError(
+        [&] {
+          requireSafeOutput("-o", out, {{"--roadmap", input}});
+        },
+        {"-o: ", "is the --roadmap input"});
+  test::expectInputError(
+      [&] {
+        requireSafeOutput("-o", dir.path(), {{"--roadmap", input}});
+      },
+      {"holds the --roadmap input"});
+  test::expectInputError([&] { requireSafeOutput("-o", "", {}); },
+                         {"-o: the output path is empty"});
   EXPECT_NO_THROW(requireSafeOutput("-o", dir / "new.labels", {{"--roadmap", input}}));
   EXPECT_NO_THROW(requireSafeOutput("-o", dir / "other", {{"--roadmap", input}}));
 }

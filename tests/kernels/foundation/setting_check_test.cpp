@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "../test_support.hpp"
+#include "../../test_support.hpp"
 
 namespace privmap {
 namespace {
@@ -33,7 +33,8 @@ TEST(SettingCheck, EachProblemSaysWhatWasFound) {
   const SettingCheck huge = checkSize(1e11, kQueries, true);
   ASSERT_TRUE(huge);
   EXPECT_FALSE(huge->liftable);
-  EXPECT_EQ(huge->message, "100000000000 queries is more than privmap can hold (at most 100000000)");
+  EXPECT_EQ(huge->message,
+            "100000000000 queries is more than privmap can hold (at most 100000000)");
 }
 
 TEST(SettingCheck, RequireNamesTheFieldAndHowToLiftTheLimit) {

@@ -7,7 +7,7 @@
 
 #include <filesystem>
 
-#include "../test_support.hpp"
+#include "../../test_support.hpp"
 #include "privmap/foundation/folder_lock.hpp"
 
 namespace privmap {
