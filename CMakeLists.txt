@@ -17,6 +17,7 @@ include(cmake/privmap_dependencies.cmake)
 set(PRIVMAP_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/scenes" CACHE PATH "Shipped scene data")
 
 include(cmake/privmap_targets.cmake)
+include(cmake/privmap_sanitizers.cmake)  # PRIVMAP_SANITIZE, PRIVMAP_FUZZ (off by default)
 
 # The layers, lowest first (docs/architecture.md): each folder is one target that sees only
 # the include/ folders of the targets it links.

@@ -65,6 +65,16 @@ target_link_libraries(batch_tests PRIVATE privmap_cli privmap_bench TBB::tbb)
 target_compile_definitions(batch_tests PRIVATE PRIVMAP_EXE="$<TARGET_FILE:privmap>")
 add_dependencies(batch_tests privmap)
 
+# Tests of the build rather than of the code run only in a plain build: an instrumented one
+# (PRIVMAP_SANITIZE, PRIVMAP_FUZZ) installs libraries that need the sanitizer runtime, which the
+# consumer does not link, and formatting does not depend on the build at all.
+if(PRIVMAP_SANITIZE OR PRIVMAP_FUZZ)
+  if(PRIVMAP_FUZZ)
+    add_subdirectory(fuzz)
+  endif()
+  return()
+endif()
+
 # The installed package, as a program outside this repository uses it: installs this build
 # into a fresh prefix under the build tree, builds docs/examples against that prefix alone and
 # runs both examples on a shipped scene (tests/package/consumer_test.cmake). About a minute on
