@@ -23,8 +23,9 @@ privmap_test_suite(kernels_tests
   kernels/occluder_scene_test.cpp
   kernels/visibility_test.cpp
   kernels/allocation_counter.cpp
+  kernels/input_error_test.cpp
 )
-target_link_libraries(kernels_tests PRIVATE privmap::kernels TBB::tbb)
+target_link_libraries(kernels_tests PRIVATE privmap::kernels privmap::foundation TBB::tbb)
 
 privmap_test_suite(roadmap_tests
   roadmap/robot_model_test.cpp

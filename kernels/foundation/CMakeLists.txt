@@ -2,6 +2,7 @@
 # input errors, content hashes, checked binary files, YAML with located errors, atomic files
 # and output folders, number formatting, statistics, progress callbacks, thread limits.
 privmap_add_library(foundation
+  src/input_error.cpp
   src/content_hash.cpp
   src/binary_io.cpp
   src/yaml_input.cpp

@@ -19,7 +19,10 @@ function(privmap_fuzz_target name)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   set(regressions ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
   if(EXISTS ${regressions})
-    add_test(NAME fuzz.${name}.regressions COMMAND fuzz_${name} -runs=0 ${regressions})
+    # -runs=0 with a folder: each input once. A failing one is copied to the build folder.
+    add_test(NAME fuzz.${name}.regressions
+             COMMAND fuzz_${name} -runs=0 -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/failed-
+                     ${regressions})
     set_tests_properties(fuzz.${name}.regressions PROPERTIES LABELS fuzz)
   endif()
 endfunction()

@@ -10,7 +10,10 @@ namespace privmap {
 /// "<file>: <field or line>: <what was expected and what was found>".
 class InputError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  /// Messages quote what a file holds, which may be any bytes: control characters (a newline
+  /// in a quoted name, a tab) are written as escapes (\n, \t, \x01), so what() stays one line.
+  explicit InputError(const std::string& message);
+  explicit InputError(const char* message) : InputError(std::string(message)) {}
 };
 
 }  // namespace privmap
