@@ -24,6 +24,7 @@ privmap_test_suite(kernels_tests
   kernels/visibility_test.cpp
   kernels/allocation_counter.cpp
   kernels/input_error_test.cpp
+  kernels/yaml_input_keys_test.cpp
 )
 target_link_libraries(kernels_tests PRIVATE privmap::kernels privmap::foundation TBB::tbb)
 

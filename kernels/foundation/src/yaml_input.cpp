@@ -75,16 +75,23 @@ std::vector<std::pair<std::string, YamlNode>> YamlNode::entries() const {
   if (!node_.IsMap()) fail("expected a map");
   std::vector<std::pair<std::string, YamlNode>> out;
   for (const auto& kv : node_) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = keyName(kv.first);
     out.emplace_back(key, YamlNode(file_, kv.second, field_.empty() ? key : field_ + "." + key));
   }
   return out;
 }
 
+std::string YamlNode::keyName(const YAML::Node& key) const {
+  // YAML allows any node as a key ("? [a, b]: 1"); privmap's maps are keyed by names.
+  if (!key.IsScalar())
+    YamlNode(file_, key, field_).fail("a key must be a name (found a list, a map or nothing)");
+  return key.Scalar();
+}
+
 void YamlNode::allowOnly(std::initializer_list<const char*> allowed) const {
   if (!node_.IsMap()) fail("expected a map");
   for (const auto& kv : node_) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = keyName(kv.first);
     const bool known =
         std::any_of(allowed.begin(), allowed.end(), [&](const char* k) { return key == k; });
     if (!known) {

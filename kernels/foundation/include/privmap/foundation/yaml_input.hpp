@@ -64,6 +64,8 @@ class YamlNode {
 
  private:
   YamlNode(std::shared_ptr<const std::filesystem::path> file, YAML::Node node, std::string field);
+  /// A map key as text; fails on a key that is a list or a map.
+  std::string keyName(const YAML::Node& key) const;
   std::shared_ptr<const std::filesystem::path> file_;
   YAML::Node node_;
   std::string field_;
