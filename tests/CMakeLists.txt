@@ -33,8 +33,10 @@ privmap_test_suite(kernels_tests
   kernels/occluder_scene_test.cpp
   kernels/visibility_test.cpp
   kernels/allocation_counter.cpp
+  kernels/input_error_test.cpp
+  kernels/yaml_input_keys_test.cpp
 )
-target_link_libraries(kernels_tests PRIVATE privmap::kernels TBB::tbb)
+target_link_libraries(kernels_tests PRIVATE privmap::kernels privmap::foundation TBB::tbb)
 
 privmap_test_suite(roadmap_tests
   roadmap/robot_model_test.cpp
@@ -77,6 +79,16 @@ privmap_test_suite(batch_tests
 target_link_libraries(batch_tests PRIVATE privmap_cli privmap_bench TBB::tbb)
 target_compile_definitions(batch_tests PRIVATE PRIVMAP_EXE="$<TARGET_FILE:privmap>")
 add_dependencies(batch_tests privmap)
+
+# Tests of the build rather than of the code run only in a plain build: an instrumented one
+# (PRIVMAP_SANITIZE, PRIVMAP_FUZZ) installs libraries that need the sanitizer runtime, which the
+# consumer does not link, and formatting does not depend on the build at all.
+if(PRIVMAP_SANITIZE OR PRIVMAP_FUZZ)
+  if(PRIVMAP_FUZZ)
+    add_subdirectory(fuzz)
+  endif()
+  return()
+endif()
 
 # The installed package, as a program outside this repository uses it: installs this build
 # into a fresh prefix under the build tree, builds docs/examples against that prefix alone and
