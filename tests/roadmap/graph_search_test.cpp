@@ -1,6 +1,7 @@
 // Uniform cost search on the roadmap, cross-checked against brute-force enumeration of simple
 // paths on small random graphs, against Floyd–Warshall on lengths, and against itself (reused
-// versus fresh); plus the edge cases of links: none, shared, repeated, blocked.
+// versus fresh); plus the edge cases of links: none, shared, repeated, blocked; and the
+// generalisations: one-to-all searches, A* with a heuristic, lexicographic cost pairs.
 
 #include "privmap/roadmap/graph_search.hpp"
 
@@ -328,6 +329,84 @@ TEST(ShortestPathSearch, PrivacyWeightsChooseTheirRoutes) {
       EXPECT_EQ(r.vertices, std::abs(w) == 1.0 ? short_route : w > 1.0 ? unseen : seen);
     }
   }
+}
+
+TEST(ShortestPathSearch, SearchAllGivesEveryPointToPointCost) {
+  std::mt19937_64 rng(41);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 40; ++trial) {
+    const RoadmapGraph g = randomGraph(rng, 12, 0.25);
+    std::vector<double> costs(g.edgeCount());
+    for (double& c : costs) c = unit(rng);
+    const auto sources = randomLinks(rng, 12, 1 + trial % 3);
+    ShortestPathSearch all(g), one(g);
+    all.searchAll([&](std::uint32_t e) { return costs[e]; }, sources);
+    for (std::uint32_t v = 0; v < 12; ++v) {
+      const std::vector<SearchLink> to_v = {{v, 0.0}};
+      const PathResult r = one.search(costs, sources, to_v);
+      ASSERT_EQ(r.found, all.distance(v) < kInf) << "vertex " << v;
+      if (!r.found) continue;
+      EXPECT_EQ(all.distance(v), r.cost);
+      // The path back to the source adds up to the distance.
+      std::vector<std::uint32_t> vertices, edges;
+      const std::uint32_t link = all.pathToSource(v, vertices, edges);
+      double sum = sources[link].cost;
+      for (const std::uint32_t e : edges) sum += costs[e];
+      EXPECT_NEAR(sum, all.distance(v), 1e-12);
+      EXPECT_EQ(vertices.front(), v);
+      EXPECT_EQ(vertices.back(), sources[link].vertex);
+    }
+  }
+}
+
+TEST(ShortestPathSearch, AStarWithExactBoundsFindsDijkstrasCostSettlingLess) {
+  std::mt19937_64 rng(43);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::size_t settled_dijkstra = 0, settled_astar = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const RoadmapGraph g = randomGraph(rng, 30, 0.15);
+    std::vector<double> costs(g.edgeCount());
+    for (double& c : costs) c = unit(rng);
+    const auto start = randomLinks(rng, 30, 1 + trial % 2), goal = randomLinks(rng, 30, 2);
+    ShortestPathSearch back(g), forward(g);
+    back.searchAll([&](std::uint32_t e) { return costs[e]; }, goal);  // exact cost to the goal
+    const PathResult dijkstra = forward.search(costs, start, goal);
+    const PathResult astar =
+        forward.search([&](std::uint32_t e) { return costs[e]; }, start, goal,
+                       [&](std::uint32_t v) { return 0.999 * back.distance(v); });
+    ASSERT_EQ(astar.found, dijkstra.found);
+    if (!astar.found) continue;
+    EXPECT_NEAR(astar.cost, dijkstra.cost, 1e-12);
+    expectConsistent(g, costs, start, goal, astar);
+    settled_dijkstra += dijkstra.settled;
+    settled_astar += astar.settled;
+  }
+  EXPECT_LT(2 * settled_astar, settled_dijkstra);
+}
+
+TEST(ShortestPathSearch, LexicographicPairsTakeTheLeastSecondAmongTheLeastFirst) {
+  // 0 → 3 three ways: via 1 (first 1, second 5), via 2 (first 1, second 2), direct (first 2,
+  // second 0). The first objective ties between the two detours; the second decides.
+  const RoadmapGraph g = RoadmapGraph::fromEdges(
+      1, {0, 1, 2, 3}, {{0, 1, 1.0}, {1, 3, 1.0}, {0, 2, 1.0}, {2, 3, 1.0}, {0, 3, 1.0}});
+  std::vector<CostPair> costs(g.edgeCount());
+  const auto set = [&](std::uint32_t a, std::uint32_t b, CostPair c) {
+    for (std::size_t i = 0; i < g.neighbors(a).size(); ++i)
+      if (g.neighbors(a)[i] == b) costs[g.neighborEdges(a)[i]] = c;
+  };
+  set(0, 1, {0.5, 2.5});
+  set(1, 3, {0.5, 2.5});
+  set(0, 2, {0.5, 1.0});
+  set(2, 3, {0.5, 1.0});
+  set(0, 3, {2.0, 0.0});
+  BasicShortestPathSearch<CostPair> search(g);
+  const std::vector<BasicSearchLink<CostPair>> start = {{0, {}}}, goal = {{3, {}}};
+  const auto r = search.search(costs, start, goal);
+  ASSERT_TRUE(r.found);
+  EXPECT_EQ(r.vertices, (std::vector<std::uint32_t>{0, 2, 3}));
+  EXPECT_EQ(r.cost, (CostPair{1.0, 2.0}));
+  for (auto& c : costs) std::swap(c.first, c.second);  // the second objective first
+  EXPECT_EQ(search.search(costs, start, goal).vertices, (std::vector<std::uint32_t>{0, 3}));
 }
 
 TEST(ShortestPathSearch, RejectsBadArguments) {
