@@ -1,6 +1,6 @@
 # privmap::foundation — what every layer shares and nothing robot- or privacy-specific: one-line
 # input errors, content hashes, checked binary files, YAML with located errors, atomic files
-# and output folders, number formatting, statistics, progress callbacks, thread limits.
+# and output folders, number formatting and number lists, statistics, progress callbacks, thread limits.
 privmap_add_library(foundation
   src/content_hash.cpp
   src/binary_io.cpp
@@ -8,6 +8,7 @@ privmap_add_library(foundation
   src/atomic_file.cpp
   src/output_folder.cpp
   src/statistics.cpp
+  src/number_list.cpp
 )
 # xxHash (libxxhash-dev) lives in /usr/include and has no CMake config.
 find_path(PRIVMAP_XXHASH_INCLUDE_DIR xxhash.h REQUIRED)

@@ -6,12 +6,12 @@
 #include <system_error>
 
 #include "privmap/foundation/input_error.hpp"
+#include "privmap/foundation/number_list.hpp"
 
 namespace privmap::batch {
 
 namespace {
 
-constexpr std::string_view kWhitespace = " \t\r\n";
 constexpr std::string_view kRule = "(w > 1 protects privacy, w < -1 seeks it, |w| = 1 ignores it)";
 
 std::string shortest(double w) {
@@ -24,23 +24,6 @@ std::string shortest(double w) {
   const char* why = finite ? "|w| must be at least 1 " : "it must be finite, with |w| at least 1 ";
   throw InputError(field + ": privacy weight " + std::string(text) + " is not allowed: " + why +
                    std::string(kRule));
-}
-
-// Appended rather than built with "'" + s: GCC 12 warns falsely (-Wrestrict) on the latter.
-std::string quote(std::string_view s) {
-  std::string q;
-  q.reserve(s.size() + 2);
-  q.push_back('\'');
-  q.append(s);
-  q.push_back('\'');
-  return q;
-}
-
-std::string_view trim(std::string_view s) {
-  const std::size_t first = s.find_first_not_of(kWhitespace);
-  if (first == std::string_view::npos) return {};
-  const std::size_t last = s.find_last_not_of(kWhitespace);
-  return s.substr(first, last - first + 1);
 }
 
 std::string listHint() {
@@ -82,39 +65,11 @@ void privacyCosts(double w, std::span<const double> lengths, std::span<const dou
 }
 
 std::vector<double> parsePrivacyWeights(std::string_view list, const std::string& field) {
-  if (trim(list).empty()) throw InputError(field + ": no weights given (" + listHint() + ")");
-  std::vector<double> weights;
-  std::size_t item_no = 0;
-  std::size_t begin = 0;
-  while (true) {
-    ++item_no;
-    const std::size_t comma = list.find(',', begin);
-    const std::size_t count = comma == std::string_view::npos ? comma : comma - begin;
-    const std::string_view item = trim(list.substr(begin, count));
-    if (item.empty())
-      throw InputError(field + ": item " + std::to_string(item_no) + " of " + quote(list) +
-                       " is empty (" + listHint() + ")");
-    const std::string quoted = quote(item);
-    // std::from_chars takes no leading '+', but "+2" is a fair way to write a weight.
-    std::string_view digits = item;
-    if (digits.size() > 1 && digits[0] == '+' && digits[1] != '-' && digits[1] != '+')
-      digits.remove_prefix(1);
-    double w = 0.0;
-    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), w);
-    if (ec == std::errc::result_out_of_range)
-      throw InputError(field + ": weight " + quoted + " is out of range");
-    if (ec != std::errc() || end != digits.data() + digits.size())
-      throw InputError(field + ": " + quoted + " is not a number (" + listHint() + ")");
+  NumberListRules rules{"weight", "weights", listHint(), {}};
+  rules.check = [&](double w, const std::string& quoted) {
     if (!isValidPrivacyWeight(w)) rejectWeight(field, quoted, std::isfinite(w));
-    for (std::size_t k = 0; k < weights.size(); ++k)
-      if (weights[k] == w)
-        throw InputError(field + ": weight " + quoted + " is repeated (item " +
-                         std::to_string(k + 1) + " is the same weight)");
-    weights.push_back(w);
-    if (comma == std::string_view::npos) break;
-    begin = comma + 1;
-  }
-  return weights;
+  };
+  return parseNumberList(list, field, rules);
 }
 
 }  // namespace privmap::batch
