@@ -61,7 +61,7 @@ PathRecord answer(roadmap::ShortestPathSearch& search, const roadmap::RoadmapGra
     goal.push_back({c.vertex, batch::privacyCost(weight, c.measures.length, c.measures.violation)});
 
   const auto t0 = Clock::now();
-  const roadmap::PathResult path = search.search(costs, start, goal);
+  roadmap::PathResult path = search.search(costs, start, goal);
   PathRecord r;
   r.search_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   r.settled = path.settled;
@@ -69,12 +69,22 @@ PathRecord answer(roadmap::ShortestPathSearch& search, const roadmap::RoadmapGra
   if (!path.found) return r;
   r.solved = true;
   r.cost = path.cost;
-  r.vertices = path.vertices;
-  r.edges = path.edges;
+  r.vertices = std::move(path.vertices);
+  r.edges = std::move(path.edges);
   r.start_link = path.start_link;
   r.goal_link = path.goal_link;
-  addConnection(r, query.start.connections[path.start_link]);
-  for (const std::uint32_t e : path.edges) {
+  measureRecord(r, graph, edges, regions, query);
+  return r;
+}
+
+}  // namespace
+
+void measureRecord(PathRecord& r, const roadmap::RoadmapGraph& graph, const EdgeMeasures& edges,
+                   std::size_t regions, const SweepQuery& query) {
+  r.length = r.violation = r.exposure = 0.0;
+  r.seen.assign(regions, 0.0);
+  addConnection(r, query.start.connections[r.start_link]);
+  for (const std::uint32_t e : r.edges) {
     r.length += edges.length[e];
     r.violation += edges.violation[e];
     r.exposure += edges.exposure[e];
@@ -82,11 +92,19 @@ PathRecord answer(roadmap::ShortestPathSearch& search, const roadmap::RoadmapGra
     for (const RegionSeen& s : edges.labels->regionsSeen(e))
       r.seen[s.region] += seenLength(graph.length(e), segments, s);
   }
-  addConnection(r, query.goal.connections[path.goal_link]);
-  return r;
+  addConnection(r, query.goal.connections[r.goal_link]);
 }
 
-}  // namespace
+double weightedPathCost(double weight, const PathRecord& path, const EdgeMeasures& edges,
+                        const SweepQuery& query) {
+  const auto link = [&](const QueryConnection& c) {
+    return batch::privacyCost(weight, c.measures.length, c.measures.violation);
+  };
+  double cost = link(query.start.connections[path.start_link]);
+  for (const std::uint32_t e : path.edges)
+    cost += batch::privacyCost(weight, edges.length[e], edges.violation[e]);
+  return cost + link(query.goal.connections[path.goal_link]);
+}
 
 PathMeasure measurePath(const PathRecord& path, const EdgeMeasures& edges,
                         const SweepQuery& query) {

@@ -26,6 +26,16 @@ void requireSweepInputsMatch(const scenes::LoadedScene& scene, const roadmap::Ro
                         scenes::visibilityHash(scene.scene, labels.info.visibility), names.scene);
 }
 
+std::vector<SweepQuery> drawStageQueries(const scenes::LoadedScene& scene,
+                                         const roadmap::Roadmap& roadmap, const LabelFile& labels,
+                                         const QueryOptions& options) {
+  const roadmap::ConfigurationChecker checker = scene.checker(roadmap.info.group);
+  const kernels::VisibilityKernel kernel =
+      scenes::visibilityKernel(scene.scene, scene.device, labels.info.visibility);
+  const EdgeLabeller labeller(checker, kernel, labels.info.resolution);
+  return makeQueries(roadmap.graph, labeller, roadmap.info.resolution, options);
+}
+
 SweepRun runSweepStage(const scenes::LoadedScene& scene, const roadmap::Roadmap& roadmap,
                        const LabelFile& labels, const SweepSettings& settings,
                        const Progress& progress, const SweepInputNames& names) {
@@ -35,16 +45,12 @@ SweepRun runSweepStage(const scenes::LoadedScene& scene, const roadmap::Roadmap&
   // The queries, connected and labelled once with the labels' own settings.
   SweepRun run;
   const auto query_start = Clock::now();
-  const roadmap::ConfigurationChecker checker = scene.checker(roadmap.info.group);
-  const kernels::VisibilityKernel kernel =
-      scenes::visibilityKernel(scene.scene, scene.device, labels.info.visibility);
-  const EdgeLabeller labeller(checker, kernel, labels.info.resolution);
   QueryOptions q;
   q.count = settings.queries;
   q.seed = settings.seed;
   q.vertices = settings.query_vertices;
   q.threads = settings.threads;
-  run.queries = makeQueries(roadmap.graph, labeller, roadmap.info.resolution, q);
+  run.queries = drawStageQueries(scene, roadmap, labels, q);
   run.query_seconds = secondsSince(query_start);
   progress.throwIfCancelled();
 

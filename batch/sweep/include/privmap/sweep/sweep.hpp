@@ -56,6 +56,18 @@ struct SweepResult {
   double lengthRatio(std::size_t query, std::size_t weight) const noexcept;
 };
 
+/// Fills the metrics of a path whose links and edges are set (`r.start_link`, `r.goal_link`,
+/// `r.edges`): length, violation, exposure and seen length per region, each summed in path
+/// order (start connection, roadmap edges, goal connection), as the sweep reports them.
+void measureRecord(PathRecord& r, const roadmap::RoadmapGraph& graph, const EdgeMeasures& edges,
+                   std::size_t regions, const SweepQuery& query);
+
+/// The cost of a path at a privacy weight, summed as the search sums it (start connection,
+/// edges, goal connection, each costed by privacyCost): bit-identical to the cost runSweep
+/// reports when it finds this path.
+double weightedPathCost(double weight, const PathRecord& path, const EdgeMeasures& edges,
+                        const SweepQuery& query);
+
 /// Answers every query at every weight (weights must be valid: |w| >= 1). regions: the number
 /// of privacy regions. threads = 0: all cores. `blocked` (empty: none) marks edges no path may
 /// use (a crowd standing on them).

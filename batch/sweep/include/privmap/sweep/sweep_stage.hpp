@@ -47,6 +47,13 @@ void requireValidSweepSettings(const SweepSettings& settings);
 void requireSweepInputsMatch(const scenes::LoadedScene& scene, const roadmap::Roadmap& roadmap,
                              const LabelFile& labels, const SweepInputNames& names = {});
 
+/// The queries of a stage on matching inputs: drawn by `options` (makeQueries) and connected
+/// and labelled with the labels' own camera settings and resolution, as runSweepStage answers
+/// them. Other stages on the same labels (trade-off fronts) draw the same queries this way.
+std::vector<SweepQuery> drawStageQueries(const scenes::LoadedScene& scene,
+                                         const roadmap::Roadmap& roadmap, const LabelFile& labels,
+                                         const QueryOptions& options);
+
 /// Checks settings and inputs, draws the queries, connects them with the labels' own camera
 /// settings, and answers every (query, weight). Cancellable between queries.
 SweepRun runSweepStage(const scenes::LoadedScene& scene, const roadmap::Roadmap& roadmap,
