@@ -121,7 +121,13 @@ class BasicShortestPathSearch {
     std::uint32_t vertex;
   };
 
-  static bool later(const HeapEntry& x, const HeapEntry& y) noexcept;
+  /// A min-heap on (key, vertex): the vertex breaks ties so the pop order is fixed. A function
+  /// object, so the heap's comparisons inline.
+  struct Later {
+    bool operator()(const HeapEntry& x, const HeapEntry& y) const noexcept {
+      return y.key < x.key || (!(x.key < y.key) && x.vertex > y.vertex);
+    }
+  };
   void beginGeneration();
   bool markGoalLinks(std::span<const Link> goal);
   template <class Heuristic>

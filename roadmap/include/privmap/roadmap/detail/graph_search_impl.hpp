@@ -56,12 +56,6 @@ bool BasicShortestPathSearch<Cost>::markGoalLinks(std::span<const Link> goal) {
   return any_goal;
 }
 
-/// A min-heap on (key, vertex): the vertex breaks ties so the pop order is fixed.
-template <class Cost>
-bool BasicShortestPathSearch<Cost>::later(const HeapEntry& x, const HeapEntry& y) noexcept {
-  return y.key < x.key || (!(x.key < y.key) && x.vertex > y.vertex);
-}
-
 /// Strict improvement only: of equal candidates the first one offered stays, and a +inf or
 /// NaN candidate never enters (nor, with A*, a vertex whose heuristic is +inf).
 template <class Cost>
@@ -81,7 +75,7 @@ void BasicShortestPathSearch<Cost>::relax(std::uint32_t v, const Cost& dist, std
   node.parent = parent;
   node.via = via;
   heap_.push_back({key, v});
-  std::push_heap(heap_.begin(), heap_.end(), later);
+  std::push_heap(heap_.begin(), heap_.end(), Later{});
 }
 
 /// Pops until the virtual goal is settled (true) or the heap runs dry (false).
@@ -92,7 +86,7 @@ bool BasicShortestPathSearch<Cost>::expand(EdgeCost& edge_cost, Heuristic& heuri
   const auto goal_id = static_cast<std::uint32_t>(graph_->vertexCount());
   NoHeuristic at_goal;
   while (!heap_.empty()) {
-    std::pop_heap(heap_.begin(), heap_.end(), later);
+    std::pop_heap(heap_.begin(), heap_.end(), Later{});
     const std::uint32_t v = heap_.back().vertex;
     heap_.pop_back();
     Node& node = nodes_[v];
