@@ -113,6 +113,18 @@ json sweepSummary(const SweepResult& result, const std::vector<std::string>& reg
   return {{"format", "privmap-sweep-summary"}, {"version", 1}, {"weights", std::move(weights)}};
 }
 
+json pathConfigurations(const PathRecord& path, const roadmap::RoadmapGraph& graph,
+                        const SweepQuery& query) {
+  json configurations = json::array();
+  configurations.push_back(query.start.q);
+  for (const std::uint32_t v : path.vertices) {
+    const auto s = graph.state(v);
+    configurations.push_back(std::vector<double>(s.begin(), s.end()));
+  }
+  configurations.push_back(query.goal.q);
+  return configurations;
+}
+
 std::string pathsJsonl(const SweepResult& result, const roadmap::RoadmapGraph& graph,
                        const std::vector<SweepQuery>& queries) {
   std::string out;
@@ -120,17 +132,10 @@ std::string pathsJsonl(const SweepResult& result, const roadmap::RoadmapGraph& g
     for (std::size_t w = 0; w < result.weights.size(); ++w) {
       const PathRecord& r = result.at(q, w);
       if (!r.solved) continue;
-      json configurations = json::array();
-      configurations.push_back(queries[q].start.q);
-      for (const std::uint32_t v : r.vertices) {
-        const auto s = graph.state(v);
-        configurations.push_back(std::vector<double>(s.begin(), s.end()));
-      }
-      configurations.push_back(queries[q].goal.q);
       out += json{{"query", q},
                   {"weight", result.weights[w]},
                   {"vertices", r.vertices},
-                  {"configurations", std::move(configurations)}}
+                  {"configurations", pathConfigurations(r, graph, queries[q])}}
                  .dump();
       out += '\n';
     }

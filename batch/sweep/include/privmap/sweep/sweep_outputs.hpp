@@ -26,6 +26,10 @@ std::string timingsCsv(const SweepResult& result);
 nlohmann::json sweepSummary(const SweepResult& result, const std::vector<std::string>& regions,
                             bool has_exposure);
 
+/// A solved path's configurations as JSON: [start, roadmap vertices..., goal].
+nlohmann::json pathConfigurations(const PathRecord& path, const roadmap::RoadmapGraph& graph,
+                                  const SweepQuery& query);
+
 /// One JSON object per solved (query, weight): {"query", "weight", "vertices": [...],
 /// "configurations": [start, roadmap vertices..., goal]}.
 std::string pathsJsonl(const SweepResult& result, const roadmap::RoadmapGraph& graph,

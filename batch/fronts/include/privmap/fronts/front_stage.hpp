@@ -1,0 +1,53 @@
+#pragma once
+// The front stage as one library call: a scene, its roadmap and the roadmap's labels in
+// (checked against each other, as the sweep checks them), the sweep's queries drawn and
+// connected once, and every query's trade-off out. `privmap front` and the experiment runner
+// both call it; writing the front folder is theirs.
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "privmap/foundation/progress.hpp"
+#include "privmap/fronts/hull_sweep.hpp"
+#include "privmap/fronts/length_budgets.hpp"
+#include "privmap/fronts/trade_offs.hpp"
+#include "privmap/labels/privacy_cost.hpp"
+#include "privmap/sweep/sweep_stage.hpp"
+
+namespace privmap::batch {
+
+struct FrontSettings {
+  std::size_t queries = 100;
+  std::uint64_t seed = 1;       ///< the queries' seed (the same queries as a sweep's)
+  bool query_vertices = false;  ///< query ends are roadmap vertices (no connections)
+  bool full = false;            ///< also the full Pareto front, and the budget answers
+  std::vector<double> budgets = defaultLengthBudgets();  ///< each > 1 (used with `full`)
+  std::vector<double> weights = paperWeights();          ///< summarised by lookup; each |w| ≥ 1
+  std::size_t threads = 0;                               ///< 0: all cores
+};
+
+struct FrontRun {
+  std::vector<SweepQuery> queries;
+  TradeOffResult result;
+  HullSweep at_weights;        ///< the lookups at settings.weights
+  double query_seconds = 0.0;  ///< drawing, connecting and labelling the queries
+  std::size_t unattached = 0;  ///< queries with an end that could not join the roadmap
+  std::size_t solved = 0;      ///< queries with a path
+};
+
+/// InputError "--queries: …" / "--budgets: …" / "--weights: …" for settings it cannot run.
+void requireValidFrontSettings(const FrontSettings& settings);
+
+/// Checks settings and inputs (requireSweepInputsMatch), draws the queries as the sweep does
+/// (drawStageQueries), computes every trade-off. Cancellable between queries.
+FrontRun runFrontStage(const scenes::LoadedScene& scene, const roadmap::Roadmap& roadmap,
+                       const LabelFile& labels, const FrontSettings& settings,
+                       const Progress& progress = {}, const SweepInputNames& names = {});
+
+/// "100 queries, 100 solved (0 unattached), hull median 6 / max 14 vertices in 23 searches a
+/// query, full front median 40 / max 310 paths, queries 0.9 s, fronts 1.9 s"
+std::string describeFronts(const FrontRun& run);
+
+}  // namespace privmap::batch

@@ -1,0 +1,82 @@
+#include "privmap/fronts/front_stage.hpp"
+
+#include <sstream>
+
+#include "privmap/foundation/input_error.hpp"
+#include "privmap/foundation/statistics.hpp"
+#include "privmap/foundation/stopwatch.hpp"
+#include "privmap/foundation/text_format.hpp"
+
+namespace privmap::batch {
+
+namespace {
+
+/// Median and max over solved queries of a size.
+std::string sizes(const TradeOffResult& r, std::size_t (*size)(const QueryTradeOff&)) {
+  std::vector<double> v;
+  for (const QueryTradeOff& t : r.queries)
+    if (t.hull.solved) v.push_back(static_cast<double>(size(t)));
+  const Distribution d = describe(v);
+  return "median " + fixed(d.median, 0) + " / max " + fixed(d.max, 0);
+}
+
+std::vector<QueryHull> hullsOf(const TradeOffResult& result) {
+  std::vector<QueryHull> hulls;
+  for (const QueryTradeOff& t : result.queries) hulls.push_back(t.hull);
+  return hulls;
+}
+
+}  // namespace
+
+void requireValidFrontSettings(const FrontSettings& settings) {
+  if (settings.queries == 0) throw InputError("--queries: at least one query is needed");
+  for (const double b : settings.budgets) requireValidLengthBudget(b, "--budgets");
+  for (const double w : settings.weights) requireValidPrivacyWeight(w, "--weights");
+}
+
+FrontRun runFrontStage(const scenes::LoadedScene& scene, const roadmap::Roadmap& roadmap,
+                       const LabelFile& labels, const FrontSettings& settings,
+                       const Progress& progress, const SweepInputNames& names) {
+  requireValidFrontSettings(settings);
+  requireSweepInputsMatch(scene, roadmap, labels, names);
+  FrontRun run;
+  const auto query_start = Clock::now();
+  QueryOptions q;
+  q.count = settings.queries;
+  q.seed = settings.seed;
+  q.vertices = settings.query_vertices;
+  q.threads = settings.threads;
+  run.queries = drawStageQueries(scene, roadmap, labels, q);
+  run.query_seconds = secondsSince(query_start);
+  progress.throwIfCancelled();
+
+  const EdgeMeasures edges(roadmap.graph, labels.labels, labels.info.bundleRays());
+  const std::size_t regions = labels.info.regions.size();
+  run.result = computeTradeOffs(roadmap.graph, edges, regions, run.queries,
+                                {settings.full, settings.threads}, labels.labels.blocked, progress);
+  run.at_weights =
+      sweepFromHulls(hullsOf(run.result), run.queries, edges, regions, settings.weights);
+  for (const SweepQuery& query : run.queries)
+    run.unattached += query.start.connections.empty() || query.goal.connections.empty();
+  for (const QueryTradeOff& t : run.result.queries) run.solved += t.hull.solved;
+  return run;
+}
+
+std::string describeFronts(const FrontRun& run) {
+  const TradeOffResult& r = run.result;
+  std::size_t searches = 0;
+  for (const QueryTradeOff& t : r.queries) searches += t.hull.searches;
+  std::ostringstream s;
+  s << r.queries.size() << " queries, " << run.solved << " solved (" << run.unattached
+    << " unattached), hull "
+    << sizes(r, [](const QueryTradeOff& t) { return t.hull.vertices.size(); }) << " vertices in "
+    << fixed(r.queries.empty() ? 0.0 : static_cast<double>(searches) / r.queries.size(), 1)
+    << " searches a query";
+  if (r.full)
+    s << ", full front " << sizes(r, [](const QueryTradeOff& t) { return t.frontSize(); })
+      << " paths";
+  s << ", queries " << fixed(run.query_seconds, 1) << " s, fronts " << fixed(r.seconds, 2) << " s";
+  return s.str();
+}
+
+}  // namespace privmap::batch
