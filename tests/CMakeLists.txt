@@ -61,6 +61,7 @@ privmap_test_suite(batch_tests
   batch/run_command_test.cpp
   batch/crowd_test.cpp
   batch/front_test.cpp
+  batch/front_shipped_test.cpp
 )
 target_link_libraries(batch_tests PRIVATE privmap_cli privmap_bench privmap::fronts TBB::tbb)
 target_compile_definitions(batch_tests PRIVATE PRIVMAP_EXE="$<TARGET_FILE:privmap>")

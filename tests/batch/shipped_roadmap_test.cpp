@@ -12,16 +12,12 @@
 #include "privmap/scenes/data_dir.hpp"
 #include "privmap/scenes/loaded_scene.hpp"
 #include "privmap/scenes/scene_hash.hpp"
+#include "shipped_assets.hpp"
 
 namespace privmap::batch {
 namespace {
 
-bool fetchAssetsPresent() {
-  const auto robots = scenes::dataDirectory() / "robots";
-  return std::filesystem::exists(robots / "fetch.urdf") &&
-         std::filesystem::exists(robots / "fetch_allowed_collisions.yaml") &&
-         std::filesystem::exists(scenes::shippedHumanMesh());
-}
+using test::fetchAssetsPresent;
 
 class ShippedRoadmap : public ::testing::TestWithParam<std::pair<const char*, const char*>> {};
 

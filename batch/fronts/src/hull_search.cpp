@@ -21,13 +21,8 @@ SumWeights tieWeights(const FrontPoint& a, const FrontPoint& b) noexcept {
   return du >= dv ? SumWeights{du / dv, 1.0} : SumWeights{1.0, dv / du};
 }
 
-/// Whether p improves on the segment ab by more than rounding: then it is a new hull vertex
-/// strictly between them.
-bool belowSegment(const FrontPoint& p, const FrontPoint& a, const FrontPoint& b,
-                  const SumWeights& s) noexcept {
-  if (!(p.violation() > a.violation() && p.violation() < b.violation() && p.unseen < a.unseen &&
-        p.unseen > b.unseen))
-    return false;
+/// Whether p costs less than a (and b, which costs the same) by more than rounding.
+bool beatsSegment(const FrontPoint& p, const FrontPoint& a, const SumWeights& s) noexcept {
   const double gain =
       s.violation * (a.violation() - p.violation()) + s.unseen * (a.unseen - p.unseen);
   const double scale = s.of(a.violation() + p.violation(), a.unseen + p.unseen);
@@ -63,15 +58,42 @@ std::optional<FrontPoint> weightedSearch(const QueryProblem& p, const SumWeights
   return measureFrontPoint(std::move(path), p.graph, p.edges, p.objectives, p.regions, p.query);
 }
 
-/// Appends the hull vertices strictly between a and b, by V ascending.
-void refine(const QueryProblem& p, const FrontPoint& a, const FrontPoint& b, HullWorkspace& ws,
-            QueryHull& hull, std::vector<FrontPoint>& out) {
-  const SumWeights s = tieWeights(a, b);
-  std::optional<FrontPoint> mid = weightedSearch(p, s, ws, hull);
-  if (!mid || !belowSegment(*mid, a, b, s)) return;
-  refine(p, a, *mid, ws, hull, out);
-  out.push_back(*mid);
-  refine(p, *mid, b, ws, hull, out);
+/// The first edge of the current hull of `points` not yet confirmed, as point indices.
+std::optional<std::pair<std::size_t, std::size_t>> openEdge(
+    const std::vector<FrontPoint>& points,
+    const std::vector<std::pair<std::size_t, std::size_t>>& confirmed) {
+  const std::vector<std::size_t> chain = lowerHullOrder(points);
+  for (std::size_t k = 0; k + 1 < chain.size(); ++k) {
+    const std::pair edge{chain[k], chain[k + 1]};
+    if (std::find(confirmed.begin(), confirmed.end(), edge) == confirmed.end()) return edge;
+  }
+  return std::nullopt;
+}
+
+/// The dichotomic scheme over the hull of the points found so far: each search either finds a
+/// point beating an edge (kept; the hull is recomputed) or confirms the edge. Recomputing the
+/// hull, rather than trusting the order of the ends, keeps it right when sums in another
+/// order misjudged a tie (two paths whose U is equal but for rounding).
+void refine(const QueryProblem& p, std::vector<FrontPoint>& points, HullWorkspace& ws,
+            QueryHull& hull) {
+  // Every search adds a distinct point or confirms an edge, so the loop ends; the cap only
+  // guards against a pathological input (it is far above any hull seen).
+  constexpr std::size_t kSearchLimit = 100000;
+  std::vector<std::pair<std::size_t, std::size_t>> confirmed;
+  while (hull.searches < kSearchLimit) {
+    const auto edge = openEdge(points, confirmed);
+    if (!edge) break;
+    const FrontPoint &a = points[edge->first], &b = points[edge->second];
+    const SumWeights s = tieWeights(a, b);
+    std::optional<FrontPoint> mid = weightedSearch(p, s, ws, hull);
+    const bool known = mid && std::any_of(points.begin(), points.end(), [&](const FrontPoint& q) {
+                         return sameObjectives(q, *mid);
+                       });
+    if (mid && !known && beatsSegment(*mid, a, s))
+      points.push_back(std::move(*mid));
+    else
+      confirmed.push_back(*edge);
+  }
 }
 
 }  // namespace
@@ -82,13 +104,8 @@ QueryHull findHull(const QueryProblem& p, HullWorkspace& workspace) {
   const auto measure = [&](const PathRecord& end) {
     return measureFrontPoint(end, p.graph, p.edges, p.objectives, p.regions, p.query);
   };
-  const FrontPoint careful = measure(*p.bounds.careful);
-  FrontPoint agent = measure(*p.bounds.agent);
-  std::vector<FrontPoint> points{careful};
-  if (agent.violation() > careful.violation() && agent.unseen < careful.unseen) {
-    refine(p, careful, agent, workspace, hull, points);
-    points.push_back(std::move(agent));
-  }
+  std::vector<FrontPoint> points{measure(*p.bounds.careful), measure(*p.bounds.agent)};
+  refine(p, points, workspace, hull);
   setHullVertices(hull, std::move(points));
   return hull;
 }

@@ -11,14 +11,18 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-/// The Pareto points of (V, U), V strictly ascending and U strictly descending.
-std::vector<FrontPoint> nonDominated(std::vector<FrontPoint> points) {
-  std::stable_sort(points.begin(), points.end(), [](const FrontPoint& a, const FrontPoint& b) {
+/// The indices of the Pareto points of (V, U), V strictly ascending and U strictly descending
+/// (of equal points the first).
+std::vector<std::size_t> nonDominated(const std::vector<FrontPoint>& points) {
+  std::vector<std::size_t> order(points.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) {
+    const FrontPoint &a = points[i], &b = points[j];
     return a.violation() != b.violation() ? a.violation() < b.violation() : a.unseen < b.unseen;
   });
-  std::vector<FrontPoint> kept;
-  for (FrontPoint& p : points)
-    if (kept.empty() || p.unseen < kept.back().unseen) kept.push_back(std::move(p));
+  std::vector<std::size_t> kept;
+  for (const std::size_t i : order)
+    if (kept.empty() || points[i].unseen < points[kept.back()].unseen) kept.push_back(i);
   return kept;
 }
 
@@ -58,14 +62,20 @@ void setIntervals(QueryHull& hull) {
 
 }  // namespace
 
-void setHullVertices(QueryHull& hull, std::vector<FrontPoint> points) {
-  std::vector<FrontPoint> chain;
-  for (FrontPoint& p : nonDominated(std::move(points))) {
-    while (chain.size() >= 2 && !strictlyBelow(chain[chain.size() - 2], chain.back(), p))
+std::vector<std::size_t> lowerHullOrder(const std::vector<FrontPoint>& points) {
+  std::vector<std::size_t> chain;
+  for (const std::size_t i : nonDominated(points)) {
+    while (chain.size() >= 2 &&
+           !strictlyBelow(points[chain[chain.size() - 2]], points[chain.back()], points[i]))
       chain.pop_back();
-    chain.push_back(std::move(p));
+    chain.push_back(i);
   }
-  hull.vertices = std::move(chain);
+  return chain;
+}
+
+void setHullVertices(QueryHull& hull, std::vector<FrontPoint> points) {
+  hull.vertices.clear();
+  for (const std::size_t i : lowerHullOrder(points)) hull.vertices.push_back(std::move(points[i]));
   hull.solved = !hull.vertices.empty();
   if (hull.solved) setIntervals(hull);
 }

@@ -39,6 +39,11 @@ struct QueryHull {
   const FrontPoint& agnosticPoint() const { return vertices[agnostic]; }
 };
 
+/// The indices of the extreme points of the lower-left convex hull of `points` (any order), by
+/// V ascending: dominated points, repeats (all but the first) and points on or above a hull
+/// edge are left out.
+std::vector<std::size_t> lowerHullOrder(const std::vector<FrontPoint>& points);
+
 /// Keeps the extreme points of the lower-left convex hull of `points` (any order): drops
 /// dominated points, repeats and points on or above a hull edge, and sorts by V. Then sets the
 /// hull's intervals, agnostic vertex and solved flag (false when `points` is empty).
