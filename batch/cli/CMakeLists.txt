@@ -13,6 +13,8 @@ privmap_add_library(cli PRIVATE_TARGET
   src/export_command.cpp
   src/label_command.cpp
   src/sweep_command.cpp
+  src/front_command.cpp
+  src/sweep_from_front.cpp
   src/allowed_collisions_io.cpp
   src/inspect_command.cpp
   src/run_command.cpp

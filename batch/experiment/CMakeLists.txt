@@ -4,7 +4,9 @@ privmap_add_library(experiment
   src/experiment.cpp
   src/run_manifest.cpp
   src/python_scripts.cpp
+  src/stage_inputs.cpp
   src/sweep_folder.cpp
+  src/front_folder.cpp
   src/crowd_study_folder.cpp
   src/run_report.cpp
   src/run_jobs.cpp
@@ -26,5 +28,5 @@ add_dependencies(privmap_experiment privmap_git_revision)
 set_property(SOURCE src/python_scripts.cpp APPEND PROPERTY COMPILE_DEFINITIONS
              PRIVMAP_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 target_link_libraries(privmap_experiment
-  PUBLIC privmap::crowds privmap::sweep privmap::labels
+  PUBLIC privmap::crowds privmap::fronts privmap::sweep privmap::labels
   PRIVATE TBB::tbb)

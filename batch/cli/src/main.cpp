@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   batch::addLabelCommand(app);
   batch::addExportCommand(app);
   batch::addSweepCommand(app, command_line);
+  batch::addFrontCommand(app, command_line);
   batch::addRunCommand(app, command_line);
   batch::addRobotCommand(app);
   batch::addBenchCommand(app);

@@ -7,12 +7,11 @@
 #include <nlohmann/json.hpp>
 
 #include "privmap/cli/commands.hpp"
+#include "privmap/cli/front_command.hpp"
 #include "privmap/cli/progress_bar.hpp"
 #include "privmap/labels/privacy_cost.hpp"
 
 namespace privmap::batch {
-
-namespace {
 
 using nlohmann::json;
 
@@ -29,8 +28,6 @@ void printWeightTable(const json& summary, std::ostream& out) {
     out << row;
   }
 }
-
-}  // namespace
 
 std::string SweepSummaryLine::line() const {
   std::string s = "sweep: " + describeSweep(run);
@@ -74,6 +71,7 @@ void addSweepCommand(CLI::App& app, const std::string& command_line) {
   struct Args {
     SweepOptions options;
     std::string weights = formatPrivacyWeights(paperWeights());
+    std::filesystem::path from_front;
   };
   auto args = std::make_shared<Args>();
   args->options.command = command_line;
@@ -91,8 +89,16 @@ void addSweepCommand(CLI::App& app, const std::string& command_line) {
   cmd->add_option("--threads", args->options.threads, "Threads (0: all cores)")
       ->capture_default_str();
   cmd->add_option("-o,--output", args->options.output, "Output folder")->required();
-  cmd->callback([args] {
+  cmd->add_option("--from-front", args->from_front,
+                  "Answer the weights from a front folder's hulls (privmap front): no search");
+  cmd->callback([args, cmd] {
     args->options.weights = parsePrivacyWeights(args->weights, "--weights");
+    if (!args->from_front.empty()) {
+      const GivenQuerySettings given{cmd->count("--queries") > 0, cmd->count("--seed") > 0,
+                                     cmd->count("--query-vertices") > 0};
+      sweepFromFrontCommand(args->options, args->from_front, given, std::cout);
+      return;
+    }
     sweepCommand(args->options, std::cout);
   });
 }

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "privmap/experiment/run_manifest.hpp"
+#include "privmap/experiment/stage_inputs.hpp"
 #include "privmap/labels/label_settings.hpp"
 #include "privmap/sweep/sweep_outputs.hpp"
 
@@ -13,25 +14,8 @@ namespace {
 using nlohmann::json;
 
 json inputsJson(const SweepFolderInputs& in) {
-  const LabelInfo& labels = in.labels.info;
-  json labels_json = visibilityJson(labels.visibility);
-  labels_json.update({{"path", in.options.labels.string()},
-                      {"checksum", in.labels.checksum.hex()},
-                      {"resolution", labels.resolution},
-                      {"regions", labels.regions}});
-  return {{"scene",
-           {{"path", in.options.scene.string()},
-            {"file_hash", in.scene_file.hex()},
-            {"validity_hash", in.roadmap.info.scene_hash.hex()},
-            {"visibility_hash", labels.visibility_hash.hex()}}},
-          {"roadmap",
-           {{"path", in.options.roadmap.string()},
-            {"checksum", in.roadmap.checksum.hex()},
-            {"vertices", in.roadmap.graph.vertexCount()},
-            {"edges", in.roadmap.graph.edgeCount()},
-            {"seed", in.roadmap.info.seed},
-            {"resolution", in.roadmap.info.resolution}}},
-          {"labels", labels_json}};
+  const SweepOptions& o = in.options;
+  return stageInputsJson({o.scene, o.roadmap, o.labels}, in.scene_file, in.roadmap, in.labels);
 }
 
 json manifestJson(const SweepRun& run, const SweepFolderInputs& in) {

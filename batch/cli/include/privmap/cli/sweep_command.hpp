@@ -4,6 +4,7 @@
 // (writeSweepFolder), then prints a summary line and a table row per weight.
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
 
@@ -17,6 +18,9 @@ struct SweepSummaryLine {
   /// "sweep: " + describeSweep(run) + " -> DIR"
   std::string line() const;
 };
+
+/// The table `privmap sweep` prints: one row per weight of a summary.json.
+void printWeightTable(const nlohmann::json& summary, std::ostream& out);
 
 /// Runs the sweep and writes the folder (InputError for mismatched inputs, bad weights, or an
 /// output folder holding other results). Prints the summary line and, per weight, one table

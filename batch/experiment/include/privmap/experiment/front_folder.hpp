@@ -1,0 +1,61 @@
+#pragma once
+// The trade-off fronts of a study written as a folder (files documented in docs/fronts.md):
+// fronts.csv, hull_paths.jsonl, curves.csv, timings.csv, summary.json, budgets.csv (with the
+// full front), paths.jsonl (with save_paths) and manifest.json, which records the hash of
+// everything the results are computed from ("inputs_hash"), the inputs' own hashes, the
+// settings, the build and the machine. `privmap front` and `privmap run` write fronts this way;
+// `privmap sweep --from-front` reads one back.
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "privmap/foundation/content_hash.hpp"
+#include "privmap/foundation/output_folder.hpp"
+#include "privmap/fronts/front_stage.hpp"
+
+namespace privmap::batch {
+
+/// A front stage of files: its settings, the files it reads and the folder it writes.
+struct FrontOptions : FrontSettings {
+  std::filesystem::path scene, roadmap, labels, output;
+  bool save_paths = false;
+  std::string command;  ///< the command line, for the manifest
+};
+
+/// The "inputs_hash" a front folder records: the scene file's bytes, the roadmap and label
+/// checksums and every setting that changes its files (not the thread count).
+ContentHash frontInputsHash(const ContentHash& scene_file, const ContentHash& roadmap_checksum,
+                            const ContentHash& labels_checksum, const FrontOptions& options);
+
+/// What a front folder is written from: the run and the inputs it was computed on.
+struct FrontFolderInputs {
+  const FrontOptions& options;
+  const scenes::LoadedScene& scene;
+  const roadmap::Roadmap& roadmap;
+  const LabelFile& labels;
+  ContentHash scene_file;  ///< the scene file's bytes
+  ContentHash inputs;      ///< frontInputsHash of the above
+};
+
+/// Writes every file of the folder into `folder` (commit() is the caller's); returns the
+/// summary.json it wrote.
+nlohmann::json writeFrontFolder(OutputFolder& folder, const FrontRun& run,
+                                const FrontFolderInputs& in);
+
+/// What `privmap sweep --from-front` needs of a front folder: the queries it answered, the
+/// checksums of the roadmap and labels it was computed on, its hull paths.
+struct FrontFolderRecord {
+  std::filesystem::path folder;
+  std::size_t queries = 0;
+  std::uint64_t seed = 0;
+  bool query_vertices = false;
+  std::string roadmap_checksum, labels_checksum, inputs_hash;
+  std::string hull_paths;  ///< hull_paths.jsonl's text
+};
+
+/// Reads DIR/manifest.json and DIR/hull_paths.jsonl; InputError naming the file and the field
+/// for a folder that is no front folder or a manifest without what is needed.
+FrontFolderRecord readFrontFolder(const std::filesystem::path& folder);
+
+}  // namespace privmap::batch
