@@ -123,6 +123,21 @@ TEST(Cli, BadInputFailsCleanly) {
                      "arm_torso");
 }
 
+TEST(Cli, FrontOptionsFailCleanlyAndWriteNothing) {
+  test::TempDir dir;
+  const std::string files = " --scene " + scene("navigation_9.yaml") + " --roadmap " +
+                            (dir / "r.roadmap").string() + " --labels " +
+                            (dir / "l.labels").string() + " -o " + (dir / "out").string();
+  expectCleanFailure(privmap("front" + files + " --budgets 1.1"), "--budgets: ");
+  expectCleanFailure(privmap("front" + files + " --full --budgets 1.1,1"),
+                     "--budgets: length budget '1' is not allowed");
+  expectCleanFailure(privmap("front" + files + " --weights 2,0.5"), "--weights: ");
+  expectCleanFailure(privmap("front" + files), "l.labels: cannot open");
+  expectCleanFailure(privmap("sweep" + files + " --from-front " + (dir / "none").string()),
+                     "none/manifest.json");
+  EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+}
+
 TEST(Cli, QuickBenchReportsFkAndCollisionRates) {
   const CommandRun run = privmap("bench --quick");
   ASSERT_EQ(run.status, 0) << run.err;

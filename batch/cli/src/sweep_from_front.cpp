@@ -45,9 +45,12 @@ std::size_t sweepFromFrontCommand(SweepOptions o, const std::filesystem::path& f
   const scenes::LoadedScene scene = scenes::LoadedScene::load(o.scene);
   const LabelFile labels = loadLabels(o.labels);
   const roadmap::Roadmap r = roadmap::loadRoadmap(o.roadmap);
-  requireSweepInputsMatch(scene, r, labels, {o.scene.string(), o.roadmap.string(), o.labels.string()});
-  requireFrontInput(o.roadmap.string(), "roadmap", r.checksum, front.roadmap_checksum, front_folder);
-  requireFrontInput(o.labels.string(), "labels", labels.checksum, front.labels_checksum, front_folder);
+  requireSweepInputsMatch(scene, r, labels,
+                          {o.scene.string(), o.roadmap.string(), o.labels.string()});
+  requireFrontInput(o.roadmap.string(), "roadmap", r.checksum, front.roadmap_checksum,
+                    front_folder);
+  requireFrontInput(o.labels.string(), "labels", labels.checksum, front.labels_checksum,
+                    front_folder);
 
   Hasher scene_file, inputs;
   scene_file.fileBytes(o.scene);
@@ -58,13 +61,14 @@ std::size_t sweepFromFrontCommand(SweepOptions o, const std::filesystem::path& f
 
   SweepRun run;
   const auto t0 = Clock::now();
-  run.queries = drawStageQueries(scene, r, labels, {o.queries, o.seed, o.query_vertices, o.threads, {}});
+  run.queries =
+      drawStageQueries(scene, r, labels, {o.queries, o.seed, o.query_vertices, o.threads, {}});
   run.query_seconds = secondsSince(t0);
   const EdgeMeasures edges(r.graph, labels.labels, labels.info.bundleRays());
   const std::size_t regions = labels.info.regions.size();
-  const std::vector<QueryHull> hulls = readHullPaths(
-      front.hull_paths, (front_folder / "hull_paths.jsonl").string(), r.graph, edges, regions,
-      run.queries);
+  const std::vector<QueryHull> hulls =
+      readHullPaths(front.hull_paths, (front_folder / "hull_paths.jsonl").string(), r.graph, edges,
+                    regions, run.queries);
   HullSweep answers = sweepFromHulls(hulls, run.queries, edges, regions, o.weights);
   run.result = std::move(answers.result);
   for (const SweepQuery& q : run.queries)

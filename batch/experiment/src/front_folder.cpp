@@ -18,27 +18,26 @@ using nlohmann::json;
 json manifestJson(const FrontRun& run, const FrontFolderInputs& in) {
   const FrontOptions& o = in.options;
   json m = manifestHeader("privmap-fronts", 1);
-  m.update(
-      {{"inputs_hash", in.inputs.hex()},
-       {"command", o.command},
-       {"scene", in.scene.scene.file.stem().string()},
-       {"group", in.roadmap.info.group},
-       {"settings",
-        {{"queries", o.queries},
-         {"seed", o.seed},
-         {"query_vertices", o.query_vertices},
-         {"full", o.full},
-         {"budgets", o.full ? json(o.budgets) : json::array()},
-         {"weights", o.weights},
-         {"save_paths", o.save_paths},
-         {"threads", o.threads}}},
-       {"inputs", stageInputsJson({o.scene, o.roadmap, o.labels}, in.scene_file, in.roadmap,
-                                  in.labels)},
-       {"results",
-        {{"solved", run.solved},
-         {"unattached_queries", run.unattached},
-         {"query_seconds", run.query_seconds},
-         {"front_seconds", run.result.seconds}}}});
+  m.update({{"inputs_hash", in.inputs.hex()},
+            {"command", o.command},
+            {"scene", in.scene.scene.file.stem().string()},
+            {"group", in.roadmap.info.group},
+            {"settings",
+             {{"queries", o.queries},
+              {"seed", o.seed},
+              {"query_vertices", o.query_vertices},
+              {"full", o.full},
+              {"budgets", o.full ? json(o.budgets) : json::array()},
+              {"weights", o.weights},
+              {"save_paths", o.save_paths},
+              {"threads", o.threads}}},
+            {"inputs",
+             stageInputsJson({o.scene, o.roadmap, o.labels}, in.scene_file, in.roadmap, in.labels)},
+            {"results",
+             {{"solved", run.solved},
+              {"unattached_queries", run.unattached},
+              {"query_seconds", run.query_seconds},
+              {"front_seconds", run.result.seconds}}}});
   return m;
 }
 
@@ -62,8 +61,8 @@ const json& field(const json& manifest, const fs::path& file,
       throw InputError(file.string() + ": " + name + ": missing");
     j = &(*j)[key];
   }
-  const bool ok = j->type() == type ||
-                  (type == json::value_t::number_unsigned && j->is_number_unsigned());
+  const bool ok =
+      j->type() == type || (type == json::value_t::number_unsigned && j->is_number_unsigned());
   if (!ok) throw InputError(file.string() + ": " + name + ": unexpected value " + j->dump());
   return *j;
 }
@@ -104,8 +103,9 @@ FrontFolderRecord readFrontFolder(const fs::path& folder) {
   const json m = json::parse(readText(file), nullptr, false);
   using V = json::value_t;
   if (!m.is_object() || m.value("format", "") != "privmap-fronts")
-    throw InputError(file.string() + ": format: not a front folder's manifest (expected "
-                                     "\"privmap-fronts\", written by privmap front)");
+    throw InputError(file.string() +
+                     ": format: not a front folder's manifest (expected "
+                     "\"privmap-fronts\", written by privmap front)");
   FrontFolderRecord r;
   r.folder = folder;
   r.queries = field(m, file, {"settings", "queries"}, V::number_unsigned).get<std::size_t>();
