@@ -75,8 +75,11 @@ privmap_test_suite(batch_tests
   batch/run_command_test.cpp
   batch/run_kill_test.cpp
   batch/crowd_test.cpp
+  batch/front_test.cpp
+  batch/front_shipped_test.cpp
+  batch/front_command_test.cpp
 )
-target_link_libraries(batch_tests PRIVATE privmap_cli privmap_bench TBB::tbb)
+target_link_libraries(batch_tests PRIVATE privmap_cli privmap_bench privmap::fronts TBB::tbb)
 target_compile_definitions(batch_tests PRIVATE PRIVMAP_EXE="$<TARGET_FILE:privmap>")
 add_dependencies(batch_tests privmap)
 

@@ -1,6 +1,6 @@
 # privmap::foundation — what every layer shares and nothing robot- or privacy-specific: one-line
 # input errors, content hashes, checked binary files, YAML with located errors, atomic files
-# and output folders, number formatting, statistics, progress callbacks, thread limits.
+# and output folders, number formatting and number lists, statistics, progress callbacks, thread limits.
 privmap_add_library(foundation
   src/input_error.cpp
   src/content_hash.cpp
@@ -14,6 +14,7 @@ privmap_add_library(foundation
   src/setting_check.cpp
   src/folder_lock.cpp
   src/output_path.cpp
+  src/number_list.cpp
 )
 # xxHash (libxxhash-dev) lives in /usr/include and has no CMake config.
 find_path(PRIVMAP_XXHASH_INCLUDE_DIR xxhash.h REQUIRED)

@@ -8,13 +8,12 @@
 
 #include "privmap/cli/commands.hpp"
 #include "privmap/cli/option_checks.hpp"
+#include "privmap/cli/front_command.hpp"
 #include "privmap/cli/progress_bar.hpp"
 #include "privmap/foundation/output_path.hpp"
 #include "privmap/labels/privacy_cost.hpp"
 
 namespace privmap::batch {
-
-namespace {
 
 using nlohmann::json;
 
@@ -31,8 +30,6 @@ void printWeightTable(const json& summary, std::ostream& out) {
     out << row;
   }
 }
-
-}  // namespace
 
 std::string SweepSummaryLine::line() const {
   std::string s = "sweep: " + describeSweep(run);
@@ -80,6 +77,7 @@ void addSweepCommand(CLI::App& app, const std::string& command_line) {
     SweepOptions options;
     std::string weights = formatPrivacyWeights(paperWeights());
     double queries = 100;  // checked as a number, so "-5" and "1e12" get the same clear words
+    std::filesystem::path from_front;
   };
   auto args = std::make_shared<Args>();
   args->options.command = command_line;
@@ -98,11 +96,19 @@ void addSweepCommand(CLI::App& app, const std::string& command_line) {
   addThreadsOption(*cmd, args->options.threads);
   addAllowLargeFlag(*cmd, args->options.allow_large);
   cmd->add_option("-o,--output", args->options.output, "Output folder")->required();
-  cmd->callback([args] {
+  cmd->add_option("--from-front", args->from_front,
+                  "Answer the weights from a front folder's hulls (privmap front): no search");
+  cmd->callback([args, cmd] {
     args->options.weights = parsePrivacyWeights(args->weights, "--weights");
     require(checkQueryCount(args->queries, args->options.allow_large), "--queries",
             kCommandLineLiftHint);
     args->options.queries = static_cast<std::size_t>(args->queries);
+    if (!args->from_front.empty()) {
+      const GivenQuerySettings given{cmd->count("--queries") > 0, cmd->count("--seed") > 0,
+                                     cmd->count("--query-vertices") > 0};
+      sweepFromFrontCommand(args->options, args->from_front, given, std::cout);
+      return;
+    }
     sweepCommand(args->options, std::cout);
   });
 }
