@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include "privmap/cli/commands.hpp"
-#include "privmap/cli/option_checks.hpp"
 #include "privmap/cli/front_command.hpp"
+#include "privmap/cli/option_checks.hpp"
 #include "privmap/cli/progress_bar.hpp"
 #include "privmap/foundation/output_path.hpp"
 #include "privmap/labels/privacy_cost.hpp"
