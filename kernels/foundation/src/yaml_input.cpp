@@ -1,5 +1,8 @@
 #include "privmap/foundation/yaml_input.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -7,6 +10,7 @@
 #include <set>
 #include <sstream>
 #include <unordered_map>
+#include <vector>
 
 #include "privmap/foundation/input_error.hpp"
 #include "privmap/foundation/utf8_text.hpp"
@@ -21,18 +25,35 @@ std::string childField(const std::string& parent, const std::string& key) {
   return parent.empty() ? key : parent + "." + key;
 }
 
-/// 1-based line of the last `---` separator between byte `after` and byte `pos` (where the
-/// second document starts), or of `pos` itself when there is none.
-int separatorLine(const std::string& text, std::size_t after, std::size_t pos) {
-  int line = 1, separator = 0, pos_line = 1;
-  for (std::size_t begin = 0; begin < text.size() && begin <= pos; ++line) {
-    if (begin > after && text.compare(begin, 3, "---") == 0) separator = line;
-    pos_line = line;
-    const std::size_t end = text.find('\n', begin);
-    if (end == std::string::npos) break;
-    begin = end + 1;
+/// Where each document of a stream starts; nothing else of the events is needed.
+class DocumentStarts final : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> starts;
+
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+/// The start of the first two documents of `text` (fewer if it has fewer). Not YAML::LoadAll:
+/// on some malformed text (one starting with ',') yaml-cpp 0.7's parser reports an empty
+/// document forever without reading on, and LoadAll collects them until memory runs out.
+std::vector<YAML::Mark> firstDocumentStarts(const std::string& text) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts documents;
+  while (documents.starts.size() < 2 && parser.HandleNextDocument(documents)) {
   }
-  return separator ? separator : pos_line;
+  return documents.starts;
 }
 
 }  // namespace
@@ -97,22 +118,28 @@ YamlNode YamlNode::loadFile(const std::filesystem::path& file) {
 
 YamlNode YamlNode::loadString(const std::string& text, const std::string& file_label) {
   auto file = std::make_shared<const std::filesystem::path>(file_label);
-  std::vector<YAML::Node> documents;
+  std::vector<YAML::Mark> starts;
+  YAML::Node document;
   try {
-    documents = YAML::LoadAll(text);
+    starts = firstDocumentStarts(text);
+    if (!starts.empty()) document = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(file_label + ":" + std::to_string(e.mark.line + 1) +
                      ": malformed YAML: " + e.msg);
   }
-  if (documents.size() > 1) {
-    const auto start = [&](std::size_t i) {
-      return static_cast<std::size_t>(std::max(0, documents[i].Mark().pos));
-    };
-    throw InputError(file_label + ":" + std::to_string(separatorLine(text, start(0), start(1))) +
-                     ": (top level): a second YAML document starts here (a privmap file holds "
-                     "one document: remove the '---' and what follows it, or merge the two)");
+  if (starts.size() > 1) {
+    const YAML::Mark& second = starts[1];
+    const std::string where = file_label + ":" + std::to_string(second.line + 1);
+    if (second.pos >= 0 && text.compare(static_cast<std::size_t>(second.pos), 3, "---") == 0)
+      throw InputError(where +
+                       ": (top level): a second YAML document starts here (a privmap file holds "
+                       "one document: remove the '---' and what follows it, or merge the two)");
+    // No separator: the parser stopped reading the document there (or, see
+    // firstDocumentStarts, never started).
+    throw InputError(where + ": malformed YAML: unexpected text at column " +
+                     std::to_string(second.column + 1));
   }
-  YamlNode root(file, documents.empty() ? YAML::Node() : documents.front(), "");
+  YamlNode root(file, document, "");
   root.checkTree();
   return root;
 }

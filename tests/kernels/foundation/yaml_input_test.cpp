@@ -35,6 +35,13 @@ TEST(YamlInput, SecondDocumentIsAnErrorAtItsSeparator) {
   EXPECT_TRUE(YamlNode::loadString("", "f.yaml").isNull());
 }
 
+// yaml-cpp 0.7 reads a text that starts with ',' as endless empty documents (found by the
+// scene fuzzer: LoadAll ran out of memory); it is malformed, and refused at once.
+TEST(YamlInput, TextTheParserCannotReadOnIsMalformedNotEndless) {
+  refuse(",#", {"f.yaml:1: malformed YAML: unexpected text at column 1"});
+  refuse("# notes\n  , a: 1\n", {"f.yaml:2: malformed YAML", "column 3"});
+}
+
 TEST(YamlInput, TextThatIsNotUtf8IsAnErrorWithItsLine) {
   refuse("a: 1\nname: caf\xe9\n", {"f.yaml:2: name: the value is not valid UTF-8", "0xe9"});
   refuse("list:\n  - ok\n  - \"\xff\"\n", {"f.yaml:3: list[1]:", "not valid UTF-8"});
