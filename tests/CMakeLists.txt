@@ -4,6 +4,18 @@ include(GoogleTest)
 # Tests that read ../shared (reference data) skip themselves when it is absent.
 get_filename_component(PRIVMAP_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" ABSOLUTE)
 
+# Under the sanitizers (PRIVMAP_SANITIZE) every test runs except these, which run only in the
+# plain build: the benchmarks, whose speed ratios mean nothing under ASan, and the whole-
+# experiment runs, which repeat stages the unit tests already check under the sanitizers, at
+# 10 to 20 times their Release time (about 7 minutes more on 2 cores). docs/testing.md.
+set(PRIVMAP_RELEASE_ONLY_TESTS
+  Cli.QuickBenchReportsFkAndCollisionRates
+  BenchVisibility.*
+  RunKill.*
+  RunCommand.MiniatureExperimentEndToEndWithItsCache
+  RunCommand.CrowdStudyEndToEndWithItsCacheAndFigure
+  RunCommand.AnInterruptedRunResumesIntoItsFolderWithTheSameResults)
+
 function(privmap_test_suite name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest_main privmap_warnings)
@@ -11,7 +23,12 @@ function(privmap_test_suite name)
     PRIVMAP_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     PRIVMAP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     PRIVMAP_SHARED_DIR="${PRIVMAP_SHARED_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  set(filter "*")
+  if(PRIVMAP_SANITIZE)
+    list(JOIN PRIVMAP_RELEASE_ONLY_TESTS ":" release_only)
+    set(filter "*-${release_only}")
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${filter}")
 endfunction()
 
 privmap_test_suite(foundation_tests

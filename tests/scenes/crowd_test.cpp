@@ -121,7 +121,9 @@ TEST(Crowd, CapacityBoundsEveryPackingAndIsNotFarAboveTheDensest) {
         for (double x = (row % 2) * d / 2; x <= w; x += d) ++lattice;
       const std::size_t bound = crowdCapacity({0, w, 0, h}, d);
       EXPECT_GE(bound, lattice) << d << " " << w << "x" << h;
-      if (w * h / (d * d) > 500) EXPECT_LT(bound, 1.15 * static_cast<double>(lattice));
+      if (w * h / (d * d) > 500) {
+        EXPECT_LT(bound, 1.15 * static_cast<double>(lattice));
+      }
     }
   }
   EXPECT_EQ(crowdCapacity({0, 1, 0, 1}, 2.0), 2u);  // 1 fits; the bound allows for the border
@@ -136,9 +138,11 @@ TEST(Crowd, LargeCrowdsArePlacedInTimeLinearInTheirAttempts) {
   ASSERT_EQ(crowd.size(), 3000u);
   // Spot-check the spacing against everyone (the placement only compares neighbouring cells).
   for (std::size_t i = 0; i < crowd.size(); i += 97)
-    for (std::size_t j = 0; j < crowd.size(); ++j)
-      if (i != j)
+    for (std::size_t j = 0; j < crowd.size(); ++j) {
+      if (i != j) {
         ASSERT_GE((crowd[i].pose.translation() - crowd[j].pose.translation()).norm(), 0.8);
+      }
+    }
 }
 
 }  // namespace

@@ -24,7 +24,11 @@ fs::path parentOf(const fs::path& destination) {
 
 /// ".<name>.partial-": the prefix of the destination's temporary folders.
 std::string temporaryPrefix(const fs::path& destination) {
-  return "." + destination.filename().string() + ".partial-";
+  // Appended rather than "." + name: GCC 12 warns falsely (-Wrestrict) on that operator+.
+  std::string prefix = ".";
+  prefix += destination.filename().string();
+  prefix += ".partial-";
+  return prefix;
 }
 
 /// Removes temporary folders of `destination` that no live writer holds (left by a killed one).
