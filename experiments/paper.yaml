@@ -26,6 +26,11 @@ defaults:
     occlusion: on             # rays only: humans and obstacles hide what is behind them
     rays: 1024                # rays only: bundle size
     # resolution: 0.05        # edge discretisation; unset: the roadmap's motion resolution
+  # Every weight at once (docs/fronts.md): per query, the paths optimal for some weight (the
+  # hull, with each path's interval of w) and, with full, every Pareto-optimal path and what a
+  # careful planner and a double agent reach within ×1.05, ×1.1, ×1.2 and ×1.4 the shortest
+  # length (budgets: [...] to ask others).
+  fronts: {full: true}
 
 studies:                      # each name is unique and names the study's folder
   # Fetch arm + torso (8-D) over a shop counter, one customer opposite (paper Fig. 2 left).

@@ -56,8 +56,8 @@ import sys
 # The plotting package sits beside this script, wherever it is run from.
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
 
-from plotting.cli import (add_output_option, add_table_option,  # noqa: E402
-                          check_something_to_do, run)
+from plotting.cli import (add_column_options, add_output_option,  # noqa: E402
+                          add_table_option, check_something_to_do, run)
 from plotting.io import output_prefix, write_figure  # noqa: E402
 from plotting.sweep_data import load_study  # noqa: E402
 from plotting.sweep_figure import build_figure  # noqa: E402
@@ -69,12 +69,9 @@ def parse_args(argv: list[str]) -> argparse.Namespace:
     parser = argparse.ArgumentParser(
         description="Violin plots of privacy-weight sweeps (paper Fig. 2): violation fraction "
                     "and path length per privacy weight, one column per sweep folder.")
-    parser.add_argument("folders", nargs="+", metavar="SWEEP_DIR",
-                        help="output folder of `privmap sweep` (runs.csv, manifest.json)")
+    add_column_options(parser, "SWEEP_DIR",
+                       "output folder of `privmap sweep` (runs.csv, manifest.json)")
     add_output_option(parser)
-    parser.add_argument("--title", help="figure title (default: none)")
-    parser.add_argument("--labels", nargs="+", metavar="NAME",
-                        help="column titles, one per SWEEP_DIR (default: from manifest.json)")
     add_table_option(parser, "a markdown table per study")
     args = parser.parse_args(argv)
     check_something_to_do(parser, args)

@@ -7,7 +7,10 @@ privmap_add_library(bench PRIVATE_TARGET
   src/bench_label.cpp
   src/bench_sweep.cpp
   src/bench_crowds.cpp
+  src/bench_front.cpp
+  src/label_setting_baseline.cpp
   src/ompl_privacy_baseline.cpp
 )
-target_link_libraries(privmap_bench PUBLIC privmap::crowds privmap::sweep privmap::labels
+target_link_libraries(privmap_bench PUBLIC privmap::crowds privmap::fronts privmap::sweep
+                                           privmap::labels
                                            nlohmann_json::nlohmann_json PRIVATE TBB::tbb)

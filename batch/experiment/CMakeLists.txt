@@ -2,6 +2,7 @@
 # their inputs, the runner, the folders and manifests results are written in, the report.
 privmap_add_library(experiment
   src/experiment.cpp
+  src/study_fronts.cpp
   src/run_manifest.cpp
   src/python_scripts.cpp
   src/stage_inputs.cpp
@@ -9,8 +10,10 @@ privmap_add_library(experiment
   src/front_folder.cpp
   src/crowd_study_folder.cpp
   src/run_report.cpp
+  src/front_report.cpp
   src/run_jobs.cpp
   src/run_stages.cpp
+  src/run_fronts.cpp
   src/run_record.cpp
   src/run_command.cpp
 )

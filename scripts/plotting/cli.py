@@ -1,5 +1,5 @@
-"""Command-line pieces both figure scripts share: the -o and --table options, the check that
-there is something to do, and the error handling of main().
+"""Command-line pieces the figure scripts share: the folders, -o, --title, --labels and --table
+options, the check that there is something to do, and the error handling of main().
 """
 
 from __future__ import annotations
@@ -15,6 +15,15 @@ def add_output_option(parser: argparse.ArgumentParser) -> None:
     """-o OUT_PREFIX, as both scripts spell it."""
     parser.add_argument("-o", "--output", metavar="OUT_PREFIX",
                         help="write OUT_PREFIX.png and OUT_PREFIX.pdf")
+
+
+def add_column_options(parser: argparse.ArgumentParser, metavar: str, what: str) -> None:
+    """The folders (one figure column each), --title and --labels, as the sweep and front
+    scripts spell them."""
+    parser.add_argument("folders", nargs="+", metavar=metavar, help=what)
+    parser.add_argument("--title", help="figure title (default: none)")
+    parser.add_argument("--labels", nargs="+", metavar="NAME",
+                        help=f"column titles, one per {metavar} (default: from manifest.json)")
 
 
 def add_table_option(parser: argparse.ArgumentParser, what: str) -> None:

@@ -10,6 +10,7 @@
 
 #include "bench_cases.hpp"
 #include "privmap/bench/bench_crowds.hpp"
+#include "privmap/bench/bench_front.hpp"
 #include "privmap/bench/bench_label.hpp"
 #include "privmap/bench/bench_roadmap.hpp"
 #include "privmap/bench/bench_sweep.hpp"
@@ -136,6 +137,9 @@ json benchSweepEntry(const BenchOptions& options) {
 json benchCrowdsEntry(const BenchOptions& options) {
   return benchCrowds(options.quick, options.threads);
 }
+json benchFrontEntry(const BenchOptions& options) {
+  return benchFront(options.quick, options.threads);
+}
 
 constexpr Benchmark kBenchmarks[] = {{"fk", benchFk},
                                      {"collision", benchCollision},
@@ -143,7 +147,8 @@ constexpr Benchmark kBenchmarks[] = {{"fk", benchFk},
                                      {"roadmap", benchRoadmapEntry},
                                      {"label", benchLabelEntry},
                                      {"sweep", benchSweepEntry},
-                                     {"crowds", benchCrowdsEntry}};
+                                     {"crowds", benchCrowdsEntry},
+                                     {"front", benchFrontEntry}};
 
 }  // namespace
 

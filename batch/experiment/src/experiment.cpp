@@ -16,6 +16,7 @@
 #include "privmap/labels/label_settings.hpp"
 #include "privmap/labels/privacy_cost.hpp"
 #include "privmap/scenes/crowd.hpp"
+#include "study_fronts.hpp"
 
 namespace privmap::batch {
 
@@ -131,6 +132,7 @@ void readSettings(const YamlNode& node, Study& study) {
   if (const auto seed = node.optional("seed")) study.seed = readSeed(*seed);
   if (const auto roadmap = node.optional("roadmap")) readRoadmap(*roadmap, study.roadmap);
   if (const auto labels = node.optional("labels")) readLabels(*labels, study.labels);
+  if (const auto fronts = node.optional("fronts")) study.fronts = readStudyFronts(*fronts);
 }
 
 /// The scene file's top level, for the few fields checked here; nullopt when it does not parse
@@ -231,9 +233,16 @@ void checkCrowdLabels(const YamlNode& node, Study& study) {
   study.labels.visibility.occlusion = true;
 }
 
+/// A crowd study has no fronts: one of its own is an error, the defaults' does not apply.
+void checkCrowdFronts(const YamlNode& node, Study& study) {
+  if (const auto fronts = node.optional("fronts"); fronts && study.fronts)
+    fronts->fail("a crowd study has no trade-off fronts; leave it out");
+  study.fronts.reset();
+}
+
 Study readStudy(const YamlNode& node, const Study& defaults, std::size_t line) {
   node.allowOnly({"name", "title", "scene", "group", "weights", "queries", "seed", "roadmap",
-                  "labels", "crowd"});
+                  "labels", "crowd", "fronts"});
   Study study = defaults;
   study.line = line;
   study.name = readName(node["name"]);
@@ -258,6 +267,7 @@ Study readStudy(const YamlNode& node, const Study& defaults, std::size_t line) {
                   "join, so give it none");
     study.crowd = readStudyCrowd(*crowd);
     checkCrowdLabels(node, study);
+    checkCrowdFronts(node, study);
   }
   return study;
 }
@@ -288,7 +298,7 @@ Experiment loadExperiment(const std::filesystem::path& file) {
 
   Study defaults;
   if (const auto node = root.optional("defaults")) {
-    node->allowOnly({"weights", "queries", "seed", "roadmap", "labels"});
+    node->allowOnly({"weights", "queries", "seed", "roadmap", "labels", "fronts"});
     readSettings(*node, defaults);
   }
 

@@ -87,6 +87,7 @@ RunSummary runExperiment(const RunOptions& options, std::ostream& out, std::ostr
     timed(st, "roadmaps", runRoadmapStage);
     timed(st, "labels", runLabelStage);
     timed(st, hasCrowdStudies(st) ? "sweeps and crowds" : "sweeps", runStudyStage);
+    if (hasFrontStudies(st)) timed(st, "fronts", runTradeOffStage);
     timed(st, "figures", runFigureStage);
   });
   RunSummary summary = writeRunRecord(st, start);

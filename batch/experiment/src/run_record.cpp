@@ -16,12 +16,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::string figureOf(const RunState& st, const std::string& name) {
-  for (const FigureJob& f : st.figures)
-    if (f.name == name && f.drawn) return "figures/" + name + ".png";
-  return {};
-}
-
 StudyOutcome outcome(const RunState& st, const Study& s, const fs::path& folder) {
   StudyOutcome o;
   o.name = s.name;
@@ -35,6 +29,14 @@ StudyOutcome outcome(const RunState& st, const Study& s, const fs::path& folder)
   return o;
 }
 
+}  // namespace
+
+std::string figureOf(const RunState& st, const std::string& name) {
+  for (const FigureJob& f : st.figures)
+    if (f.name == name && f.drawn) return "figures/" + name + ".png";
+  return {};
+}
+
 json stageJson(const fs::path& root, const fs::path& file, const ContentHash& id, bool cached,
                double seconds) {
   return {{"file", fs::relative(file, root).string()},
@@ -42,8 +44,6 @@ json stageJson(const fs::path& root, const fs::path& file, const ContentHash& id
           {"cached", cached},
           {"seconds", seconds}};
 }
-
-}  // namespace
 
 /// report.md and run.json, rewritten every time (cheap, and they describe this run).
 RunSummary writeRunRecord(const RunState& st, Clock::time_point start) {
@@ -71,6 +71,7 @@ RunSummary writeRunRecord(const RunState& st, Clock::time_point start) {
   facts.wall_seconds = secondsSince(start);
   facts.stage_seconds = st.stage_seconds;
   facts.overview_figure = figureOf(st, "overview");
+  addFrontOutcomes(st, outcomes, facts);
   writeFileAtomically(st.root / "report.md", runReport(facts, outcomes));
 
   RunSummary summary;
@@ -85,6 +86,8 @@ RunSummary writeRunRecord(const RunState& st, Clock::time_point start) {
          {"labels", stageJson(st.root, job.labels->file, job.labels->checksum, job.labels->cached,
                               job.labels->seconds)},
          {"sweep", stageJson(st.root, job.options.output, job.key, job.cached, job.seconds)}});
+    if (const json fronts = frontStageJson(st, *job.study); !fronts.is_null())
+      studies.back()["fronts"] = fronts;
   }
   for (const CrowdJob& job : st.crowds) {
     const RoadmapJob& r = *job.roadmap;
@@ -100,6 +103,7 @@ RunSummary writeRunRecord(const RunState& st, Clock::time_point start) {
   for (const auto& [hex, job] : st.labels) count(job.cached);
   for (const SweepJob& job : st.sweeps) count(job.cached);
   for (const CrowdJob& job : st.crowds) count(job.cached);
+  countFrontStages(st, summary);
 
   json stages = json::object();
   for (const auto& [name, seconds] : st.stage_seconds) stages[name] = seconds;

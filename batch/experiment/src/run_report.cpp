@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "privmap/experiment/front_report.hpp"
 #include "privmap/foundation/text_format.hpp"
 
 namespace privmap::batch {
@@ -288,6 +289,7 @@ std::string runReport(const RunFacts& facts, const std::vector<StudyOutcome>& st
       md << "\n";
     }
   }
+  frontsOverviewSection(md, facts, studies);
 
   for (const StudyOutcome& s : studies) {
     md << "\n## " << s.name << (s.title.empty() ? "" : ": " + s.title) << "\n\n";
@@ -305,6 +307,7 @@ std::string runReport(const RunFacts& facts, const std::vector<StudyOutcome>& st
       md << "| " << num(e["weight"].get<double>()) << " | " << num(mean(e, "violation_fraction"))
          << " | " << num(mean(e, "length")) << " | " << num(ratioMean(e)) << " | "
          << e["solved"].get<std::size_t>() << "/" << e["queries"].get<std::size_t>() << " |\n";
+    frontSection(md, s);
   }
   return md.str();
 }

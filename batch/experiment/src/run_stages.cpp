@@ -14,16 +14,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// Points studies/<name> at its current result folder (relative link, replaced atomically).
-void linkStudy(const fs::path& root, const std::string& name, const fs::path& folder) {
-  const fs::path link = root / "studies" / name;
-  const fs::path temp = root / "studies" / ("." + name + ".link");
-  std::error_code ec;
-  fs::remove(temp, ec);
-  fs::create_directory_symlink(fs::path("..") / fs::relative(folder, root), temp);
-  fs::rename(temp, link);
-}
-
 /// Runs the jobs concurrently as TBB tasks (they share the pool with their own inner loops).
 template <class Jobs, class Run>
 void runAll(Jobs& jobs, Run&& run) {
@@ -33,6 +23,15 @@ void runAll(Jobs& jobs, Run&& run) {
 }
 
 }  // namespace
+
+void linkStudy(const fs::path& root, const std::string& name, const fs::path& folder) {
+  const fs::path link = root / "studies" / name;
+  const fs::path temp = root / "studies" / ("." + name + ".link");
+  std::error_code ec;
+  fs::remove(temp, ec);
+  fs::create_directory_symlink(fs::path("..") / fs::relative(folder, root), temp);
+  fs::rename(temp, link);
+}
 
 void loadScenes(RunState& st) {
   for (const Study& s : st.experiment.studies) {

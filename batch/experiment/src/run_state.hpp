@@ -5,12 +5,14 @@
 
 #include <filesystem>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "privmap/experiment/run_command.hpp"
 #include "privmap/foundation/stopwatch.hpp"
+#include "run_fronts.hpp"
 #include "run_jobs.hpp"
 
 namespace privmap::batch::run {
@@ -34,7 +36,8 @@ struct RunState {
   std::vector<LabelJob*> study_labels;         ///< per study; null for crowd studies
   std::vector<SweepJob> sweeps;
   std::vector<CrowdJob> crowds;
-  std::vector<FigureJob> figures;
+  std::vector<FrontJob> fronts;
+  std::vector<FigureJob> figures;  ///< queued by the stages, drawn by the figure stage
   bool plotting = false;
   std::vector<std::pair<std::string, double>> stage_seconds;  ///< stage name, seconds
 };
@@ -55,5 +58,14 @@ void runStudyStage(RunState& st);
 void runFigureStage(RunState& st);
 /// Writes report.md and run.json; returns the run's summary.
 RunSummary writeRunRecord(const RunState& st, Clock::time_point start);
+
+/// Points studies/<name> at its current result folder (relative link, replaced atomically).
+void linkStudy(const std::filesystem::path& root, const std::string& name,
+               const std::filesystem::path& folder);
+/// "figures/<name>.png" when that figure was drawn, else empty.
+std::string figureOf(const RunState& st, const std::string& name);
+/// A stage as run.json records it: {file (relative to root), hash, cached, seconds}.
+nlohmann::json stageJson(const std::filesystem::path& root, const std::filesystem::path& file,
+                         const ContentHash& id, bool cached, double seconds);
 
 }  // namespace privmap::batch::run

@@ -56,10 +56,7 @@ void appendChoice(std::string& out, const BudgetChoice& c) {
 }
 
 json sizeJson(const TradeOffResult& result, std::size_t (*size)(const QueryTradeOff&)) {
-  std::vector<double> sizes;
-  for (const QueryTradeOff& t : result.queries)
-    if (t.hull.solved) sizes.push_back(static_cast<double>(size(t)));
-  return toJson(describe(sizes));
+  return toJson(describe(perSolvedQuery(result, size)));
 }
 
 json budgetJson(const TradeOffResult& result, double budget) {

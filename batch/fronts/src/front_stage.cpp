@@ -13,10 +13,7 @@ namespace {
 
 /// Median and max over solved queries of a size.
 std::string sizes(const TradeOffResult& r, std::size_t (*size)(const QueryTradeOff&)) {
-  std::vector<double> v;
-  for (const QueryTradeOff& t : r.queries)
-    if (t.hull.solved) v.push_back(static_cast<double>(size(t)));
-  const Distribution d = describe(v);
+  const Distribution d = describe(perSolvedQuery(r, size));
   return "median " + fixed(d.median, 0) + " / max " + fixed(d.max, 0);
 }
 

@@ -51,8 +51,8 @@ QueryTradeOff answer(const roadmap::RoadmapGraph& graph, const EdgeMeasures& edg
   if (full && t.hull.solved) {
     const auto t1 = Clock::now();
     BiObjectiveSearch::Stats stats;
-    t.unsupported =
-        offHull(p, ws.front_search.search(p.objectives, p.query, p.bounds, stats), t.hull);
+    t.unsupported = offHull(
+        p, ws.front_search.search(p.objectives, p.query, p.bounds, t.hull.vertices, stats), t.hull);
     t.front_labels = stats.expanded;
     t.front_seconds = secondsSince(t1);
   }
@@ -60,6 +60,14 @@ QueryTradeOff answer(const roadmap::RoadmapGraph& graph, const EdgeMeasures& edg
 }
 
 }  // namespace
+
+std::vector<double> perSolvedQuery(const TradeOffResult& result,
+                                   std::size_t (*count)(const QueryTradeOff&)) {
+  std::vector<double> out;
+  for (const QueryTradeOff& t : result.queries)
+    if (t.hull.solved) out.push_back(static_cast<double>(count(t)));
+  return out;
+}
 
 TradeOffResult computeTradeOffs(const roadmap::RoadmapGraph& graph, const EdgeMeasures& edges,
                                 std::size_t regions, std::span<const SweepQuery> queries,

@@ -24,6 +24,12 @@
 //       seed: 2                        # optional
 //       roadmap: {vertices: 1000}      # optional: merges field by field over defaults.roadmap
 //       labels: {model: analytic}      # optional: merges field by field over defaults.labels
+//       fronts: {full: true}           # optional (also in defaults): every weight at once, the
+//                                      # study's trade-off fronts (docs/fronts.md). true: the
+//                                      # hull per query; {full: true, budgets: [1.05, 1.1,
+//                                      # 1.2, 1.4]}: also the full front and the length budgets
+//                                      # (each > 1; these by default); false: none. Not
+//                                      # for crowd studies (the defaults' does not apply)
 //       crowd:                         # optional: makes this a crowd study (below)
 //         sizes: [1, 2, 4, 8, 16, 32]  # required: people per crowd, each >= 1, no repeats
 //         seeds: 3                     # n >= 1: seeds 1..n; or a list [4, 7], each >= 0, no
@@ -53,6 +59,7 @@
 #include <string>
 #include <vector>
 
+#include "privmap/fronts/length_budgets.hpp"
 #include "privmap/kernels/visibility.hpp"
 #include "privmap/labels/privacy_cost.hpp"
 #include "privmap/scenes/scene.hpp"
@@ -80,6 +87,13 @@ struct StudyCrowd {
   std::vector<std::uint64_t> seeds;  ///< in file order, distinct; default {1}
 };
 
+/// A study's trade-off fronts: the hull of every query, and with `full` its whole front and
+/// the length budget answers.
+struct StudyFronts {
+  bool full = false;
+  std::vector<double> budgets = defaultLengthBudgets();  ///< each > 1, distinct (with `full`)
+};
+
 /// One study: a scene, a planning group, and the sweep run on its labelled roadmap, with the
 /// file's defaults applied (the optionals stay unset when the file leaves them out).
 struct Study {
@@ -95,7 +109,8 @@ struct Study {
   /// Set for a crowd study. Its labels' model is then rays and labels.visibility.occlusion is
   /// held true: every crowd is labelled with occlusion on and off.
   std::optional<StudyCrowd> crowd;
-  std::size_t line = 0;  ///< 1-based line of the study in the file, for messages
+  std::optional<StudyFronts> fronts;  ///< set when the study asks for trade-off fronts
+  std::size_t line = 0;               ///< 1-based line of the study in the file, for messages
 };
 
 struct Experiment {

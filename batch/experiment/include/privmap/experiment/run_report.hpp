@@ -12,13 +12,16 @@ namespace privmap::batch {
 /// What the report needs of one finished study.
 struct StudyOutcome {
   std::string name, title;
-  std::string scene, group;  ///< scene file stem, planning group
-  std::string model;         ///< "analytic" or "rays 1024, occlusion on"
-  std::size_t regions = 0;   ///< privacy regions in the scene
-  nlohmann::json summary;    ///< the sweep's summary.json
-  std::string sweep_folder;  ///< relative to the report
-  std::string figure;        ///< relative to the report; empty when no figure was drawn
-  bool crowd = false;        ///< a crowd study: `summary` is its summary.json (crowd format)
+  std::string scene, group;   ///< scene file stem, planning group
+  std::string model;          ///< "analytic" or "rays 1024, occlusion on"
+  std::size_t regions = 0;    ///< privacy regions in the scene
+  nlohmann::json summary;     ///< the sweep's summary.json
+  std::string sweep_folder;   ///< relative to the report
+  std::string figure;         ///< relative to the report; empty when no figure was drawn
+  bool crowd = false;         ///< a crowd study: `summary` is its summary.json (crowd format)
+  nlohmann::json fronts;      ///< its fronts' summary.json; null without fronts
+  std::string fronts_folder;  ///< relative to the report
+  std::string fronts_figure;  ///< relative to the report; empty when none was drawn
 };
 
 /// One claim of the paper checked on one study.
@@ -48,6 +51,7 @@ struct RunFacts {
   double wall_seconds = 0.0;
   std::vector<std::pair<std::string, double>> stage_seconds;  ///< stage name, seconds
   std::string overview_figure;                                ///< relative path, empty when none
+  std::string fronts_overview_figure;                         ///< relative path, empty when none
 };
 
 std::string runReport(const RunFacts& facts, const std::vector<StudyOutcome>& studies);

@@ -13,12 +13,18 @@
 //
 // One path per non-dominated cost vector: of labels with equal (V, U) at a vertex the first
 // popped stays; ties in f are broken by label creation order, so the result is deterministic.
+//
+// Points known to be on the front beforehand (the hull's vertices) start the search: a label
+// whose bound f is weakly dominated by one of them is cut when it is made, rather than when
+// BOA* would reach that point itself, so the open list stays smaller; they are not returned.
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "privmap/fronts/goal_bounds.hpp"
+#include "privmap/fronts/label_queue.hpp"
 
 namespace privmap::batch {
 
@@ -31,10 +37,12 @@ class BiObjectiveSearch {
     std::size_t expanded = 0;   ///< labels expanded (not dominated when popped)
   };
 
-  /// The front's paths (links, vertices and edges set; V ascending, U descending); empty when
-  /// no path joins the query. `bounds` are the query's (computeGoalBounds).
+  /// The front's paths (links, vertices and edges set; V ascending, U descending) but those
+  /// weakly dominated by a point of `known` (V ascending, U descending; may be empty); empty
+  /// when no path joins the query. `bounds` are the query's (computeGoalBounds).
   std::vector<PathRecord> search(const EdgeObjectives& objectives, const SweepQuery& query,
-                                 const GoalBounds& bounds, Stats& stats);
+                                 const GoalBounds& bounds, std::span<const FrontPoint> known,
+                                 Stats& stats);
 
  private:
   static constexpr std::uint32_t kNone = 0xffffffffu;
@@ -45,34 +53,22 @@ class BiObjectiveSearch {
     std::uint32_t parent;  ///< label it extends, kNone for a start label
     std::uint32_t via;     ///< edge id; the start link for a start label; the goal link at the goal
   };
-  struct Open {
-    double fv, fu;
-    std::uint32_t label;
-  };
-
-  /// The open list is a min-heap on (f_V, f_U, label): later labels lose ties. A function
-  /// object, so the heap's comparisons inline.
-  struct Later {
-    bool operator()(const Open& a, const Open& b) const noexcept {
-      return a.fv != b.fv ? a.fv > b.fv : a.fu != b.fu ? a.fu > b.fu : a.label > b.label;
-    }
-  };
-  void begin(const SweepQuery& query);
+  void begin(const SweepQuery& query, std::span<const FrontPoint> known);
   void push(const Label& label, double fv, double fu, Stats& stats);
-  double minUnseen(std::uint32_t vertex) const noexcept;
   bool dominated(std::uint32_t vertex, double u, double fu) const noexcept;
+  bool cutByKnown(double fv, double fu) const noexcept;
   void expand(std::uint32_t id, const EdgeObjectives& objectives, const SweepQuery& query,
               const GoalBounds& bounds, Stats& stats);
   PathRecord trace(std::uint32_t label) const;
 
   const roadmap::RoadmapGraph* graph_;
   std::vector<Label> labels_;
-  std::vector<Open> open_;
-  std::vector<double> min_unseen_;  ///< g2_min per vertex (valid when stamped), goal last
-  std::vector<std::uint32_t> min_stamp_;
+  LabelQueue open_;
+  std::vector<double> min_unseen_;         ///< g2_min per vertex, the virtual goal last
   std::vector<std::uint32_t> goal_first_;  ///< a vertex's first entry in goal_order_ (stamped)
   std::vector<std::uint32_t> goal_stamp_;
   std::vector<std::uint32_t> goal_order_;  ///< goal links sorted by (vertex, index)
+  std::vector<double> known_v_, known_u_;  ///< the known front points, V ascending
   std::uint32_t generation_ = 0;
 };
 

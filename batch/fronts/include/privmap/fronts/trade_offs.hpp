@@ -40,6 +40,10 @@ struct TradeOffResult {
   double seconds = 0.0;
 };
 
+/// One count per solved query (hull vertices, front size, searches…), for summaries.
+std::vector<double> perSolvedQuery(const TradeOffResult& result,
+                                   std::size_t (*count)(const QueryTradeOff&));
+
 /// Every query's trade-off. `blocked` (empty: none) marks edges no path may use. Cancellable
 /// between queries; progress counts queries.
 TradeOffResult computeTradeOffs(const roadmap::RoadmapGraph& graph, const EdgeMeasures& edges,

@@ -1,0 +1,150 @@
+#include "run_fronts.hpp"
+
+#include <tbb/task_group.h>
+
+#include <algorithm>
+#include <tuple>
+
+#include "privmap/foundation/stopwatch.hpp"
+#include "privmap/foundation/text_format.hpp"
+#include "run_state.hpp"
+
+namespace privmap::batch::run {
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+/// The study's name in studies/ and figures/: a dot cannot be in a study's own name.
+std::string frontsName(const Study& s) { return s.name + ".fronts"; }
+
+const SweepJob* sweepOf(const RunState& st, const Study& s) {
+  for (const SweepJob& job : st.sweeps)
+    if (job.study == &s) return &job;
+  return nullptr;
+}
+
+/// One job per study with fronts, on the study's labels and queries.
+void planFronts(RunState& st) {
+  for (std::size_t i = 0; i < st.experiment.studies.size(); ++i) {
+    const Study& s = st.experiment.studies[i];
+    if (!s.fronts || s.crowd) continue;
+    FrontJob& job = st.fronts.emplace_back();
+    job.study = &s;
+    job.labels = st.study_labels[i];
+    job.sweep = sweepOf(st, s);
+    FrontOptions& o = job.options;
+    static_cast<FrontSettings&>(o) = {
+        s.queries, s.seed, false, s.fronts->full, s.fronts->budgets, s.weights, st.options.threads};
+    std::tie(o.scene, o.roadmap, o.labels) =
+        std::tie(s.scene, job.labels->roadmap->file, job.labels->file);
+    o.command = st.options.command + "  # study " + s.name + " fronts";
+    job.key = frontInputsHash(st.scenes.at(s.scene).file_hash, job.labels->roadmap->checksum,
+                              job.labels->checksum, o);
+    o.output = st.root / "cache/fronts" / (s.name + "_" + key16(job.key));
+  }
+}
+
+void runJob(FrontJob& job, const SceneEntry& scene, StageContext& log) {
+  const auto t0 = Clock::now();
+  const std::string& name = job.study->name;
+  if (recordedInputsHash(job.options.output) == job.key.hex()) {
+    job.cached = true;
+    log.line("[fronts] " + name + ": cached");
+    return;
+  }
+  const RoadmapJob& r = *job.labels->roadmap;
+  const LabelFile& labels = *job.labels->labels;
+  const FrontFolderInputs inputs{job.options, scene.loaded,    *r.roadmap,
+                                 labels,      scene.file_hash, job.key};
+  OutputFolder folder(job.options.output, job.key);
+  const SweepInputNames names{job.options.scene.string(), r.file.string(),
+                              job.labels->file.string()};
+  const FrontRun run =
+      runFrontStage(scene.loaded, *r.roadmap, labels, job.options, log.progress, names);
+  writeFrontFolder(folder, run, inputs);
+  folder.commit();
+  job.seconds = secondsSince(t0);
+  log.line("[fronts] " + name + ": " + describeFronts(run) + " -> " + job.options.output.string());
+}
+
+/// A figure per study (its curves over w and its trade-offs, the sweep's weights marked) and
+/// an overview of all, drawn by the figure stage.
+void queueFigures(RunState& st) {
+  Hasher overview;
+  overview.string("privmap run fronts overview v1");
+  std::vector<std::string> fronts, sweeps, titles;
+  for (const FrontJob& job : st.fronts) {
+    const Study& s = *job.study;
+    const std::string front_folder = (st.root / "studies" / frontsName(s)).string();
+    const std::string sweep_folder = (st.root / "studies" / s.name).string();
+    Hasher h;
+    h.string("privmap run fronts figure v1").hash(job.key).string(titleOf(s));
+    if (job.sweep) h.hash(job.sweep->key);
+    std::vector<std::string> args{front_folder, "--labels", titleOf(s)};
+    if (job.sweep) args.insert(args.end(), {"--sweeps", sweep_folder});
+    st.figures.push_back({frontsName(s), "plot_fronts.py", std::move(args), h.digest()});
+    fronts.push_back(front_folder);
+    sweeps.push_back(sweep_folder);
+    titles.push_back(s.name);
+    overview.hash(job.key).string(s.name).hash(job.sweep ? job.sweep->key : ContentHash{});
+  }
+  std::vector<std::string> args = fronts;
+  args.push_back("--labels");
+  args.insert(args.end(), titles.begin(), titles.end());
+  if (std::all_of(st.fronts.begin(), st.fronts.end(), [](const FrontJob& j) { return j.sweep; })) {
+    args.push_back("--sweeps");
+    args.insert(args.end(), sweeps.begin(), sweeps.end());
+  }
+  st.figures.push_back({"fronts_overview", "plot_fronts.py", std::move(args), overview.digest()});
+}
+
+json readSummary(const fs::path& folder) {
+  const json j = json::parse(readFileOr(folder / "summary.json", "null"), nullptr, false);
+  return j.is_discarded() ? json() : j;
+}
+
+}  // namespace
+
+bool hasFrontStudies(const RunState& st) {
+  for (const Study& s : st.experiment.studies)
+    if (s.fronts && !s.crowd) return true;
+  return false;
+}
+
+void runTradeOffStage(RunState& st) {
+  fs::create_directories(st.root / "cache/fronts");
+  planFronts(st);
+  tbb::task_group tasks;
+  for (FrontJob& job : st.fronts)
+    tasks.run([&] { runJob(job, st.scenes.at(job.study->scene), st.log); });
+  tasks.wait();
+  for (const FrontJob& job : st.fronts)
+    linkStudy(st.root, frontsName(*job.study), job.options.output);
+  queueFigures(st);
+}
+
+void addFrontOutcomes(const RunState& st, std::vector<StudyOutcome>& outcomes, RunFacts& facts) {
+  for (const FrontJob& job : st.fronts)
+    for (StudyOutcome& o : outcomes)
+      if (o.name == job.study->name) {
+        o.fronts = readSummary(job.options.output);
+        o.fronts_folder = "studies/" + frontsName(*job.study);
+        o.fronts_figure = figureOf(st, frontsName(*job.study));
+      }
+  facts.fronts_overview_figure = figureOf(st, "fronts_overview");
+}
+
+json frontStageJson(const RunState& st, const Study& study) {
+  for (const FrontJob& job : st.fronts)
+    if (job.study == &study)
+      return stageJson(st.root, job.options.output, job.key, job.cached, job.seconds);
+  return nullptr;
+}
+
+void countFrontStages(const RunState& st, RunSummary& summary) {
+  for (const FrontJob& job : st.fronts) (job.cached ? summary.stages_cached : summary.stages_run)++;
+}
+
+}  // namespace privmap::batch::run
