@@ -27,15 +27,21 @@ bool weaklyDominates(double av, double au, double bv, double bu) noexcept {
 struct Search {
   const roadmap::RoadmapGraph& graph;
   const GoalBounds& bounds;
-  bool use_bounds;
+  LabelSetting strength;
   LabelSettingStats& stats;
   std::vector<Label> labels;
   LabelQueue heap;
   std::vector<std::vector<std::uint32_t>> open;                ///< label ids, goal last
   std::vector<std::vector<std::pair<double, double>>> closed;  ///< goal last
 
-  double hv(std::uint32_t t) const { return use_bounds ? bounds.violation[t] : 0.0; }
-  double hu(std::uint32_t t) const { return use_bounds ? bounds.unseen[t] : 0.0; }
+  bool guided() const { return strength == LabelSetting::Guided; }
+  double hv(std::uint32_t t) const { return guided() ? bounds.violation[t] : 0.0; }
+  double hu(std::uint32_t t) const { return guided() ? bounds.unseen[t] : 0.0; }
+
+  /// Whether the solutions found dominate every completion of a label with bound (fv, fu).
+  bool cutBySolutions(double fv, double fu) {
+    return strength != LabelSetting::Plain && dominatedByClosed(closed.size() - 1, fv, fu);
+  }
 
   bool dominatedByClosed(std::uint32_t t, double v, double u) {
     for (const auto& [cv, cu] : closed[t]) {
@@ -48,8 +54,7 @@ struct Search {
   /// NAMOA*'s checks of a new label: against the closed and open labels of its vertex (the
   /// open ones it dominates are deleted) and against every solution.
   void offer(const Label& y, double fv, double fu) {
-    if (dominatedByClosed(y.vertex, y.v, y.u) || dominatedByClosed(closed.size() - 1, fv, fu))
-      return;
+    if (dominatedByClosed(y.vertex, y.v, y.u) || cutBySolutions(fv, fu)) return;
     std::vector<std::uint32_t>& here = open[y.vertex];
     for (const std::uint32_t id : here) {
       ++stats.comparisons;
@@ -77,7 +82,7 @@ struct Search {
     const auto edges = graph.neighborEdges(x.vertex);
     for (std::size_t i = 0; i < targets.size(); ++i) {
       const std::uint32_t t = targets[i], e = edges[i];
-      if (!(bounds.violation[t] < kInf) || !(objectives.unseen[e] < kInf)) continue;
+      if (!(objectives.unseen[e] < kInf) || (guided() && !(bounds.violation[t] < kInf))) continue;
       const Label y{x.v + objectives.violation[e], x.u + objectives.unseen[e], t};
       offer(y, y.v + hv(t), y.u + hu(t));
     }
@@ -90,7 +95,7 @@ struct Search {
       Label& x = labels[top.label];
       if (x.deleted) continue;
       std::erase(open[x.vertex], top.label);
-      if (dominatedByClosed(closed.size() - 1, top.fv, top.fu)) continue;
+      if (cutBySolutions(top.fv, top.fu)) continue;
       closed[x.vertex].push_back({x.v, x.u});
       ++stats.expanded;
       return top.label;
@@ -101,27 +106,25 @@ struct Search {
 
 }  // namespace
 
-std::vector<std::pair<double, double>> labelSettingFront(const roadmap::RoadmapGraph& graph,
-                                                         const EdgeObjectives& objectives,
-                                                         const SweepQuery& query,
-                                                         const GoalBounds& bounds, bool guided,
-                                                         std::span<const FrontPoint> known,
-                                                         LabelSettingStats& stats) {
+std::vector<std::pair<double, double>> labelSettingFront(
+    const roadmap::RoadmapGraph& graph, const EdgeObjectives& objectives, const SweepQuery& query,
+    LabelSetting strength, const GoalBounds& bounds, std::span<const FrontPoint> known,
+    LabelSettingStats& stats) {
   const std::size_t n = graph.vertexCount() + 1;
   Search s{graph,
            bounds,
-           guided,
+           strength,
            stats,
            {},
            {},
            std::vector<std::vector<std::uint32_t>>(n),
            std::vector<std::vector<std::pair<double, double>>>(n)};
-  if (guided)
+  if (s.guided())
     for (const FrontPoint& p : known) s.closed.back().push_back({p.violation(), p.unseen});
   for (const QueryConnection& c : query.start.connections) {
-    if (!(bounds.violation[c.vertex] < kInf)) continue;
     const Label x{c.measures.violation, unseenLength(c), c.vertex};
-    s.offer(x, x.v + s.hv(c.vertex), x.u + s.hu(c.vertex));
+    if (!s.guided() || bounds.violation[c.vertex] < kInf)
+      s.offer(x, x.v + s.hv(c.vertex), x.u + s.hu(c.vertex));
   }
   for (std::uint32_t id = s.close(); id != kNone; id = s.close()) {
     const Label x = s.labels[id];

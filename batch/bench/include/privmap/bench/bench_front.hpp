@@ -15,9 +15,9 @@
 //  (c) the full front per query as the stage computes it (the bounds, the hull, then BOA*
 //      started from the hull) and its size, against label-setting with the textbook dominance
 //      checks (label_setting_baseline.hpp) on 10 queries (3 quick), single-threaded, with equal
-//      fronts: plain (Martins: labels in lexicographic order of their costs, from nothing),
-//      against everything the stage pays (goal: ≥ 10× faster); and NAMOA* given what BOA* is
-//      given (the bounds and the hull), against BOA* alone: what its O(1) checks save.
+//      fronts: plain (Martins; goal: ≥ 10× slower than everything the stage pays), goal-pruned,
+//      and NAMOA* given what BOA* is given (against BOA* alone: what its O(1) checks save).
+// Short measurements (hulls, the 7-weight sweep, BOA*) are the best of three runs.
 
 #include <cstddef>
 #include <nlohmann/json.hpp>
