@@ -73,8 +73,9 @@ void frontSection(std::ostream& md, const StudyOutcome& s) {
   md << "\n### Every weight at once\n\n";
   if (!s.fronts_figure.empty()) md << "![" << s.name << " fronts](" << s.fronts_figure << ")\n\n";
   md << "Hull per query: " << medianMax(f["hull_vertices"])
-     << " (median / max) distinct paths are optimal for some weight |w| ≥ 1, found in "
-     << num(value(f["hull_searches"]["mean"])) << " searches a query on average";
+     << " (median / max) distinct paths are optimal for some weight |w| ≥ 1, found by "
+     << num(value(f["hull_searches"]["mean"]))
+     << " weighted-sum searches a query on average (after two searches back from its goal)";
   if (f.contains("front_points"))
     md << "; the full front has " << medianMax(f["front_points"]) << " paths";
   md << ". Files: [`" << s.fronts_folder << "/fronts.csv`](" << s.fronts_folder

@@ -61,14 +61,13 @@ FrontRun runFrontStage(const scenes::LoadedScene& scene, const roadmap::Roadmap&
 
 std::string describeFronts(const FrontRun& run) {
   const TradeOffResult& r = run.result;
-  std::size_t searches = 0;
-  for (const QueryTradeOff& t : r.queries) searches += t.hull.searches;
+  const double searches =
+      describe(perSolvedQuery(r, [](const QueryTradeOff& t) { return t.hull.searches; })).mean;
   std::ostringstream s;
   s << r.queries.size() << " queries, " << run.solved << " solved (" << run.unattached
     << " unattached), hull "
     << sizes(r, [](const QueryTradeOff& t) { return t.hull.vertices.size(); }) << " vertices in "
-    << fixed(r.queries.empty() ? 0.0 : static_cast<double>(searches) / r.queries.size(), 1)
-    << " searches a query";
+    << fixed(searches, 1) << " weighted searches a query";
   if (r.full)
     s << ", full front " << sizes(r, [](const QueryTradeOff& t) { return t.frontSize(); })
       << " paths";

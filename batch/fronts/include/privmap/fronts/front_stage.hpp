@@ -46,8 +46,9 @@ FrontRun runFrontStage(const scenes::LoadedScene& scene, const roadmap::Roadmap&
                        const LabelFile& labels, const FrontSettings& settings,
                        const Progress& progress = {}, const SweepInputNames& names = {});
 
-/// "100 queries, 100 solved (0 unattached), hull median 6 / max 14 vertices in 23 searches a
-/// query, full front median 40 / max 310 paths, queries 0.9 s, fronts 1.9 s"
+/// "100 queries, 100 solved (0 unattached), hull median 6 / max 14 vertices in 9.4 weighted
+/// searches a query, full front median 40 / max 310 paths, queries 0.9 s, fronts 1.9 s"
+/// (sizes and searches over the solved queries)
 std::string describeFronts(const FrontRun& run);
 
 }  // namespace privmap::batch

@@ -33,8 +33,8 @@ struct QueryHull {
   std::vector<WeightInterval> preserving;  ///< per vertex: w ≥ 1
   std::vector<WeightInterval> violating;   ///< per vertex: w ≤ −1, in |w|
   std::size_t agnostic = 0;                ///< the vertex optimal at |w| = 1
-  std::size_t searches = 0;                ///< weighted-sum searches the hull took
-  std::size_t settled = 0;                 ///< vertices they settled (work, for reports)
+  std::size_t searches = 0;  ///< weighted-sum searches it took (after the two of the bounds)
+  std::size_t settled = 0;   ///< vertices they settled (work, for reports)
 
   const FrontPoint& agnosticPoint() const { return vertices[agnostic]; }
 };
