@@ -14,9 +14,11 @@ For every front folder (the output of `privmap front ... -o DIR`, or studies/<st
 Output: OUT_PREFIX.png and OUT_PREFIX.pdf, written atomically. Errors (a missing folder or
 file, a missing column) are one line on stderr and exit status 1, leaving no output behind.
 
+With --each, one figure per FRONT_DIR as well (its column alone), written before the whole.
+
 Usage:
     scripts/plot_fronts.py FRONT_DIR [FRONT_DIR ...] -o OUT_PREFIX [--title TITLE]
-                           [--labels NAME ...] [--sweeps SWEEP_DIR ...]
+                           [--labels NAME ...] [--sweeps SWEEP_DIR ...] [--each PREFIX ...]
 """
 
 from __future__ import annotations
@@ -43,11 +45,14 @@ def parse_args(argv: list[str]) -> argparse.Namespace:
     add_column_options(parser, "FRONT_DIR", "output folder of `privmap front` (curves.csv, ...)")
     parser.add_argument("--sweeps", nargs="+", metavar="SWEEP_DIR",
                         help="the sweep folder of each FRONT_DIR, whose weights are marked")
+    parser.add_argument("--each", nargs="+", metavar="PREFIX",
+                        help="also one figure per FRONT_DIR, PREFIX.png and PREFIX.pdf each "
+                             "(one Python start-up for all)")
     add_output_option(parser)
     args = parser.parse_args(argv)
     if args.output is None:
         parser.error("-o OUT_PREFIX is required")
-    for option in ("labels", "sweeps"):
+    for option in ("labels", "sweeps", "each"):
         given = getattr(args, option)
         if given is not None and len(given) != len(args.folders):
             parser.error(f"--{option}: {len(given)} for {len(args.folders)} folder(s)")
@@ -59,6 +64,8 @@ def draw(args: argparse.Namespace) -> int:
     count = len(args.folders)
     labels, sweeps = args.labels or [None] * count, args.sweeps or [None] * count
     studies = [load_front(args.folders[i], labels[i], sweeps[i]) for i in range(count)]
+    for study, prefix in zip(studies, args.each or []):
+        write_figure(lambda: build_figure([study], None), output_prefix(prefix))
     write_figure(lambda: build_figure(studies, args.title), output_prefix(args.output))
     return 0
 

@@ -69,35 +69,31 @@ void runJob(FrontJob& job, const SceneEntry& scene, StageContext& log) {
   log.line("[fronts] " + name + ": " + describeFronts(run) + " -> " + job.options.output.string());
 }
 
-/// A figure per study (its curves over w and its trade-offs, the sweep's weights marked) and
-/// an overview of all, drawn by the figure stage.
+/// One figure job for every study's fronts figure (its curves over w and its trade-offs, the
+/// sweep's weights marked) and their overview: one Python start-up for all, drawn by the
+/// figure stage.
 void queueFigures(RunState& st) {
-  Hasher overview;
-  overview.string("privmap run fronts overview v1");
-  std::vector<std::string> fronts, sweeps, titles;
+  Hasher key;
+  key.string("privmap run fronts figures v1");
+  std::vector<std::string> fronts, sweeps, titles, each;
   for (const FrontJob& job : st.fronts) {
     const Study& s = *job.study;
-    const std::string front_folder = (st.root / "studies" / frontsName(s)).string();
-    const std::string sweep_folder = (st.root / "studies" / s.name).string();
-    Hasher h;
-    h.string("privmap run fronts figure v1").hash(job.key).string(titleOf(s));
-    if (job.sweep) h.hash(job.sweep->key);
-    std::vector<std::string> args{front_folder, "--labels", titleOf(s)};
-    if (job.sweep) args.insert(args.end(), {"--sweeps", sweep_folder});
-    st.figures.push_back({frontsName(s), "plot_fronts.py", std::move(args), h.digest()});
-    fronts.push_back(front_folder);
-    sweeps.push_back(sweep_folder);
+    fronts.push_back((st.root / "studies" / frontsName(s)).string());
+    sweeps.push_back((st.root / "studies" / s.name).string());
     titles.push_back(s.name);
-    overview.hash(job.key).string(s.name).hash(job.sweep ? job.sweep->key : ContentHash{});
+    each.push_back((st.root / "figures" / frontsName(s)).string());
+    key.hash(job.key).string(s.name).hash(job.sweep ? job.sweep->key : ContentHash{});
   }
   std::vector<std::string> args = fronts;
-  args.push_back("--labels");
-  args.insert(args.end(), titles.begin(), titles.end());
-  if (std::all_of(st.fronts.begin(), st.fronts.end(), [](const FrontJob& j) { return j.sweep; })) {
-    args.push_back("--sweeps");
-    args.insert(args.end(), sweeps.begin(), sweeps.end());
-  }
-  st.figures.push_back({"fronts_overview", "plot_fronts.py", std::move(args), overview.digest()});
+  const auto add = [&](const char* option, const std::vector<std::string>& values) {
+    args.push_back(option);
+    args.insert(args.end(), values.begin(), values.end());
+  };
+  add("--labels", titles);
+  add("--each", each);
+  if (std::all_of(st.fronts.begin(), st.fronts.end(), [](const FrontJob& j) { return j.sweep; }))
+    add("--sweeps", sweeps);
+  st.figures.push_back({"fronts_overview", "plot_fronts.py", std::move(args), key.digest()});
 }
 
 json readSummary(const fs::path& folder) {
@@ -131,7 +127,9 @@ void addFrontOutcomes(const RunState& st, std::vector<StudyOutcome>& outcomes, R
       if (o.name == job.study->name) {
         o.fronts = readSummary(job.options.output);
         o.fronts_folder = "studies/" + frontsName(*job.study);
-        o.fronts_figure = figureOf(st, frontsName(*job.study));
+        // Drawn with the overview, by the same figure job.
+        if (!figureOf(st, "fronts_overview").empty())
+          o.fronts_figure = "figures/" + frontsName(*job.study) + ".png";
       }
   facts.fronts_overview_figure = figureOf(st, "fronts_overview");
 }
