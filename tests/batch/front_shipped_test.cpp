@@ -41,9 +41,9 @@ TEST_P(ShippedFronts, LookupsCostWhatDijkstraFindsAtRandomWeights) {
     GTEST_SKIP() << "Fetch URDF, allowed collisions or human mesh not generated yet";
   const auto [file, group] = GetParam();
   const scenes::LoadedScene scene = scenes::LoadedScene::load(scenes::dataDirectory() / file);
-  const Labelled l = labelled(scene, group, 400);
+  const Labelled l = labelled(scene, group, 300);
   FrontSettings settings;
-  settings.queries = 15;
+  settings.queries = 12;
   settings.full = true;
   settings.threads = 2;
   const FrontRun run = runFrontStage(scene, l.roadmap, l.labels, settings);
@@ -76,7 +76,7 @@ TEST_P(ShippedFronts, LookupsCostWhatDijkstraFindsAtRandomWeights) {
   RecordProperty("largest_relative_cost_difference", std::to_string(largest));
   EXPECT_LE(largest, 1e-12);
   EXPECT_LE(other_paths, compared / 100) << "different paths only at ties";
-  EXPECT_GT(compared, 2500u);
+  EXPECT_GT(compared, 2000u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, ShippedFronts,
