@@ -17,6 +17,7 @@
 #include "privmap/roadmap/roadmap_settings.hpp"
 #include "privmap/scenes/crowd.hpp"
 #include "privmap/sweep/sweep_stage.hpp"
+#include "study_fronts.hpp"
 
 namespace privmap::batch {
 
@@ -146,6 +147,7 @@ void readSettings(const YamlNode& node, Study& study, bool allow_large) {
   if (const auto roadmap = node.optional("roadmap"))
     readRoadmap(*roadmap, study.roadmap, allow_large);
   if (const auto labels = node.optional("labels")) readLabels(*labels, study.labels, allow_large);
+  if (const auto fronts = node.optional("fronts")) study.fronts = readStudyFronts(*fronts);
 }
 
 /// The scene file's top level, for the few fields checked here; nullopt when it does not parse
@@ -246,9 +248,16 @@ void checkCrowdLabels(const YamlNode& node, Study& study) {
   study.labels.visibility.occlusion = true;
 }
 
+/// A crowd study has no fronts: one of its own is an error, the defaults' does not apply.
+void checkCrowdFronts(const YamlNode& node, Study& study) {
+  if (const auto fronts = node.optional("fronts"); fronts && study.fronts)
+    fronts->fail("a crowd study has no trade-off fronts; leave it out");
+  study.fronts.reset();
+}
+
 Study readStudy(const YamlNode& node, const Study& defaults, std::size_t line, bool allow_large) {
   node.allowOnly({"name", "title", "scene", "group", "weights", "queries", "seed", "roadmap",
-                  "labels", "crowd"});
+                  "labels", "crowd", "fronts"});
   Study study = defaults;
   study.line = line;
   study.name = readName(node["name"]);
@@ -273,6 +282,7 @@ Study readStudy(const YamlNode& node, const Study& defaults, std::size_t line, b
                   "join, so give it none");
     study.crowd = readStudyCrowd(*crowd);
     checkCrowdLabels(node, study);
+    checkCrowdFronts(node, study);
   }
   return study;
 }
@@ -305,7 +315,7 @@ Experiment loadExperiment(const std::filesystem::path& file) {
 
   Study defaults;
   if (const auto node = root.optional("defaults")) {
-    node->allowOnly({"weights", "queries", "seed", "roadmap", "labels"});
+    node->allowOnly({"weights", "queries", "seed", "roadmap", "labels", "fronts"});
     readSettings(*node, defaults, experiment.allow_large);
   }
 

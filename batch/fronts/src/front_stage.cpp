@@ -13,10 +13,7 @@ namespace {
 
 /// Median and max over solved queries of a size.
 std::string sizes(const TradeOffResult& r, std::size_t (*size)(const QueryTradeOff&)) {
-  std::vector<double> v;
-  for (const QueryTradeOff& t : r.queries)
-    if (t.hull.solved) v.push_back(static_cast<double>(size(t)));
-  const Distribution d = describe(v);
+  const Distribution d = describe(perSolvedQuery(r, size));
   return "median " + fixed(d.median, 0) + " / max " + fixed(d.max, 0);
 }
 
@@ -64,14 +61,13 @@ FrontRun runFrontStage(const scenes::LoadedScene& scene, const roadmap::Roadmap&
 
 std::string describeFronts(const FrontRun& run) {
   const TradeOffResult& r = run.result;
-  std::size_t searches = 0;
-  for (const QueryTradeOff& t : r.queries) searches += t.hull.searches;
+  const double searches =
+      describe(perSolvedQuery(r, [](const QueryTradeOff& t) { return t.hull.searches; })).mean;
   std::ostringstream s;
   s << r.queries.size() << " queries, " << run.solved << " solved (" << run.unattached
     << " unattached), hull "
     << sizes(r, [](const QueryTradeOff& t) { return t.hull.vertices.size(); }) << " vertices in "
-    << fixed(r.queries.empty() ? 0.0 : static_cast<double>(searches) / r.queries.size(), 1)
-    << " searches a query";
+    << fixed(searches, 1) << " weighted searches a query";
   if (r.full)
     s << ", full front " << sizes(r, [](const QueryTradeOff& t) { return t.frontSize(); })
       << " paths";
