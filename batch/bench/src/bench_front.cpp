@@ -31,9 +31,9 @@ struct FrontCase {
   std::size_t vertices;        ///< 0: the group's default
   std::size_t quick_vertices;  ///< with --quick
 };
-constexpr FrontCase kFrontCases[] = {{"manipulation_3.yaml", "arm_torso", 0, 300},
-                                     {"navigation_9.yaml", "base_head", 0, 300},
-                                     {"manipulation_3.yaml", "arm_torso", 16000, 1200}};
+constexpr FrontCase kFrontCases[] = {{"manipulation_3.yaml", "arm_torso", 0, 200},
+                                     {"navigation_9.yaml", "base_head", 0, 200},
+                                     {"manipulation_3.yaml", "arm_torso", 16000, 600}};
 
 /// A labelled roadmap and its queries, as the sweep and front stages see them.
 struct Prepared {
@@ -65,7 +65,7 @@ Prepared prepare(const FrontCase& c, bool quick, std::size_t threads) {
   p.regions = kernel.regions().size();
   p.bundle_rays = labeller.bundleRays();
   QueryOptions q;
-  q.count = quick ? 20 : 100;
+  q.count = quick ? 10 : 100;
   q.threads = threads;
   p.queries = makeQueries(p.graph, labeller, settings.resolution, q);
   return p;
@@ -153,7 +153,7 @@ json hullVersusSweeps(const Prepared& p, const EdgeMeasures& edges, bool quick,
                       std::size_t threads) {
   const std::span<const SweepQuery> all(p.queries);
   const std::span<const SweepQuery> dense =
-      all.first(std::min<std::size_t>(all.size(), quick ? 5 : 20));
+      all.first(std::min<std::size_t>(all.size(), quick ? 3 : 20));
   // The short measurements (hulls, the 7-weight sweep) are the best of three.
   TradeOffResult hull_all, hull_dense;
   const double hull_all_seconds = bestOf(3, [&] {
@@ -262,7 +262,7 @@ json fullFronts(const Prepared& p, const EdgeMeasures& edges, bool quick, std::s
   double front_seconds = 0.0;
   for (const QueryTradeOff& t : full.queries) front_seconds += t.front_seconds;
   const EdgeObjectives o(edges, {});
-  const std::size_t compared = std::min<std::size_t>(p.queries.size(), quick ? 3 : 10);
+  const std::size_t compared = std::min<std::size_t>(p.queries.size(), quick ? 2 : 10);
   std::array<double, 5> s{};  // bounds and hull, BOA*, plain, goal-pruned, guided
   bool equal = true;
   for (std::size_t q = 0; q < compared; ++q)
