@@ -14,16 +14,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// Points studies/<name> at its current result folder (relative link, replaced atomically).
-void linkStudy(const fs::path& root, const std::string& name, const fs::path& folder) {
-  const fs::path link = root / "studies" / name;
-  const fs::path temp = root / "studies" / ("." + name + ".link");
-  std::error_code ec;
-  fs::remove(temp, ec);
-  fs::create_directory_symlink(fs::path("..") / fs::relative(folder, root), temp);
-  fs::rename(temp, link);
-}
-
 /// "<experiment file>:<line>: study '<name>': <field>", for a problem found while planning.
 std::string studyField(const RunState& st, const Study& s, const std::string& field) {
   return st.experiment.file.string() + ":" + std::to_string(s.line) + ": study '" + s.name +
@@ -39,6 +29,15 @@ void runAll(Jobs& jobs, Run&& run) {
 }
 
 }  // namespace
+
+void linkStudy(const fs::path& root, const std::string& name, const fs::path& folder) {
+  const fs::path link = root / "studies" / name;
+  const fs::path temp = root / "studies" / ("." + name + ".link");
+  std::error_code ec;
+  fs::remove(temp, ec);
+  fs::create_directory_symlink(fs::path("..") / fs::relative(folder, root), temp);
+  fs::rename(temp, link);
+}
 
 void loadScenes(RunState& st) {
   for (const Study& s : st.experiment.studies) {
