@@ -102,6 +102,17 @@ TEST(Cli, FrontOptionsFailCleanlyAndWriteNothing) {
                      "--budgets: length budget '1' is not allowed");
   expectCleanFailure(privmap("front" + files + " --weights 2,0.5"), "--weights: ");
   expectCleanFailure(privmap("front" + files), "l.labels: cannot open");
+  // The sweep's limits and option checks (docs/limits.md), checked before any file is read.
+  expectCleanFailure(privmap("front" + files + " --queries -5"), "--queries: ");
+  expectCleanFailure(privmap("front" + files + " --queries 2e5"), "--allow-large");
+  expectCleanFailure(privmap("front" + files + " --seed 1.5"), "--seed: ", 2);
+  expectCleanFailure(privmap("front" + files + " --threads 5000"), "--threads: ", 2);
+  const std::string same = " --scene " + scene("navigation_9.yaml") + " --roadmap " +
+                           (dir / "r.roadmap").string() + " --labels " +
+                           (dir / "l.labels").string() + " -o " + (dir / "l.labels").string();
+  std::ofstream(dir / "l.labels") << "kept";
+  expectCleanFailure(privmap("front" + same), "-o: ");
+  EXPECT_EQ(test::readAll(dir / "l.labels"), "kept");
   expectCleanFailure(privmap("sweep" + files + " --from-front " + (dir / "none").string()),
                      "none/manifest.json");
   EXPECT_FALSE(std::filesystem::exists(dir / "out"));

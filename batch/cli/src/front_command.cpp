@@ -7,8 +7,11 @@
 #include <nlohmann/json.hpp>
 
 #include "privmap/cli/commands.hpp"
+#include "privmap/cli/option_checks.hpp"
 #include "privmap/cli/progress_bar.hpp"
 #include "privmap/foundation/input_error.hpp"
+#include "privmap/foundation/output_path.hpp"
+#include "privmap/foundation/setting_check.hpp"
 #include "privmap/labels/privacy_cost.hpp"
 
 namespace privmap::batch {
@@ -37,6 +40,9 @@ void printBudgetTable(const json& summary, std::ostream& out) {
 
 FrontRun frontCommand(const FrontOptions& options, std::ostream& out) {
   requireValidFrontSettings(options);
+  requireSafeOutput(
+      "-o", options.output,
+      {{"--scene", options.scene}, {"--roadmap", options.roadmap}, {"--labels", options.labels}});
   const SweepInputNames names{options.scene.string(), options.roadmap.string(),
                               options.labels.string()};
   const scenes::LoadedScene scene = scenes::LoadedScene::load(options.scene);
@@ -69,15 +75,17 @@ void addFrontCommand(CLI::App& app, const std::string& command_line) {
   struct Args {
     FrontOptions options;
     std::string weights = formatPrivacyWeights(paperWeights()), budgets;
+    double queries = 100;  // checked as a number, as the sweep checks it
   };
   auto args = std::make_shared<Args>();
   args->options.command = command_line;
   cmd->add_option("--scene", args->options.scene, "Scene YAML")->required();
   cmd->add_option("--roadmap", args->options.roadmap, "Roadmap file")->required();
   cmd->add_option("--labels", args->options.labels, "Label file of the roadmap")->required();
-  cmd->add_option("--queries", args->options.queries, "Random start/goal pairs")
+  cmd->add_option("--queries", args->queries, "Random start/goal pairs")->capture_default_str();
+  cmd->add_option("--seed", args->options.seed, "Seed of the queries")
+      ->check(wholeNumber())
       ->capture_default_str();
-  cmd->add_option("--seed", args->options.seed, "Seed of the queries")->capture_default_str();
   cmd->add_flag("--query-vertices", args->options.query_vertices,
                 "Start and goal among roadmap vertices (no connection edges)");
   cmd->add_flag("--full", args->options.full,
@@ -87,12 +95,14 @@ void addFrontCommand(CLI::App& app, const std::string& command_line) {
   cmd->add_option("--weights", args->weights, "Weights summarised by lookup, |w| >= 1")
       ->capture_default_str();
   cmd->add_flag("--save-paths", args->options.save_paths, "Also write paths.jsonl");
-  cmd->add_option("--threads", args->options.threads, "Threads (0: all cores)")
-      ->capture_default_str();
+  addThreadsOption(*cmd, args->options.threads);
+  addAllowLargeFlag(*cmd, args->options.allow_large);
   cmd->add_option("-o,--output", args->options.output, "Output folder")->required();
   cmd->callback([args] {
     FrontOptions& o = args->options;
     o.weights = parsePrivacyWeights(args->weights, "--weights");
+    require(checkQueryCount(args->queries, o.allow_large), "--queries", kCommandLineLiftHint);
+    o.queries = static_cast<std::size_t>(args->queries);
     if (!args->budgets.empty()) {
       if (!o.full)
         throw InputError("--budgets: budgets are answered on the full front; add --full");

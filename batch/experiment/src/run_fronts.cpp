@@ -35,8 +35,14 @@ void planFronts(RunState& st) {
     job.labels = st.study_labels[i];
     job.sweep = sweepOf(st, s);
     FrontOptions& o = job.options;
-    static_cast<FrontSettings&>(o) = {
-        s.queries, s.seed, false, s.fronts->full, s.fronts->budgets, s.weights, st.options.threads};
+    static_cast<FrontSettings&>(o) = {s.queries,
+                                      s.seed,
+                                      false,
+                                      s.fronts->full,
+                                      s.fronts->budgets,
+                                      s.weights,
+                                      st.options.threads,
+                                      st.experiment.allow_large};
     std::tie(o.scene, o.roadmap, o.labels) =
         std::tie(s.scene, job.labels->roadmap->file, job.labels->file);
     o.command = st.options.command + "  # study " + s.name + " fronts";

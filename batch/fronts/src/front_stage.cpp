@@ -25,10 +25,14 @@ std::vector<QueryHull> hullsOf(const TradeOffResult& result) {
 
 }  // namespace
 
-void requireValidFrontSettings(const FrontSettings& settings) {
-  if (settings.queries == 0) throw InputError("--queries: at least one query is needed");
+void requireValidFrontSettings(const FrontSettings& settings, std::string_view lift_hint) {
+  // The queries and the weights summarised by lookup are a sweep's, with its limits.
+  SweepSettings sweep;
+  sweep.queries = settings.queries;
+  sweep.weights = settings.weights;
+  sweep.allow_large = settings.allow_large;
+  requireValidSweepSettings(sweep, lift_hint);
   for (const double b : settings.budgets) requireValidLengthBudget(b, "--budgets");
-  for (const double w : settings.weights) requireValidPrivacyWeight(w, "--weights");
 }
 
 FrontRun runFrontStage(const scenes::LoadedScene& scene, const roadmap::Roadmap& roadmap,

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "privmap/foundation/progress.hpp"
@@ -26,6 +27,7 @@ struct FrontSettings {
   std::vector<double> budgets = defaultLengthBudgets();  ///< each > 1 (used with `full`)
   std::vector<double> weights = paperWeights();          ///< summarised by lookup; each |w| ≥ 1
   std::size_t threads = 0;                               ///< 0: all cores
+  bool allow_large = false;  ///< queries or weights over the default limits (docs/limits.md)
 };
 
 struct FrontRun {
@@ -37,8 +39,10 @@ struct FrontRun {
   std::size_t solved = 0;      ///< queries with a path
 };
 
-/// InputError "--queries: …" / "--budgets: …" / "--weights: …" for settings it cannot run.
-void requireValidFrontSettings(const FrontSettings& settings);
+/// InputError "--queries: …" / "--budgets: …" / "--weights: …" for settings it cannot run; a
+/// size over its default limit says how to lift it with `lift_hint`.
+void requireValidFrontSettings(const FrontSettings& settings,
+                               std::string_view lift_hint = kCommandLineLiftHint);
 
 /// Checks settings and inputs (requireSweepInputsMatch), draws the queries as the sweep does
 /// (drawStageQueries), computes every trade-off. Cancellable between queries.
