@@ -211,6 +211,36 @@ TEST(RunCommand, ABadExperimentCreatesNoFolder) {
   EXPECT_FALSE(fs::exists(m.output));
 }
 
+// The segments a labelling would take are known once the roadmap exists: a resolution that
+// makes too many is refused then, for a crowd study as for a fixed scene, and the roadmap kept.
+TEST(RunCommand, AResolutionOverTheSegmentLimitIsRefusedBeforeAnyLabelling) {
+  test::TempDir dir;
+  const std::string study =
+      "name: fine\n"
+      "studies:\n"
+      "  - name: floor\n"
+      "    scene: " +
+      (scenes::dataDirectory() / "workfloor.yaml").string() +
+      "\n"
+      "    group: base_head\n"
+      "    queries: 3\n"
+      "    roadmap: {vertices: 40}\n"
+      "    labels: {resolution: 1e-6}\n";
+  for (const std::string& crowd :
+       {std::string(), std::string("    crowd: {sizes: [1], seeds: 1, region: {x: [-3, 3], y: "
+                                   "[-2, 2]}}\n")}) {
+    RunOptions o;
+    o.experiment = dir.write("fine.yaml", study + crowd);
+    o.output = dir / (crowd.empty() ? "fixed" : "crowd");
+    std::ostringstream out, log;
+    test::expectInputError([&] { runExperiment(o, out, log); },
+                           {"study 'floor': labels.resolution", "allow_large: true"});
+    EXPECT_EQ(log.str().find("[labels]"), std::string::npos) << log.str();
+    EXPECT_EQ(log.str().find("[crowd]"), std::string::npos) << log.str();
+    EXPECT_FALSE(fs::is_empty(o.output / "cache/roadmaps")) << "the roadmap is kept";
+  }
+}
+
 TEST(RunCommand, RefusesAFolderThatIsNotItsOwn) {
   MiniExperiment m;
   m.dir.write("out/thesis.tex", "mine");

@@ -86,18 +86,18 @@ void runRoadmapStage(RunState& st) {
 }
 
 /// One label file per distinct (roadmap, visibility, resolution); crowd studies label per
-/// crowd instead.
+/// crowd instead. Either way the resolution is checked against the roadmap before any labelling.
 void runLabelStage(RunState& st) {
   for (std::size_t i = 0; i < st.experiment.studies.size(); ++i) {
     const Study& s = st.experiment.studies[i];
-    if (s.crowd) {
-      st.study_labels.push_back(nullptr);
-      continue;
-    }
     const RoadmapJob& r = *st.study_roadmap[i];
     const double resolution = s.labels.resolution.value_or(r.settings.resolution);
     require(checkSegmentCount(r.roadmap->graph, resolution, st.experiment.allow_large),
             studyField(st, s, "labels.resolution"), kExperimentLiftHint);
+    if (s.crowd) {
+      st.study_labels.push_back(nullptr);
+      continue;
+    }
     Hasher h;
     h.string("privmap run labels v1").hash(r.checksum);
     h.hash(scenes::visibilityHash(r.scene->loaded.scene, s.labels.visibility)).f64(resolution);
