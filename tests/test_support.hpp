@@ -8,7 +8,10 @@
 #include <fstream>
 #include <functional>
 #include <initializer_list>
+#include <limits>
+#include <map>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -72,6 +75,31 @@ inline std::vector<std::string> splitCsvLine(const std::string& line) {
   }
   return out;
 }
+
+/// A CSV table (header line, then rows) as rows of named fields; a row with another field
+/// count than the header is a test failure.
+struct CsvTable {
+  std::vector<std::string> header;
+  std::vector<std::map<std::string, std::string>> rows;
+
+  explicit CsvTable(const std::string& text) {
+    std::istringstream in(text);
+    std::string line;
+    std::getline(in, line);
+    header = splitCsvLine(line);
+    while (std::getline(in, line)) {
+      const auto fields = splitCsvLine(line);
+      EXPECT_EQ(fields.size(), header.size()) << line;
+      auto& row = rows.emplace_back();
+      for (std::size_t i = 0; i < header.size() && i < fields.size(); ++i)
+        row[header[i]] = fields[i];
+    }
+  }
+  /// A field as a number; an empty field (no value) is NaN.
+  static double number(const std::string& s) {
+    return s.empty() ? std::numeric_limits<double>::quiet_NaN() : std::stod(s);
+  }
+};
 
 /// A whole file's bytes (empty when it cannot be read).
 inline std::string readAll(const std::filesystem::path& p) {

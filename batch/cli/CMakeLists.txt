@@ -13,6 +13,7 @@ privmap_add_library(cli PRIVATE_TARGET
   src/roadmap_command.cpp
   src/export_command.cpp
   src/label_command.cpp
+  src/stage_file_inputs.cpp
   src/sweep_command.cpp
   src/front_command.cpp
   src/sweep_from_front.cpp

@@ -19,26 +19,7 @@ namespace {
 
 using nlohmann::json;
 
-/// A CSV table as rows of named fields.
-struct Table {
-  std::vector<std::string> header;
-  std::vector<std::map<std::string, std::string>> rows;
-
-  explicit Table(const std::string& text) {
-    std::istringstream in(text);
-    std::string line;
-    std::getline(in, line);
-    header = test::splitCsvLine(line);
-    while (std::getline(in, line)) {
-      const auto fields = test::splitCsvLine(line);
-      EXPECT_EQ(fields.size(), header.size()) << line;
-      auto& row = rows.emplace_back();
-      for (std::size_t i = 0; i < header.size() && i < fields.size(); ++i)
-        row[header[i]] = fields[i];
-    }
-  }
-  static double number(const std::string& s) { return std::stod(s); }
-};
+using Table = test::CsvTable;
 
 FrontOptions frontOptions(const test::LabelledTiny& t, const std::string& out) {
   FrontOptions o;
@@ -185,17 +166,10 @@ TEST(FrontCommand, EveryBadInputIsRefusedAndNothingIsWritten) {
                          {"--budgets", "'1.1' is repeated"});
 
   // Labels of another roadmap of the same scene.
-  RoadmapCommandOptions other;
-  other.scene = t.scene;
-  other.group = "arm";
-  other.vertices = 40;
-  other.quiet = true;
-  other.output = t.dir / "other.roadmap";
-  std::ostringstream ignored;
-  buildRoadmapCommand(other, ignored);
+  const std::filesystem::path other = t.otherRoadmap("other.roadmap");
   o = good;
-  o.roadmap = other.output;
-  refused(o, {t.labels.string(), "roadmap checksum", other.output.string()});
+  o.roadmap = other;
+  refused(o, {t.labels.string(), "roadmap checksum", other.string()});
 
   // A folder of other results is never replaced.
   front(good);

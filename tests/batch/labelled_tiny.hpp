@@ -42,6 +42,19 @@ struct LabelledTiny {
     summary = batch::labelCommand(o, out);
     line = out.str();
   }
+
+  /// Another roadmap of the same scene and group (`vertices` of them), written to DIR/name.
+  std::filesystem::path otherRoadmap(const std::string& name, std::size_t vertices = 40) const {
+    batch::RoadmapCommandOptions r;
+    r.scene = scene;
+    r.group = "arm";
+    r.vertices = vertices;
+    r.quiet = true;
+    r.output = dir / name;
+    std::ostringstream ignored;
+    batch::buildRoadmapCommand(r, ignored);
+    return r.output;
+  }
 };
 
 }  // namespace privmap::test

@@ -23,30 +23,8 @@ namespace {
 using nlohmann::json;
 
 /// runs.csv as rows of named fields.
-struct Runs {
-  std::vector<std::string> header;
-  std::vector<std::map<std::string, std::string>> rows;
-
-  explicit Runs(const std::string& text) {
-    std::istringstream in(text);
-    std::string line;
-    std::getline(in, line);
-    header = split(line);
-    while (std::getline(in, line)) {
-      const auto fields = split(line);
-      EXPECT_EQ(fields.size(), header.size()) << line;
-      std::map<std::string, std::string> row;
-      for (std::size_t i = 0; i < header.size() && i < fields.size(); ++i)
-        row[header[i]] = fields[i];
-      rows.push_back(std::move(row));
-    }
-  }
-  static std::vector<std::string> split(const std::string& line) {
-    return test::splitCsvLine(line);
-  }
-  static double number(const std::string& s) {
-    return s.empty() ? std::numeric_limits<double>::quiet_NaN() : std::stod(s);
-  }
+struct Runs : test::CsvTable {
+  using CsvTable::CsvTable;
   /// (query, weight) → field value.
   double at(std::size_t query, double weight, const std::string& field) const {
     for (const auto& r : rows)
@@ -296,17 +274,10 @@ TEST(Sweep, EveryInputMismatchIsRefusedAndNothingIsWritten) {
   expectRefused(o, {"--queries"});
 
   // Labels of another roadmap of the same scene.
-  batch::RoadmapCommandOptions other;
-  other.scene = t.scene;
-  other.group = "arm";
-  other.vertices = 40;
-  other.quiet = true;
-  other.output = t.dir / "other.roadmap";
-  std::ostringstream ignored;
-  buildRoadmapCommand(other, ignored);
+  const std::filesystem::path other = t.otherRoadmap("other.roadmap");
   o = good;
-  o.roadmap = other.output;
-  expectRefused(o, {t.labels.string(), "roadmap checksum", other.output.string()});
+  o.roadmap = other;
+  expectRefused(o, {t.labels.string(), "roadmap checksum", other.string()});
 
   // A scene whose box moved: the roadmap's validity no longer holds.
   std::string text = test::readAll(t.scene);

@@ -9,8 +9,8 @@
 #include "privmap/cli/commands.hpp"
 #include "privmap/cli/option_checks.hpp"
 #include "privmap/cli/progress_bar.hpp"
+#include "privmap/cli/stage_file_inputs.hpp"
 #include "privmap/foundation/input_error.hpp"
-#include "privmap/foundation/output_path.hpp"
 #include "privmap/foundation/setting_check.hpp"
 #include "privmap/labels/privacy_cost.hpp"
 
@@ -40,29 +40,14 @@ void printBudgetTable(const json& summary, std::ostream& out) {
 
 FrontRun frontCommand(const FrontOptions& options, std::ostream& out) {
   requireValidFrontSettings(options);
-  requireSafeOutput(
-      "-o", options.output,
-      {{"--scene", options.scene}, {"--roadmap", options.roadmap}, {"--labels", options.labels}});
-  const SweepInputNames names{options.scene.string(), options.roadmap.string(),
-                              options.labels.string()};
-  const scenes::LoadedScene scene = scenes::LoadedScene::load(options.scene);
-  const LabelFile labels = loadLabels(options.labels);
-  const roadmap::Roadmap r = roadmap::loadRoadmap(options.roadmap);
-  requireSweepInputsMatch(scene, r, labels, names);
-
-  Hasher scene_file;
-  scene_file.fileBytes(options.scene);
-  const FrontFolderInputs inputs{
-      options,
-      scene,
-      r,
-      labels,
-      scene_file.digest(),
-      frontInputsHash(scene_file.digest(), r.checksum, labels.checksum, options)};
+  const StageFileInputs in(options);
+  const StageFolderInputs inputs = in.folderInputs(
+      frontInputsHash(in.scene_file, in.roadmap.checksum, in.labels.checksum, options));
   OutputFolder folder(options.output, inputs.inputs);  // refuses a folder of other results first
 
-  FrontRun run = runFrontStage(scene, r, labels, options, progressBars(true), names);
-  const json summary = writeFrontFolder(folder, run, inputs);
+  FrontRun run =
+      runFrontStage(in.scene, in.roadmap, in.labels, options, progressBars(true), in.names);
+  const json summary = writeFrontFolder(folder, run, options, inputs);
   folder.commit();
   out << "front: " << describeFronts(run) << " -> " << options.output.string() << '\n';
   printBudgetTable(summary, out);

@@ -10,7 +10,7 @@
 #include "privmap/cli/front_command.hpp"
 #include "privmap/cli/option_checks.hpp"
 #include "privmap/cli/progress_bar.hpp"
-#include "privmap/foundation/output_path.hpp"
+#include "privmap/cli/stage_file_inputs.hpp"
 #include "privmap/labels/privacy_cost.hpp"
 
 namespace privmap::batch {
@@ -39,30 +39,15 @@ std::string SweepSummaryLine::line() const {
 
 SweepSummaryLine sweepCommand(const SweepOptions& options, std::ostream& out) {
   requireValidSweepSettings(options);
-  requireSafeOutput(
-      "-o", options.output,
-      {{"--scene", options.scene}, {"--roadmap", options.roadmap}, {"--labels", options.labels}});
-  const SweepInputNames names{options.scene.string(), options.roadmap.string(),
-                              options.labels.string()};
-  const scenes::LoadedScene scene = scenes::LoadedScene::load(options.scene);
-  const LabelFile labels = loadLabels(options.labels);
-  const roadmap::Roadmap r = roadmap::loadRoadmap(options.roadmap);
-  requireSweepInputsMatch(scene, r, labels, names);
-
-  Hasher scene_file;
-  scene_file.fileBytes(options.scene);
-  const SweepFolderInputs inputs{
-      options,
-      scene,
-      r,
-      labels,
-      scene_file.digest(),
-      sweepInputsHash(scene_file.digest(), r.checksum, labels.checksum, options)};
+  const StageFileInputs in(options);
+  const StageFolderInputs inputs = in.folderInputs(
+      sweepInputsHash(in.scene_file, in.roadmap.checksum, in.labels.checksum, options));
   OutputFolder folder(options.output, inputs.inputs);  // refuses a folder of other results first
 
-  SweepSummaryLine summary{runSweepStage(scene, r, labels, options, progressBars(true), names),
-                           options.output};
-  const json table = writeSweepFolder(folder, summary.run, inputs);
+  SweepSummaryLine summary{
+      runSweepStage(in.scene, in.roadmap, in.labels, options, progressBars(true), in.names),
+      options.output};
+  const json table = writeSweepFolder(folder, summary.run, options, inputs);
   folder.commit();
 
   out << summary.line() << '\n';

@@ -3,9 +3,9 @@
 #include <iostream>
 
 #include "privmap/cli/front_command.hpp"
+#include "privmap/cli/stage_file_inputs.hpp"
 #include "privmap/cli/sweep_command.hpp"
 #include "privmap/foundation/input_error.hpp"
-#include "privmap/foundation/stopwatch.hpp"
 #include "privmap/fronts/hull_paths.hpp"
 
 namespace privmap::batch {
@@ -42,28 +42,22 @@ std::size_t sweepFromFrontCommand(SweepOptions o, const std::filesystem::path& f
   takeSetting(o.query_vertices, front.query_vertices, given.query_vertices, "--query-vertices",
               front_folder);
   requireValidSweepSettings(o);
-  const scenes::LoadedScene scene = scenes::LoadedScene::load(o.scene);
-  const LabelFile labels = loadLabels(o.labels);
-  const roadmap::Roadmap r = roadmap::loadRoadmap(o.roadmap);
-  requireSweepInputsMatch(scene, r, labels,
-                          {o.scene.string(), o.roadmap.string(), o.labels.string()});
+  const StageFileInputs in(o);
+  const roadmap::Roadmap& r = in.roadmap;
+  const LabelFile& labels = in.labels;
   requireFrontInput(o.roadmap.string(), "roadmap", r.checksum, front.roadmap_checksum,
                     front_folder);
   requireFrontInput(o.labels.string(), "labels", labels.checksum, front.labels_checksum,
                     front_folder);
 
-  Hasher scene_file, inputs;
-  scene_file.fileBytes(o.scene);
+  Hasher inputs;
   inputs.string("privmap sweep from front v1").string(front.inputs_hash);
-  inputs.hash(sweepInputsHash(scene_file.digest(), r.checksum, labels.checksum, o));
-  const SweepFolderInputs folder_inputs{o, scene, r, labels, scene_file.digest(), inputs.digest()};
+  inputs.hash(sweepInputsHash(in.scene_file, r.checksum, labels.checksum, o));
+  const StageFolderInputs folder_inputs = in.folderInputs(inputs.digest());
   OutputFolder folder(o.output, folder_inputs.inputs);
 
   SweepRun run;
-  const auto t0 = Clock::now();
-  run.queries =
-      drawStageQueries(scene, r, labels, {o.queries, o.seed, o.query_vertices, o.threads, {}});
-  run.query_seconds = secondsSince(t0);
+  static_cast<StageQueries&>(run) = drawStageQueries(in.scene, r, labels, o, {}, in.names);
   const EdgeMeasures edges(r.graph, labels.labels, labels.info.bundleRays());
   const std::size_t regions = labels.info.regions.size();
   const std::vector<QueryHull> hulls =
@@ -71,10 +65,8 @@ std::size_t sweepFromFrontCommand(SweepOptions o, const std::filesystem::path& f
                     regions, run.queries);
   HullSweep answers = sweepFromHulls(hulls, run.queries, edges, regions, o.weights);
   run.result = std::move(answers.result);
-  for (const SweepQuery& q : run.queries)
-    run.unattached += q.start.connections.empty() || q.goal.connections.empty();
   for (const PathRecord& record : run.result.records) run.solved += record.solved;
-  const nlohmann::json table = writeSweepFolder(folder, run, folder_inputs);
+  const nlohmann::json table = writeSweepFolder(folder, run, o, folder_inputs);
   folder.commit();
 
   out << "sweep: " << describeSweep(run) << ", from the hulls of " << front_folder.string() << " ("

@@ -2,8 +2,6 @@
 
 #include <fstream>
 
-#include "privmap/experiment/run_manifest.hpp"
-#include "privmap/experiment/stage_inputs.hpp"
 #include "privmap/foundation/input_error.hpp"
 #include "privmap/fronts/front_outputs.hpp"
 #include "privmap/fronts/hull_paths.hpp"
@@ -15,30 +13,20 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-json manifestJson(const FrontRun& run, const FrontFolderInputs& in) {
-  const FrontOptions& o = in.options;
-  json m = manifestHeader("privmap-fronts", 1);
-  m.update({{"inputs_hash", in.inputs.hex()},
-            {"command", o.command},
-            {"scene", in.scene.scene.file.stem().string()},
-            {"group", in.roadmap.info.group},
-            {"settings",
-             {{"queries", o.queries},
-              {"seed", o.seed},
-              {"query_vertices", o.query_vertices},
-              {"full", o.full},
-              {"budgets", o.full ? json(o.budgets) : json::array()},
-              {"weights", o.weights},
-              {"save_paths", o.save_paths},
-              {"threads", o.threads}}},
-            {"inputs",
-             stageInputsJson({o.scene, o.roadmap, o.labels}, in.scene_file, in.roadmap, in.labels)},
-            {"results",
-             {{"solved", run.solved},
-              {"unattached_queries", run.unattached},
-              {"query_seconds", run.query_seconds},
-              {"front_seconds", run.result.seconds}}}});
-  return m;
+json manifestJson(const FrontRun& run, const FrontOptions& o, const StageFolderInputs& in) {
+  return stageManifest("privmap-fronts", 1, o, in,
+                       {{"queries", o.queries},
+                        {"seed", o.seed},
+                        {"query_vertices", o.query_vertices},
+                        {"full", o.full},
+                        {"budgets", o.full ? json(o.budgets) : json::array()},
+                        {"weights", o.weights},
+                        {"save_paths", o.save_paths},
+                        {"threads", o.threads}},
+                       {{"solved", run.solved},
+                        {"unattached_queries", run.unattached},
+                        {"query_seconds", run.query_seconds},
+                        {"front_seconds", run.result.seconds}});
 }
 
 std::string readText(const fs::path& file) {
@@ -79,7 +67,8 @@ ContentHash frontInputsHash(const ContentHash& scene_file, const ContentHash& ro
   return h.digest();
 }
 
-json writeFrontFolder(OutputFolder& folder, const FrontRun& run, const FrontFolderInputs& in) {
+json writeFrontFolder(OutputFolder& folder, const FrontRun& run, const FrontOptions& options,
+                      const StageFolderInputs& in) {
   const LabelInfo& info = in.labels.info;
   const bool has_exposure = info.bundleRays() > 0;
   const TradeOffResult& r = run.result;
@@ -87,14 +76,14 @@ json writeFrontFolder(OutputFolder& folder, const FrontRun& run, const FrontFold
   folder.write("hull_paths.jsonl", hullPathsJsonl(r));
   folder.write("curves.csv", curvesCsv(weightCurves(r)));
   folder.write("timings.csv", frontTimingsCsv(r));
-  if (r.full) folder.write("budgets.csv", budgetsCsv(r, in.options.budgets));
+  if (r.full) folder.write("budgets.csv", budgetsCsv(r, options.budgets));
   const std::span<const double> budgets =
-      r.full ? std::span<const double>(in.options.budgets) : std::span<const double>();
+      r.full ? std::span<const double>(options.budgets) : std::span<const double>();
   json summary = frontSummary(r, run.at_weights, budgets, info.regions, has_exposure);
   folder.write("summary.json", summary.dump(2) + "\n");
-  if (in.options.save_paths)
+  if (options.save_paths)
     folder.write("paths.jsonl", frontPathsJsonl(r, in.roadmap.graph, run.queries));
-  folder.write("manifest.json", manifestJson(run, in).dump(2) + "\n");
+  folder.write("manifest.json", manifestJson(run, options, in).dump(2) + "\n");
   return summary;
 }
 

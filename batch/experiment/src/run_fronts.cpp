@@ -35,14 +35,9 @@ void planFronts(RunState& st) {
     job.labels = st.study_labels[i];
     job.sweep = sweepOf(st, s);
     FrontOptions& o = job.options;
-    static_cast<FrontSettings&>(o) = {s.queries,
-                                      s.seed,
-                                      false,
-                                      s.fronts->full,
-                                      s.fronts->budgets,
-                                      s.weights,
-                                      st.options.threads,
-                                      st.experiment.allow_large};
+    static_cast<SweepSettings&>(o) = studySweepSettings(st, s);
+    o.full = s.fronts->full;
+    o.budgets = s.fronts->budgets;
     std::tie(o.scene, o.roadmap, o.labels) =
         std::tie(s.scene, job.labels->roadmap->file, job.labels->file);
     o.command = st.options.command + "  # study " + s.name + " fronts";
@@ -62,14 +57,13 @@ void runJob(FrontJob& job, const SceneEntry& scene, StageContext& log) {
   }
   const RoadmapJob& r = *job.labels->roadmap;
   const LabelFile& labels = *job.labels->labels;
-  const FrontFolderInputs inputs{job.options, scene.loaded,    *r.roadmap,
-                                 labels,      scene.file_hash, job.key};
+  const StageFolderInputs inputs{scene.loaded, *r.roadmap, labels, scene.file_hash, job.key};
   OutputFolder folder(job.options.output, job.key);
   const SweepInputNames names{job.options.scene.string(), r.file.string(),
                               job.labels->file.string()};
   const FrontRun run =
       runFrontStage(scene.loaded, *r.roadmap, labels, job.options, log.progress, names);
-  writeFrontFolder(folder, run, inputs);
+  writeFrontFolder(folder, run, job.options, inputs);
   folder.commit();
   job.seconds = secondsSince(t0);
   log.line("[fronts] " + name + ": " + describeFronts(run) + " -> " + job.options.output.string());

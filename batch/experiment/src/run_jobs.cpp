@@ -109,14 +109,14 @@ void runJob(SweepJob& job, const SceneEntry& scene, StageContext& log) {
     return;
   }
   const RoadmapJob& r = *job.labels->roadmap;
-  const SweepFolderInputs inputs{job.options,         scene.loaded,    *r.roadmap,
-                                 *job.labels->labels, scene.file_hash, job.key};
+  const StageFolderInputs inputs{scene.loaded, *r.roadmap, *job.labels->labels, scene.file_hash,
+                                 job.key};
   OutputFolder folder(job.options.output, job.key);
   const SweepInputNames names{job.options.scene.string(), r.file.string(),
                               job.labels->file.string()};
   const SweepRun run = runSweepStage(scene.loaded, *r.roadmap, *job.labels->labels, job.options,
                                      log.progress, names);
-  writeSweepFolder(folder, run, inputs);
+  writeSweepFolder(folder, run, job.options, inputs);
   folder.commit();
   job.seconds = secondsSince(t0);
   log.line("[sweep] " + job.study->name + ": " + describeSweep(run) + " -> " +

@@ -39,6 +39,16 @@ void linkStudy(const fs::path& root, const std::string& name, const fs::path& fo
   fs::rename(temp, link);
 }
 
+SweepSettings studySweepSettings(const RunState& st, const Study& s) {
+  SweepSettings settings;
+  settings.weights = s.weights;
+  settings.queries = s.queries;
+  settings.seed = s.seed;
+  settings.threads = st.options.threads;
+  settings.allow_large = st.experiment.allow_large;
+  return settings;
+}
+
 void loadScenes(RunState& st) {
   for (const Study& s : st.experiment.studies) {
     if (st.scenes.count(s.scene)) continue;
@@ -151,11 +161,7 @@ void runStudyStage(RunState& st) {
     o.scene = s.scene;
     o.roadmap = job.labels->roadmap->file;
     o.labels = job.labels->file;
-    o.weights = s.weights;
-    o.queries = s.queries;
-    o.seed = s.seed;
-    o.threads = st.options.threads;
-    o.allow_large = st.experiment.allow_large;
+    static_cast<SweepSettings&>(o) = studySweepSettings(st, s);
     o.command = command;
     job.key = sweepInputsHash(st.scenes.at(s.scene).file_hash, job.labels->roadmap->checksum,
                               job.labels->checksum, o);

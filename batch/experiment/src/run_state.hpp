@@ -45,6 +45,9 @@ struct RunState {
 /// A study's title for figures and the report (its name when it has none).
 inline std::string titleOf(const Study& s) { return s.title.empty() ? s.name : s.title; }
 
+/// A weight study's sweep settings (its fronts and planner studies draw the same queries).
+SweepSettings studySweepSettings(const RunState& st, const Study& s);
+
 /// Every scene the experiment names, loaded once, with the hash of its file.
 void loadScenes(RunState& st);
 bool hasCrowdStudies(const RunState& st);

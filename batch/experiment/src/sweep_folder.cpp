@@ -2,8 +2,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "privmap/experiment/run_manifest.hpp"
-#include "privmap/experiment/stage_inputs.hpp"
 #include "privmap/labels/label_settings.hpp"
 #include "privmap/sweep/sweep_outputs.hpp"
 
@@ -13,32 +11,18 @@ namespace {
 
 using nlohmann::json;
 
-json inputsJson(const SweepFolderInputs& in) {
-  const SweepOptions& o = in.options;
-  return stageInputsJson({o.scene, o.roadmap, o.labels}, in.scene_file, in.roadmap, in.labels);
-}
-
-json manifestJson(const SweepRun& run, const SweepFolderInputs& in) {
-  const SweepOptions& o = in.options;
-  json m = manifestHeader("privmap-sweep", 1);
-  m.update({{"inputs_hash", in.inputs.hex()},
-            {"command", o.command},
-            {"scene", in.scene.scene.file.stem().string()},
-            {"group", in.roadmap.info.group},
-            {"settings",
-             {{"weights", o.weights},
-              {"queries", o.queries},
-              {"seed", o.seed},
-              {"query_vertices", o.query_vertices},
-              {"save_paths", o.save_paths},
-              {"threads", o.threads}}},
-            {"inputs", inputsJson(in)},
-            {"results",
-             {{"solved", run.solved},
-              {"unattached_queries", run.unattached},
-              {"query_seconds", run.query_seconds},
-              {"search_seconds", run.result.seconds}}}});
-  return m;
+json manifestJson(const SweepRun& run, const SweepOptions& o, const StageFolderInputs& in) {
+  return stageManifest("privmap-sweep", 1, o, in,
+                       {{"weights", o.weights},
+                        {"queries", o.queries},
+                        {"seed", o.seed},
+                        {"query_vertices", o.query_vertices},
+                        {"save_paths", o.save_paths},
+                        {"threads", o.threads}},
+                       {{"solved", run.solved},
+                        {"unattached_queries", run.unattached},
+                        {"query_seconds", run.query_seconds},
+                        {"search_seconds", run.result.seconds}});
 }
 
 }  // namespace
@@ -56,16 +40,17 @@ json sweepFolderSummary(const SweepRun& run, const LabelFile& labels) {
   return sweepSummary(run.result, labels.info.regions, labels.info.bundleRays() > 0);
 }
 
-json writeSweepFolder(OutputFolder& folder, const SweepRun& run, const SweepFolderInputs& in) {
+json writeSweepFolder(OutputFolder& folder, const SweepRun& run, const SweepOptions& options,
+                      const StageFolderInputs& in) {
   const LabelInfo& info = in.labels.info;
   const bool has_exposure = info.bundleRays() > 0;
   folder.write("runs.csv", runsCsv(run.result, info.regions, has_exposure));
   folder.write("timings.csv", timingsCsv(run.result));
   json summary = sweepFolderSummary(run, in.labels);
   folder.write("summary.json", summary.dump(2) + "\n");
-  if (in.options.save_paths)
+  if (options.save_paths)
     folder.write("paths.jsonl", pathsJsonl(run.result, in.roadmap.graph, run.queries));
-  folder.write("manifest.json", manifestJson(run, in).dump(2) + "\n");
+  folder.write("manifest.json", manifestJson(run, options, in).dump(2) + "\n");
   return summary;
 }
 

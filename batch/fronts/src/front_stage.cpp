@@ -27,11 +27,7 @@ std::vector<QueryHull> hullsOf(const TradeOffResult& result) {
 
 void requireValidFrontSettings(const FrontSettings& settings, std::string_view lift_hint) {
   // The queries and the weights summarised by lookup are a sweep's, with its limits.
-  SweepSettings sweep;
-  sweep.queries = settings.queries;
-  sweep.weights = settings.weights;
-  sweep.allow_large = settings.allow_large;
-  requireValidSweepSettings(sweep, lift_hint);
+  requireValidSweepSettings(settings, lift_hint);
   for (const double b : settings.budgets) requireValidLengthBudget(b, "--budgets");
 }
 
@@ -39,17 +35,9 @@ FrontRun runFrontStage(const scenes::LoadedScene& scene, const roadmap::Roadmap&
                        const LabelFile& labels, const FrontSettings& settings,
                        const Progress& progress, const SweepInputNames& names) {
   requireValidFrontSettings(settings);
-  requireSweepInputsMatch(scene, roadmap, labels, names);
   FrontRun run;
-  const auto query_start = Clock::now();
-  QueryOptions q;
-  q.count = settings.queries;
-  q.seed = settings.seed;
-  q.vertices = settings.query_vertices;
-  q.threads = settings.threads;
-  run.queries = drawStageQueries(scene, roadmap, labels, q);
-  run.query_seconds = secondsSince(query_start);
-  progress.throwIfCancelled();
+  static_cast<StageQueries&>(run) =
+      drawStageQueries(scene, roadmap, labels, settings, progress, names);
 
   const EdgeMeasures edges(roadmap.graph, labels.labels, labels.info.bundleRays());
   const std::size_t regions = labels.info.regions.size();
@@ -57,8 +45,6 @@ FrontRun runFrontStage(const scenes::LoadedScene& scene, const roadmap::Roadmap&
                                 {settings.full, settings.threads}, labels.labels.blocked, progress);
   run.at_weights =
       sweepFromHulls(hullsOf(run.result), run.queries, edges, regions, settings.weights);
-  for (const SweepQuery& query : run.queries)
-    run.unattached += query.start.connections.empty() || query.goal.connections.empty();
   for (const QueryTradeOff& t : run.result.queries) run.solved += t.hull.solved;
   return run;
 }

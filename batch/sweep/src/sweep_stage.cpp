@@ -36,40 +36,42 @@ void requireSweepInputsMatch(const scenes::LoadedScene& scene, const roadmap::Ro
                         scenes::visibilityHash(scene.scene, labels.info.visibility), names.scene);
 }
 
-std::vector<SweepQuery> drawStageQueries(const scenes::LoadedScene& scene,
-                                         const roadmap::Roadmap& roadmap, const LabelFile& labels,
-                                         const QueryOptions& options) {
+StageQueries drawStageQueries(const scenes::LoadedScene& scene, const roadmap::Roadmap& roadmap,
+                              const LabelFile& labels, const SweepSettings& settings,
+                              const Progress& progress, const SweepInputNames& names) {
+  requireSweepInputsMatch(scene, roadmap, labels, names);
+  const auto start = Clock::now();
   const roadmap::ConfigurationChecker checker = scene.checker(roadmap.info.group);
   const kernels::VisibilityKernel kernel =
       scenes::visibilityKernel(scene.scene, scene.device, labels.info.visibility);
   const EdgeLabeller labeller(checker, kernel, labels.info.resolution);
-  return makeQueries(roadmap.graph, labeller, roadmap.info.resolution, options);
+  QueryOptions options;
+  options.count = settings.queries;
+  options.seed = settings.seed;
+  options.vertices = settings.query_vertices;
+  options.threads = settings.threads;
+  StageQueries drawn;
+  drawn.queries = makeQueries(roadmap.graph, labeller, roadmap.info.resolution, options);
+  drawn.query_seconds = secondsSince(start);
+  for (const SweepQuery& query : drawn.queries)
+    drawn.unattached += query.start.connections.empty() || query.goal.connections.empty();
+  progress.throwIfCancelled();
+  return drawn;
 }
 
 SweepRun runSweepStage(const scenes::LoadedScene& scene, const roadmap::Roadmap& roadmap,
                        const LabelFile& labels, const SweepSettings& settings,
                        const Progress& progress, const SweepInputNames& names) {
   requireValidSweepSettings(settings);
-  requireSweepInputsMatch(scene, roadmap, labels, names);
-
   // The queries, connected and labelled once with the labels' own settings.
   SweepRun run;
-  const auto query_start = Clock::now();
-  QueryOptions q;
-  q.count = settings.queries;
-  q.seed = settings.seed;
-  q.vertices = settings.query_vertices;
-  q.threads = settings.threads;
-  run.queries = drawStageQueries(scene, roadmap, labels, q);
-  run.query_seconds = secondsSince(query_start);
-  progress.throwIfCancelled();
+  static_cast<StageQueries&>(run) =
+      drawStageQueries(scene, roadmap, labels, settings, progress, names);
 
   const EdgeMeasures edges(roadmap.graph, labels.labels, labels.info.bundleRays());
   // Labels of a crowd instance carry the edges its people block.
   run.result = runSweep(roadmap.graph, edges, labels.info.regions.size(), run.queries,
                         settings.weights, settings.threads, labels.labels.blocked);
-  for (const auto& query : run.queries)
-    run.unattached += query.start.connections.empty() || query.goal.connections.empty();
   for (const auto& record : run.result.records) run.solved += record.solved;
   return run;
 }

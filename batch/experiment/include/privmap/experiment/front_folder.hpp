@@ -11,37 +11,24 @@
 #include <string>
 
 #include "privmap/foundation/content_hash.hpp"
+#include "privmap/experiment/stage_inputs.hpp"
 #include "privmap/foundation/output_folder.hpp"
 #include "privmap/fronts/front_stage.hpp"
 
 namespace privmap::batch {
 
 /// A front stage of files: its settings, the files it reads and the folder it writes.
-struct FrontOptions : FrontSettings {
-  std::filesystem::path scene, roadmap, labels, output;
-  bool save_paths = false;
-  std::string command;  ///< the command line, for the manifest
-};
+struct FrontOptions : FrontSettings, StageFiles {};
 
 /// The "inputs_hash" a front folder records: the scene file's bytes, the roadmap and label
 /// checksums and every setting that changes its files (not the thread count).
 ContentHash frontInputsHash(const ContentHash& scene_file, const ContentHash& roadmap_checksum,
                             const ContentHash& labels_checksum, const FrontOptions& options);
 
-/// What a front folder is written from: the run and the inputs it was computed on.
-struct FrontFolderInputs {
-  const FrontOptions& options;
-  const scenes::LoadedScene& scene;
-  const roadmap::Roadmap& roadmap;
-  const LabelFile& labels;
-  ContentHash scene_file;  ///< the scene file's bytes
-  ContentHash inputs;      ///< frontInputsHash of the above
-};
-
-/// Writes every file of the folder into `folder` (commit() is the caller's); returns the
-/// summary.json it wrote.
+/// Writes every file of the folder into `folder` (commit() is the caller's) from the run, its
+/// options and its inputs (in.inputs: frontInputsHash); returns the summary.json it wrote.
 nlohmann::json writeFrontFolder(OutputFolder& folder, const FrontRun& run,
-                                const FrontFolderInputs& in);
+                                const FrontOptions& options, const StageFolderInputs& in);
 
 /// What `privmap sweep --from-front` needs of a front folder: the queries it answered, the
 /// checksums of the roadmap and labels it was computed on, its hull paths.

@@ -10,39 +10,26 @@
 #include <string>
 
 #include "privmap/foundation/content_hash.hpp"
+#include "privmap/experiment/stage_inputs.hpp"
 #include "privmap/foundation/output_folder.hpp"
 #include "privmap/sweep/sweep_stage.hpp"
 
 namespace privmap::batch {
 
 /// A sweep of files: the stage's settings, the files it reads and the folder it writes.
-struct SweepOptions : SweepSettings {
-  std::filesystem::path scene, roadmap, labels, output;
-  bool save_paths = false;
-  std::string command;  ///< the command line, for the manifest
-};
+struct SweepOptions : SweepSettings, StageFiles {};
 
 /// The "inputs_hash" a sweep folder records: the scene file's bytes, the roadmap and label
 /// checksums and every setting that changes runs.csv or summary.json (not the thread count).
 ContentHash sweepInputsHash(const ContentHash& scene_file, const ContentHash& roadmap_checksum,
                             const ContentHash& labels_checksum, const SweepOptions& options);
 
-/// What a sweep folder is written from: the run and the inputs it was computed on.
-struct SweepFolderInputs {
-  const SweepOptions& options;
-  const scenes::LoadedScene& scene;
-  const roadmap::Roadmap& roadmap;
-  const LabelFile& labels;
-  ContentHash scene_file;  ///< the scene file's bytes
-  ContentHash inputs;      ///< sweepInputsHash of the above
-};
-
 /// The summary.json of the run (also what the report reads).
 nlohmann::json sweepFolderSummary(const SweepRun& run, const LabelFile& labels);
 
-/// Writes every file of the folder into `folder` (commit() is the caller's); returns the
-/// summary.json it wrote.
+/// Writes every file of the folder into `folder` (commit() is the caller's) from the run, its
+/// options and its inputs (in.inputs: sweepInputsHash); returns the summary.json it wrote.
 nlohmann::json writeSweepFolder(OutputFolder& folder, const SweepRun& run,
-                                const SweepFolderInputs& in);
+                                const SweepOptions& options, const StageFolderInputs& in);
 
 }  // namespace privmap::batch

@@ -19,24 +19,17 @@
 
 namespace privmap::batch {
 
-struct FrontSettings {
-  std::size_t queries = 100;
-  std::uint64_t seed = 1;       ///< the queries' seed (the same queries as a sweep's)
-  bool query_vertices = false;  ///< query ends are roadmap vertices (no connections)
-  bool full = false;            ///< also the full Pareto front, and the budget answers
+/// A sweep's settings (the same queries; its weights are summarised by lookup on the hulls)
+/// and what the fronts add.
+struct FrontSettings : SweepSettings {
+  bool full = false;  ///< also the full Pareto front, and the budget answers
   std::vector<double> budgets = defaultLengthBudgets();  ///< each > 1 (used with `full`)
-  std::vector<double> weights = paperWeights();          ///< summarised by lookup; each |w| ≥ 1
-  std::size_t threads = 0;                               ///< 0: all cores
-  bool allow_large = false;  ///< queries or weights over the default limits (docs/limits.md)
 };
 
-struct FrontRun {
-  std::vector<SweepQuery> queries;
+struct FrontRun : StageQueries {
   TradeOffResult result;
-  HullSweep at_weights;        ///< the lookups at settings.weights
-  double query_seconds = 0.0;  ///< drawing, connecting and labelling the queries
-  std::size_t unattached = 0;  ///< queries with an end that could not join the roadmap
-  std::size_t solved = 0;      ///< queries with a path
+  HullSweep at_weights;    ///< the lookups at settings.weights
+  std::size_t solved = 0;  ///< queries with a path
 };
 
 /// InputError "--queries: …" / "--budgets: …" / "--weights: …" for settings it cannot run; a

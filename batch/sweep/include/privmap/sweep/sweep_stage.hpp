@@ -34,12 +34,16 @@ SettingCheck checkQueryCount(double queries, bool allow_large);
 /// Weights: 1 to 10000 in a list by default, at most 1 million with allow_large.
 SettingCheck checkWeightCount(double weights, bool allow_large);
 
-struct SweepRun {
+/// What every stage on labels starts from: its queries, drawn, connected and labelled once.
+struct StageQueries {
   std::vector<SweepQuery> queries;
-  SweepResult result;
   double query_seconds = 0.0;  ///< drawing, connecting and labelling the queries
   std::size_t unattached = 0;  ///< queries with an end that could not join the roadmap
-  std::size_t solved = 0;      ///< (query, weight) pairs with a path
+};
+
+struct SweepRun : StageQueries {
+  SweepResult result;
+  std::size_t solved = 0;  ///< (query, weight) pairs with a path
 };
 
 /// The names of a sweep's three inputs, for errors ("scene.yaml", "r.roadmap", "l.labels").
@@ -57,12 +61,14 @@ void requireValidSweepSettings(const SweepSettings& settings,
 void requireSweepInputsMatch(const scenes::LoadedScene& scene, const roadmap::Roadmap& roadmap,
                              const LabelFile& labels, const SweepInputNames& names = {});
 
-/// The queries of a stage on matching inputs: drawn by `options` (makeQueries) and connected
-/// and labelled with the labels' own camera settings and resolution, as runSweepStage answers
-/// them. Other stages on the same labels (trade-off fronts) draw the same queries this way.
-std::vector<SweepQuery> drawStageQueries(const scenes::LoadedScene& scene,
-                                         const roadmap::Roadmap& roadmap, const LabelFile& labels,
-                                         const QueryOptions& options);
+/// How every stage on labels starts: refuses inputs that do not match (requireSweepInputsMatch),
+/// then draws the queries by the settings' count, seed and query_vertices (makeQueries on
+/// `threads`), connected and labelled with the labels' own camera settings and resolution, as
+/// runSweepStage answers them; Cancelled when `progress` was cancelled meanwhile. Other stages
+/// on the same labels (trade-off fronts, planner studies) draw the same queries this way.
+StageQueries drawStageQueries(const scenes::LoadedScene& scene, const roadmap::Roadmap& roadmap,
+                              const LabelFile& labels, const SweepSettings& settings,
+                              const Progress& progress = {}, const SweepInputNames& names = {});
 
 /// Checks settings and inputs, draws the queries, connects them with the labels' own camera
 /// settings, and answers every (query, weight). Cancellable between queries.
