@@ -13,8 +13,9 @@
 namespace privmap::batch {
 
 struct StageFileInputs {
-  /// Refuses (InputError) an empty output path or one that is an input, then loads the files and refuses a roadmap of another scene or labels of another
-  /// roadmap or scene (requireSweepInputsMatch), naming the files as given.
+  /// Refuses (InputError) an empty output path or one that is an input, then loads the files and
+  /// refuses a roadmap of another scene or labels of another roadmap or scene
+  /// (requireSweepInputsMatch), naming the files as given.
   explicit StageFileInputs(const StageFiles& files);
 
   /// What the stage's folder is written from, with the folder's inputs hash.

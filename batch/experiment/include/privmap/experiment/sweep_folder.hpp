@@ -9,8 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "privmap/foundation/content_hash.hpp"
 #include "privmap/experiment/stage_inputs.hpp"
+#include "privmap/foundation/content_hash.hpp"
 #include "privmap/foundation/output_folder.hpp"
 #include "privmap/sweep/sweep_stage.hpp"
 
