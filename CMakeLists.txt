@@ -28,8 +28,8 @@ add_subdirectory(scenes)              # privmap::scenes: scene files, meshes, cr
 add_subdirectory(batch)               # labels, sweep, fronts, crowds, experiment; bench, cli
 
 include(cmake/privmap_layers.cmake)
-privmap_check_layers(foundation kernels roadmap scenes labels sweep fronts crowds experiment bench
-                     cli)
+privmap_check_layers(foundation kernels roadmap scenes labels sweep fronts audit crowds experiment
+                     bench cli)
 
 include(cmake/privmap_install.cmake)
 

@@ -3,6 +3,7 @@
 add_subdirectory(labels)      # privmap::labels: edge labels, the labeller, label files, costs
 add_subdirectory(sweep)       # privmap::sweep: queries, weight sweeps, their tables
 add_subdirectory(fronts)      # privmap::fronts: every weight at once, hulls, Pareto fronts
+add_subdirectory(audit)       # privmap::audit: any trajectory's privacy and implied weights
 add_subdirectory(crowds)      # privmap::crowds: crowd instances and studies on one roadmap
 add_subdirectory(experiment)  # privmap::experiment: experiment files, cache, runner, report
 add_subdirectory(bench)       # privmap_bench (private): `privmap bench`

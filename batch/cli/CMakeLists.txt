@@ -17,12 +17,14 @@ privmap_add_library(cli PRIVATE_TARGET
   src/sweep_command.cpp
   src/front_command.cpp
   src/sweep_from_front.cpp
+  src/audit_command.cpp
   src/allowed_collisions_io.cpp
   src/inspect_command.cpp
   src/run_command.cpp
   src/bench_command.cpp
 )
-target_link_libraries(privmap_cli PUBLIC privmap::experiment privmap::bench PRIVATE CLI11::CLI11)
+target_link_libraries(privmap_cli PUBLIC privmap::experiment privmap::audit privmap::bench
+                                  PRIVATE CLI11::CLI11)
 
 add_executable(privmap src/main.cpp)
 target_link_libraries(privmap PRIVATE privmap_cli CLI11::CLI11 privmap_warnings)

@@ -58,11 +58,11 @@ bool isBlank(const std::string& line) {
   return line.find_first_not_of(" \t\r") == std::string::npos;
 }
 
-}  // namespace
+/// The column of waypoint times in a trajectory file.
+constexpr const char* kTimeColumn = "time";
 
-std::vector<std::vector<double>> readConfigurations(const std::filesystem::path& file,
-                                                    const roadmap::RobotModel& robot,
-                                                    const roadmap::PlanningGroup& group) {
+TimedConfigurations readTable(const std::filesystem::path& file, const roadmap::RobotModel& robot,
+                              const roadmap::PlanningGroup& group, bool allow_time) {
   const std::string name = file.string();
   std::ifstream in(file);
   if (!in) throw InputError(name + ": cannot read the configuration file");
@@ -76,10 +76,20 @@ std::vector<std::vector<double>> readConfigurations(const std::filesystem::path&
   std::vector<std::string> header;
   for (Cell& cell : splitCells(line)) header.push_back(std::move(cell.text));
 
-  // column -> position in the group
+  // column -> position in the group; the time column has none
+  const std::size_t time_slot = group.dimension();
   std::vector<std::size_t> slot(header.size());
+  bool timed = false;
   std::vector<bool> seen(group.dimension(), false);
   for (std::size_t c = 0; c < header.size(); ++c) {
+    if (allow_time && header[c] == kTimeColumn) {
+      if (timed)
+        throw InputError(name + ":" + std::to_string(line_no) + ": header: column '" + kTimeColumn +
+                         "' appears twice");
+      timed = true;
+      slot[c] = time_slot;
+      continue;
+    }
     std::size_t k = 0;
     while (k < group.dimension() && robot.variables()[group.variables[k]].name != header[c]) ++k;
     if (k == group.dimension())
@@ -97,7 +107,7 @@ std::vector<std::vector<double>> readConfigurations(const std::filesystem::path&
                        robot.variables()[group.variables[k]].name + "' of group '" + group.name +
                        "' is missing");
 
-  std::vector<std::vector<double>> rows;
+  TimedConfigurations table;
   while (std::getline(in, line)) {
     ++line_no;
     if (isBlank(line) || line[0] == '#') continue;
@@ -107,13 +117,36 @@ std::vector<std::vector<double>> readConfigurations(const std::filesystem::path&
       throw InputError(where + ": expected " + std::to_string(header.size()) + " values, found " +
                        std::to_string(cells.size()));
     std::vector<double> row(group.dimension());
-    for (std::size_t c = 0; c < cells.size(); ++c)
-      row[slot[c]] =
-          readValue(cells[c], where, header[c], group.lower[static_cast<Eigen::Index>(slot[c])],
-                    group.upper[static_cast<Eigen::Index>(slot[c])]);
-    rows.push_back(std::move(row));
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      if (slot[c] == time_slot) {
+        const double t = readValue(cells[c], where, header[c], -INFINITY, INFINITY);
+        if (!table.times.empty() && t < table.times.back())
+          throw InputError(where + ":" + std::to_string(cells[c].column) + ": column '" +
+                           kTimeColumn + "': " + cells[c].text +
+                           " is earlier than the waypoint before (times must not decrease)");
+        table.times.push_back(t);
+        continue;
+      }
+      const auto k = static_cast<Eigen::Index>(slot[c]);
+      row[slot[c]] = readValue(cells[c], where, header[c], group.lower[k], group.upper[k]);
+    }
+    table.rows.push_back(std::move(row));
   }
-  return rows;
+  return table;
+}
+
+}  // namespace
+
+std::vector<std::vector<double>> readConfigurations(const std::filesystem::path& file,
+                                                    const roadmap::RobotModel& robot,
+                                                    const roadmap::PlanningGroup& group) {
+  return readTable(file, robot, group, /*allow_time=*/false).rows;
+}
+
+TimedConfigurations readTimedConfigurations(const std::filesystem::path& file,
+                                            const roadmap::RobotModel& robot,
+                                            const roadmap::PlanningGroup& group) {
+  return readTable(file, robot, group, /*allow_time=*/true);
 }
 
 }  // namespace privmap::batch

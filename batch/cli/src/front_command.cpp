@@ -40,6 +40,7 @@ void printBudgetTable(const json& summary, std::ostream& out) {
 
 FrontRun frontCommand(const FrontOptions& options, std::ostream& out) {
   requireValidFrontSettings(options);
+  requireSafeStageOutput(options);
   const StageFileInputs in(options);
   const StageFolderInputs inputs = in.folderInputs(
       frontInputsHash(in.scene_file, in.roadmap.checksum, in.labels.checksum, options));

@@ -47,31 +47,23 @@ void addLabelCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("label", "Label every roadmap edge with what the camera sees");
   struct Args {
     LabelCommandOptions options;
-    std::string model = "rays", occlusion = "on";
-    double rays = kernels::kDefaultRayCount;
-    double resolution = 0.0;
+    VisibilityOptions visibility;
   };
   auto args = std::make_shared<Args>();
   cmd->add_option("--scene", args->options.scene, "Scene YAML")->required();
   cmd->add_option("--roadmap", args->options.roadmap, "Roadmap file of a group of the scene")
       ->required();
-  cmd->add_option("--model", args->model, "rays (Embree bundle) or analytic (exact cone)")
-      ->check(CLI::IsMember({"rays", "analytic"}))
-      ->capture_default_str();
-  cmd->add_option("--occlusion", args->occlusion, "Humans and obstacles hide what is behind them")
-      ->check(CLI::IsMember({"on", "off"}))
-      ->capture_default_str();
-  cmd->add_option("--rays", args->rays, "Rays in the bundle")->capture_default_str();
-  cmd->add_option("--resolution", args->resolution,
-                  "Longest segment (default: the roadmap's motion-check resolution)");
+  addVisibilityOptions(*cmd, args->visibility,
+                       "Longest segment (default: the roadmap's motion-check resolution)");
   addThreadsOption(*cmd, args->options.threads);
   addAllowLargeFlag(*cmd, args->options.allow_large);
   cmd->add_flag("--quiet", args->options.quiet, "No progress bar");
   cmd->add_option("-o,--output", args->options.output, "Label file to write")->required();
   cmd->callback([args, cmd] {
+    const VisibilityOptions& v = args->visibility;
     args->options.visibility =
-        visibilitySettings(args->model, args->occlusion, args->rays, args->options.allow_large);
-    if (cmd->count("--resolution")) args->options.resolution = args->resolution;
+        visibilitySettings(v.model, v.occlusion, v.rays, args->options.allow_large);
+    if (cmd->count("--resolution")) args->options.resolution = v.resolution;
     labelCommand(args->options, std::cout);
   });
 }

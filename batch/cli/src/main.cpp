@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
   batch::addExportCommand(app);
   batch::addSweepCommand(app, command_line);
   batch::addFrontCommand(app, command_line);
+  batch::addAuditCommand(app, command_line);
   batch::addRunCommand(app, command_line);
   batch::addRobotCommand(app);
   batch::addBenchCommand(app);

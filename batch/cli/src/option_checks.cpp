@@ -31,4 +31,16 @@ CLI::Option* addAllowLargeFlag(CLI::App& cmd, bool& allow_large) {
                       "Run work sizes over the default limits (docs/limits.md)");
 }
 
+void addVisibilityOptions(CLI::App& cmd, VisibilityOptions& options,
+                          const std::string& resolution_help) {
+  cmd.add_option("--model", options.model, "rays (Embree bundle) or analytic (exact cone)")
+      ->check(CLI::IsMember({"rays", "analytic"}))
+      ->capture_default_str();
+  cmd.add_option("--occlusion", options.occlusion, "Humans and obstacles hide what is behind them")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
+  cmd.add_option("--rays", options.rays, "Rays in the bundle")->capture_default_str();
+  cmd.add_option("--resolution", options.resolution, resolution_help);
+}
+
 }  // namespace privmap::batch

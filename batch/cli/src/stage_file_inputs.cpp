@@ -6,13 +6,6 @@ namespace privmap::batch {
 
 namespace {
 
-const StageFiles& safe(const StageFiles& files) {
-  requireSafeOutput(
-      "-o", files.output,
-      {{"--scene", files.scene}, {"--roadmap", files.roadmap}, {"--labels", files.labels}});
-  return files;
-}
-
 ContentHash fileHash(const std::filesystem::path& file) {
   Hasher h;
   h.fileBytes(file);
@@ -21,8 +14,14 @@ ContentHash fileHash(const std::filesystem::path& file) {
 
 }  // namespace
 
+void requireSafeStageOutput(const StageFiles& files) {
+  requireSafeOutput(
+      "-o", files.output,
+      {{"--scene", files.scene}, {"--roadmap", files.roadmap}, {"--labels", files.labels}});
+}
+
 StageFileInputs::StageFileInputs(const StageFiles& files)
-    : names{safe(files).scene.string(), files.roadmap.string(), files.labels.string()},
+    : names{files.scene.string(), files.roadmap.string(), files.labels.string()},
       scene(scenes::LoadedScene::load(files.scene)),
       labels(loadLabels(files.labels)),
       roadmap(roadmap::loadRoadmap(files.roadmap)),

@@ -39,6 +39,7 @@ std::string SweepSummaryLine::line() const {
 
 SweepSummaryLine sweepCommand(const SweepOptions& options, std::ostream& out) {
   requireValidSweepSettings(options);
+  requireSafeStageOutput(options);
   const StageFileInputs in(options);
   const StageFolderInputs inputs = in.folderInputs(
       sweepInputsHash(in.scene_file, in.roadmap.checksum, in.labels.checksum, options));

@@ -42,6 +42,7 @@ std::size_t sweepFromFrontCommand(SweepOptions o, const std::filesystem::path& f
   takeSetting(o.query_vertices, front.query_vertices, given.query_vertices, "--query-vertices",
               front_folder);
   requireValidSweepSettings(o);
+  requireSafeStageOutput(o);
   const StageFileInputs in(o);
   const roadmap::Roadmap& r = in.roadmap;
   const LabelFile& labels = in.labels;

@@ -58,6 +58,39 @@ std::vector<SweepQuery> vertexQueries(const roadmap::RoadmapGraph& graph,
   return queries;
 }
 
+/// Every state joined to the roadmap by the PRM* rule, with labelled connections (parallel).
+std::vector<QueryEnd> connectEnds(const roadmap::RoadmapGraph& graph, const EdgeLabeller& labeller,
+                                  double resolution, const std::vector<std::vector<double>>& states,
+                                  const QueryOptions& options) {
+  const roadmap::ConfigurationChecker& checker = labeller.checker();
+  const roadmap::NearestNeighbors nn(graph.states(), graph.dimension());
+  std::vector<QueryEnd> ends(states.size());
+  runWithThreads(options.threads, [&] {
+    tbb::parallel_for(std::size_t{0}, states.size(), [&](std::size_t i) {
+      roadmap::MotionWorkspace motion(checker);
+      EdgeLabeller::Workspace ws = labeller.makeWorkspace();
+      QueryEnd& end = ends[i];
+      end.q = states[i];
+      for (const roadmap::QueryLink& link :
+           roadmap::connectToRoadmap(graph, nn, checker, motion, end.q, resolution)) {
+        if (!options.blocked_vertices.empty() && options.blocked_vertices[link.vertex]) continue;
+        end.connections.push_back({link.vertex, {}, {}, 0});
+      }
+      labelEnd(end, graph, labeller, ws, /*connections=*/true);
+    });
+  });
+  if (const auto* occluders = labeller.kernel().occluders()) occluders->device().throwIfError();
+  return ends;
+}
+
+/// Ends 2p and 2p + 1 as query p's start and goal.
+std::vector<SweepQuery> pairUp(std::vector<QueryEnd> ends) {
+  std::vector<SweepQuery> queries(ends.size() / 2);
+  for (std::size_t p = 0; p < queries.size(); ++p)
+    queries[p] = {std::move(ends[2 * p]), std::move(ends[2 * p + 1])};
+  return queries;
+}
+
 }  // namespace
 
 std::vector<SweepQuery> makeQueries(const roadmap::RoadmapGraph& graph,
@@ -77,28 +110,19 @@ std::vector<SweepQuery> makeQueries(const roadmap::RoadmapGraph& graph,
                      std::to_string(1'000'000 + 1000 * wanted) + " random draws; " +
                      std::to_string(wanted) + " are needed");
 
-  const roadmap::NearestNeighbors nn(graph.states(), graph.dimension());
-  std::vector<QueryEnd> ends(wanted);
-  runWithThreads(options.threads, [&] {
-    tbb::parallel_for(std::size_t{0}, wanted, [&](std::size_t i) {
-      roadmap::MotionWorkspace motion(checker);
-      EdgeLabeller::Workspace ws = labeller.makeWorkspace();
-      QueryEnd& end = ends[i];
-      end.q = states[i];
-      for (const roadmap::QueryLink& link :
-           roadmap::connectToRoadmap(graph, nn, checker, motion, end.q, resolution)) {
-        if (!options.blocked_vertices.empty() && options.blocked_vertices[link.vertex]) continue;
-        end.connections.push_back({link.vertex, {}, {}, 0});
-      }
-      labelEnd(end, graph, labeller, ws, /*connections=*/true);
-    });
-  });
-  if (const auto* occluders = labeller.kernel().occluders()) occluders->device().throwIfError();
+  return pairUp(connectEnds(graph, labeller, resolution, states, options));
+}
 
-  std::vector<SweepQuery> queries(options.count);
-  for (std::size_t p = 0; p < options.count; ++p)
-    queries[p] = {std::move(ends[2 * p]), std::move(ends[2 * p + 1])};
-  return queries;
+std::vector<SweepQuery> connectQueries(
+    const roadmap::RoadmapGraph& graph, const EdgeLabeller& labeller, double resolution,
+    std::span<const std::pair<std::vector<double>, std::vector<double>>> ends,
+    const QueryOptions& options) {
+  std::vector<std::vector<double>> states;
+  for (const auto& [start, goal] : ends) {
+    states.push_back(start);
+    states.push_back(goal);
+  }
+  return pairUp(connectEnds(graph, labeller, resolution, states, options));
 }
 
 std::vector<SweepQuery> relabelQueries(const std::vector<SweepQuery>& queries,

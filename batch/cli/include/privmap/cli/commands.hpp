@@ -17,6 +17,7 @@ void addLabelCommand(CLI::App& app);    ///< label
 void addExportCommand(CLI::App& app);   ///< export
 void addSweepCommand(CLI::App& app, const std::string& command_line);  ///< sweep
 void addFrontCommand(CLI::App& app, const std::string& command_line);  ///< front
+void addAuditCommand(CLI::App& app, const std::string& command_line);  ///< audit
 void addRunCommand(CLI::App& app, const std::string& command_line);    ///< run
 void addRobotCommand(CLI::App& app);                                   ///< robot allowed-collisions
 void addBenchCommand(CLI::App& app);                                   ///< bench

@@ -17,4 +17,16 @@ std::vector<std::vector<double>> readConfigurations(const std::filesystem::path&
                                                     const roadmap::RobotModel& robot,
                                                     const roadmap::PlanningGroup& group);
 
+/// A trajectory file: configurations as above, and optionally a `time` column.
+struct TimedConfigurations {
+  std::vector<std::vector<double>> rows;
+  std::vector<double> times;  ///< one per row, or empty when the file has no `time` column
+};
+
+/// readConfigurations, also accepting a `time` column (finite numbers, non-decreasing down the
+/// file: "<file>:<line>:<column>: column 'time': ..." otherwise).
+TimedConfigurations readTimedConfigurations(const std::filesystem::path& file,
+                                            const roadmap::RobotModel& robot,
+                                            const roadmap::PlanningGroup& group);
+
 }  // namespace privmap::batch

@@ -5,6 +5,8 @@
 #include <cstddef>
 #include <string>
 
+#include "privmap/kernels/visibility.hpp"
+
 namespace CLI {
 class App;
 class Option;
@@ -22,5 +24,15 @@ CLI::Option* addThreadsOption(CLI::App& cmd, std::size_t& threads);
 
 /// --allow-large: run work sizes over privmap's default limits (docs/limits.md).
 CLI::Option* addAllowLargeFlag(CLI::App& cmd, bool& allow_large);
+
+/// The camera model options of a command that labels: --model, --occlusion, --rays and
+/// --resolution (given: `resolution_given` is set after parsing by cmd.count).
+struct VisibilityOptions {
+  std::string model = "rays", occlusion = "on";
+  double rays = kernels::kDefaultRayCount;  ///< checked as a number by visibilitySettings
+  double resolution = 0.0;
+};
+void addVisibilityOptions(CLI::App& cmd, VisibilityOptions& options,
+                          const std::string& resolution_help);
 
 }  // namespace privmap::batch

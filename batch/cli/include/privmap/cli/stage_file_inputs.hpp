@@ -12,8 +12,11 @@
 
 namespace privmap::batch {
 
+/// Refuses (InputError) an empty output path or one that is one of the stage's inputs.
+void requireSafeStageOutput(const StageFiles& files);
+
 struct StageFileInputs {
-  /// Refuses (InputError) an empty output path or one that is an input, then loads the files and
+  /// Loads the files and
   /// refuses a roadmap of another scene or labels of another roadmap or scene
   /// (requireSweepInputsMatch), naming the files as given.
   explicit StageFileInputs(const StageFiles& files);

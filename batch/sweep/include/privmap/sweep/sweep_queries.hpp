@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "privmap/labels/edge_labeller.hpp"
@@ -49,6 +50,14 @@ struct QueryOptions {
 std::vector<SweepQuery> makeQueries(const roadmap::RoadmapGraph& graph,
                                     const EdgeLabeller& labeller, double resolution,
                                     const QueryOptions& options);
+
+/// Queries with given ends (each assumed a valid configuration of the labeller's group),
+/// connected and labelled exactly as makeQueries connects the ends it draws: what an audit of
+/// a trajectory compares it with. `blocked_vertices` and `threads` of `options` apply.
+std::vector<SweepQuery> connectQueries(
+    const roadmap::RoadmapGraph& graph, const EdgeLabeller& labeller, double resolution,
+    std::span<const std::pair<std::vector<double>, std::vector<double>>> ends,
+    const QueryOptions& options = {});
 
 /// The same queries (configurations and connections) labelled by another labeller of the same
 /// roadmap and group: what makeQueries with that labeller and the same options would give,

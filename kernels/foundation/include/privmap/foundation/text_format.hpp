@@ -41,4 +41,11 @@ inline std::string fixed(double v, int digits) {
   return text;
 }
 
+/// printf's %.<digits>g: at most `digits` significant digits ("3.16", "1e+06").
+inline std::string general(double v, int digits) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*g", digits, v);
+  return text;
+}
+
 }  // namespace privmap

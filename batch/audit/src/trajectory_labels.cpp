@@ -1,0 +1,98 @@
+#include "privmap/audit/trajectory_labels.hpp"
+
+#include "privmap/fronts/front_point.hpp"
+#include "privmap/kernels/embree_device.hpp"
+#include "privmap/roadmap/motion_validation.hpp"
+
+namespace privmap::batch {
+
+namespace {
+
+/// Extends region r's last view interval when this segment continues it, else opens one.
+void addSeen(RegionExposure& region, double from, double to, double piece,
+             std::optional<double> from_time, std::optional<double> to_time) {
+  if (region.intervals.empty() || region.intervals.back().to != from)
+    region.intervals.push_back({from, from, from_time, from_time, 0.0});
+  ViewInterval& v = region.intervals.back();
+  v.to = to;
+  v.to_time = to_time;
+  v.length += piece;
+  region.seen_length += piece;
+  if (from_time) region.seen_time = region.seen_time.value_or(0.0) + (*to_time - *from_time);
+}
+
+}  // namespace
+
+TrajectoryLabels labelTrajectory(const EdgeLabeller& labeller, const Trajectory& trajectory) {
+  const auto& wp = trajectory.waypoints;
+  const bool timed = !trajectory.times.empty();
+  TrajectoryLabels out;
+  out.regions.resize(labeller.kernel().regions().size());
+  if (timed) {
+    out.duration = trajectory.times.back() - trajectory.times.front();
+    out.violating_time = 0.0;
+  }
+  EdgeLabeller::Workspace ws = labeller.makeWorkspace();
+  for (std::size_t m = 0; m + 1 < wp.size(); ++m) {
+    const double length = roadmap::euclideanDistance(wp[m], wp[m + 1]);
+    MotionTally tally;
+    double t0 = 0.0, dt = 0.0;
+    if (timed) {
+      t0 = trajectory.times[m];
+      dt = trajectory.times[m + 1] - t0;
+    }
+    const auto n =
+        static_cast<double>(roadmap::motionSegments(length, labeller.resolution()));
+    const auto time_at = [&](double f) -> std::optional<double> {
+      if (!timed) return std::nullopt;
+      return t0 + f * dt;
+    };
+    tally.segments = labeller.visitMidpoints(
+        wp[m], wp[m + 1], length, ws,
+        [&](std::uint32_t i, const roadmap::CameraPose&, const kernels::PoseVisibility& pose) {
+          if (pose.seen.empty()) return;
+          ++tally.violating;
+          tally.exposed_rays += pose.rays_exposed;
+          const double f0 = static_cast<double>(i) / n, f1 = static_cast<double>(i + 1) / n;
+          const double piece = length / n;
+          for (const std::uint32_t r : pose.seen)
+            addSeen(out.regions[r], static_cast<double>(m) + f0, static_cast<double>(m) + f1,
+                    piece, time_at(f0), time_at(f1));
+          if (timed) *out.violating_time += dt / n;
+        });
+    const MotionMeasures mm = measures(length, tally.segments, tally.violating,
+                                       tally.exposed_rays, labeller.bundleRays());
+    out.length += mm.length;
+    out.violation += mm.violation;
+    out.unseen += unseenLength(mm.length, mm.violation);
+    out.exposure += mm.exposure;
+    out.segments += tally.segments;
+  }
+  if (const auto* occluders = labeller.kernel().occluders()) occluders->device().throwIfError();
+  return out;
+}
+
+TrajectoryValidity checkTrajectory(const roadmap::ConfigurationChecker& checker,
+                                   const Trajectory& trajectory, double resolution) {
+  TrajectoryValidity v;
+  auto ws = checker.makeWorkspace();
+  roadmap::MotionWorkspace motion(checker);
+  const auto& wp = trajectory.waypoints;
+  for (std::size_t i = 0; i < wp.size(); ++i) {
+    if (!checker.isValid(wp[i], ws)) {
+      v.invalid_waypoint = i;
+      break;
+    }
+  }
+  for (std::size_t m = 0; m + 1 < wp.size(); ++m) {
+    if (v.invalid_waypoint && m + 1 > *v.invalid_waypoint) break;
+    if (!roadmap::motionValid(checker, motion, wp[m], wp[m + 1], resolution)) {
+      v.invalid_motion = m;
+      break;
+    }
+  }
+  v.valid = !v.invalid_waypoint && !v.invalid_motion;
+  return v;
+}
+
+}  // namespace privmap::batch
