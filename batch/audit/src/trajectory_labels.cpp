@@ -18,7 +18,7 @@ void addSeen(RegionExposure& region, double from, double to, double piece,
   v.to_time = to_time;
   v.length += piece;
   region.seen_length += piece;
-  if (from_time) region.seen_time = region.seen_time.value_or(0.0) + (*to_time - *from_time);
+  if (from_time) *region.seen_time += *to_time - *from_time;
 }
 
 }  // namespace
@@ -31,6 +31,7 @@ TrajectoryLabels labelTrajectory(const EdgeLabeller& labeller, const Trajectory&
   if (timed) {
     out.duration = trajectory.times.back() - trajectory.times.front();
     out.violating_time = 0.0;
+    for (RegionExposure& r : out.regions) r.seen_time = 0.0;
   }
   EdgeLabeller::Workspace ws = labeller.makeWorkspace();
   for (std::size_t m = 0; m + 1 < wp.size(); ++m) {
