@@ -86,6 +86,7 @@ privmap_test_suite(batch_tests
   batch/label_file_test.cpp
   batch/sweep_test.cpp
   batch/ompl_privacy_baseline_test.cpp
+  batch/privacy_objective_test.cpp
   batch/privacy_cost_test.cpp
   batch/stage_api_test.cpp
   batch/experiment_test.cpp

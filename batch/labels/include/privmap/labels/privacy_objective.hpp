@@ -1,7 +1,7 @@
 #pragma once
 // The paper's privacy cost (eq. 1 and 2, privacy_cost.hpp) as an OMPL optimization objective,
-// for planners that evaluate motions as they go (RRT*, BIT*, …) instead of reweighting a
-// labelled roadmap: each motion is labelled on the fly by an EdgeLabeller.
+// for planners that evaluate motions as they go (RRT*, Informed RRT*, BIT*, AIT*, …) instead of
+// reweighting a labelled roadmap: each motion is labelled on the fly by an EdgeLabeller.
 
 #include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/SpaceInformation.h>
@@ -16,12 +16,52 @@
 
 namespace privmap::batch {
 
-/// The paper's privacy cost as an OMPL objective: motionCost(s1, s2) = privacyCost(w, L, V) with
-/// L = euclideanDistance(s1, s2) (the roadmap metric) and V the violating length of the motion
-/// s1 → s2 from EdgeLabeller::label (segments of at most the labeller's resolution, visibility
-/// at each midpoint). stateCost is the identity; costs add (OMPL's default combineCosts). The
-/// cost threshold is infinite, so any path satisfies the objective (as PRM's default objective).
-/// motionCost may be called from several threads at once (one labeller workspace per thread).
+/// The paper's privacy cost as an OMPL objective.
+///
+/// Cost. motionCost(s1, s2) = privacyCost(w, L, V) with L = euclideanDistance(s1, s2) (the
+/// roadmap metric, which is also the real-vector space's distance) and V the length of the
+/// straight motion s1 → s2 along which the camera sees someone:
+///   w > 1:   c = w·V + (L − V)/w        w < −1:  c = V/|w| + |w|·(L − V)        |w| = 1:  c = L.
+/// V comes from EdgeLabeller::label and measures(): the motion is cut into segments of at most
+/// the labeller's resolution and its visibility kernel is asked at each midpoint, so any
+/// visibility model the kernel was built with (the exact cone, or the ray bundle with occlusion
+/// on or off) works unchanged, and a motion costs here exactly what the same edge costs from
+/// its cached labels in a sweep. stateCost is the identity (the cost lives on motions, not on
+/// states) and costs add (OMPL's default combineCosts). The cost threshold is 0, as for OMPL's
+/// path length: no path satisfies the objective, so anytime planners (RRT*, BIT*) keep
+/// improving until their time is up; setCostThreshold(infiniteCost()) makes them stop at their
+/// first solution instead.
+///
+/// Heuristics. Every motion costs at least L/|w|: for w > 1, w·V ≥ V/w; for w < −1,
+/// |w|·(L − V) ≥ (L − V)/|w|; for |w| = 1 the cost is L. A path's length is at least the
+/// straight-line distance between its ends (triangle inequality), so
+///   - motionCostHeuristic(s1, s2) = distance(s1, s2)/|w| never exceeds the cost of any path
+///     s1 → s2 (admissible), and equals the true cost of a straight unseen motion (w > 1) or a
+///     straight fully seen one (w < −1);
+///   - the cost-to-go heuristic (costToGo, set by the constructor) is, for a goal that is an
+///     ompl::base::GoalRegion (GoalState, GoalStates, any GoalSampleableRegion),
+///     max(distanceGoal(s) − threshold, 0)/|w|: OMPL's goalRegionCostToGo divided by |w|. It is
+///     admissible whenever distanceGoal is at most the length of a path to the goal, as for
+///     GoalState and GoalStates (the space's distance to the nearest goal state). Other goals
+///     get the identity cost (0), which is admissible too.
+/// BIT*, AIT* and Informed RRT* order and prune with exactly these two functions. OMPL 1.5 has
+/// no motionCostBestEstimate (it came later), so there is nothing else to override.
+///
+/// Informed sampling. A path of cost c has length at most |w|·c (c ≥ L/|w|), so the states of
+/// every path cheaper than c lie in the path-length informed set of length |w|·c (the prolate
+/// hyperspheroid with the start and goal as foci), widened by the goal threshold, since a path
+/// may end anywhere within it. allocInformedStateSampler samples that set directly (OMPL's
+/// PathLengthDirectInfSampler at the scaled length) for a goal that is a GoalSampleableRegion,
+/// and falls back to OMPL's rejection sampler on the heuristics above for any other goal. Both
+/// are conservative: they never reject a state of a path cheaper than the bound. The set is
+/// tight when the cheap paths are the unseen ones of a preserving weight (c ≈ L/w there) and
+/// loose for a violating weight (w = −5 pays 5·L on unseen length, so the set is 25 times too
+/// long): it then still works, just with less focus.
+///
+/// Threads. motionCost and the heuristics may be called from several threads at once: each
+/// thread labels with its own labeller workspace (tbb::enumerable_thread_specific), the
+/// labeller and its kernel are only read, and the call counter is atomic. The informed sampler
+/// it allocates is, like every OMPL sampler, for one thread.
 class PrivacyObjective : public ompl::base::OptimizationObjective {
  public:
   /// `si` must be a real-vector space of the labeller's group (as makeOmplSpaceInformation
@@ -30,12 +70,21 @@ class PrivacyObjective : public ompl::base::OptimizationObjective {
   PrivacyObjective(const ompl::base::SpaceInformationPtr& si, const EdgeLabeller& labeller,
                    double weight);
 
+  /// The identity cost: states are free, motions pay.
   ompl::base::Cost stateCost(const ompl::base::State* s) const override;
+  /// privacyCost(w, L, V) of the straight motion s1 → s2, labelled now.
   ompl::base::Cost motionCost(const ompl::base::State* s1,
                               const ompl::base::State* s2) const override;
+  /// distance(s1, s2)/|w|: a lower bound on the cost of every path s1 → s2. Labels nothing.
+  ompl::base::Cost motionCostHeuristic(const ompl::base::State* s1,
+                                       const ompl::base::State* s2) const override;
+  /// The path-length informed set at |w| times the cost (plus the goal threshold), sampled
+  /// directly for a GoalSampleableRegion, by rejection on the heuristics otherwise.
+  ompl::base::InformedSamplerPtr allocInformedStateSampler(
+      const ompl::base::ProblemDefinitionPtr& problem, unsigned int max_calls) const override;
 
   double weight() const noexcept { return weight_; }
-  /// motionCost calls so far, over all threads.
+  /// motionCost calls so far, over all threads (the heuristics are not counted).
   std::uint64_t motionCostCalls() const noexcept { return calls_.load(); }
 
  private:
