@@ -114,7 +114,7 @@ endif()
 
 # The installed package, as a program outside this repository uses it: installs this build
 # into a fresh prefix under the build tree, builds docs/examples against that prefix alone and
-# runs both examples on a shipped scene (tests/package/consumer_test.cmake). About a minute on
+# runs the examples on a shipped scene (tests/package/consumer_test.cmake). About a minute on
 # 2 cores, most of it compiling the examples: `ctest -L package` runs it alone.
 add_test(NAME package.consumer
   COMMAND ${CMAKE_COMMAND}

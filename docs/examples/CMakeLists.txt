@@ -23,3 +23,8 @@ target_link_libraries(label_and_sweep PRIVATE privmap::sweep)
 # adapters and links OMPL (privmap::ompl), privmap::scenes loads the scene.
 add_executable(plan_with_ompl plan_with_ompl.cpp)
 target_link_libraries(plan_with_ompl PRIVATE privmap::scenes privmap::roadmap)
+
+# Plan with an OMPL planner that optimizes the privacy cost: privmap::labels holds the
+# objective (PrivacyObjective) and the labeller, and brings scenes, roadmap and OMPL.
+add_executable(plan_privately_with_ompl plan_privately_with_ompl.cpp)
+target_link_libraries(plan_privately_with_ompl PRIVATE privmap::labels)

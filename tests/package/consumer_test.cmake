@@ -1,6 +1,6 @@
 # The installed package as a consumer sees it: installs a built privmap into a fresh prefix,
 # builds docs/examples against that prefix alone (find_package(privmap) through
-# CMAKE_PREFIX_PATH), and runs both examples on a shipped scene from the prefix.
+# CMAKE_PREFIX_PATH), and runs the examples on a shipped scene from the prefix.
 #
 #   cmake -DPRIVMAP_BUILD_DIR=<build> -DPRIVMAP_SOURCE_DIR=<source> -DWORK_DIR=<scratch>
 #         [-DGENERATOR=Ninja] [-DMAKE_PROGRAM=...] [-DCXX_COMPILER=...] [-DCONFIG=Release]
@@ -62,8 +62,8 @@ step("install into ${prefix}" out
 # private targets (bench, cli) or their headers.
 require_file(bin/privmap)
 foreach(header foundation/progress.hpp kernels/visibility.hpp roadmap/ompl_adapters.hpp
-               scenes/loaded_scene.hpp labels/label_stage.hpp sweep/sweep_stage.hpp
-               crowds/crowd_study.hpp experiment/run_command.hpp)
+               scenes/loaded_scene.hpp labels/label_stage.hpp labels/privacy_objective.hpp
+               sweep/sweep_stage.hpp crowds/crowd_study.hpp experiment/run_command.hpp)
   require_file(include/privmap/${header})
 endforeach()
 file(GLOB_RECURSE config_file "${prefix}/*/privmapConfig.cmake")
@@ -138,5 +138,20 @@ message(STATUS "plan_with_ompl said:\n${out}")
 if(NOT out MATCHES "solved: yes" OR NOT out MATCHES "valid: yes")
   message(FATAL_ERROR "consumer_test: plan_with_ompl did not find a valid path:\n${out}")
 endif()
+
+# 6. plan_privately_with_ompl: RRT* with PrivacyObjective (privmap::labels) finds a path at
+# w = -5 and at w = 1 within 1 s each; each path's cost at w = 1 is its length, to the digit.
+step("plan_privately_with_ompl" out "${examples}/plan_privately_with_ompl"
+     "${data}/manipulation_3.yaml" arm_torso 1)
+message(STATUS "plan_privately_with_ompl said:\n${out}")
+foreach(w -5 1)
+  if(NOT out MATCHES "weight ${w}: path of [0-9]+ states, length ${number}, violation fraction (0|1)\\.[0-9]+, cost at w = -5 ${number}, at w = 1 ${number} \\([0-9]+ motions labelled")
+    message(FATAL_ERROR "consumer_test: plan_privately_with_ompl printed no path for weight ${w}")
+  endif()
+  if(NOT CMAKE_MATCH_1 STREQUAL CMAKE_MATCH_6)
+    message(FATAL_ERROR "consumer_test: at weight ${w} the path's cost at w = 1 "
+                        "(${CMAKE_MATCH_6}) is not its length (${CMAKE_MATCH_1})")
+  endif()
+endforeach()
 
 message(STATUS "consumer_test: the installed package works")
