@@ -6,7 +6,6 @@
 #include "privmap/bench/ompl_privacy_baseline.hpp"
 
 #include <gtest/gtest.h>
-#include <ompl/base/ScopedState.h>
 
 #include <algorithm>
 #include <cmath>
@@ -17,25 +16,15 @@
 #include "../test_support.hpp"
 #include "privmap/labels/privacy_cost.hpp"
 #include "privmap/roadmap/graph_search.hpp"
-#include "privmap/roadmap/ompl_adapters.hpp"
-#include "privmap/roadmap/roadmap_builder.hpp"
 #include "privmap/roadmap/state_space.hpp"
-#include "privmap/scenes/loaded_scene.hpp"
-#include "privmap/scenes/occluders.hpp"
-#include "privmap/scenes/scene_hash.hpp"
+#include "tiny_arm.hpp"
 
 namespace privmap::batch {
 namespace {
 
 constexpr double kWeights[] = {1.0, 2.0, 10.0, -2.0, -10.0};
 
-/// The tiny scene's arm with its visibility kernel (rays, occlusion on) and a labeller.
-struct TinyArm {
-  scenes::LoadedScene scene = scenes::LoadedScene::load(test::testData() / "tiny_scene.yaml");
-  roadmap::ConfigurationChecker checker = scene.checker("arm");
-  kernels::VisibilityKernel kernel = scenes::visibilityKernel(scene.scene, scene.device, {});
-  EdgeLabeller labeller{checker, kernel, 0.05};
-};
+using test::TinyArm;
 
 /// V of every edge from the cached labels.
 std::vector<double> violations(const roadmap::RoadmapGraph& g, const EdgeLabels& labels,
@@ -56,13 +45,7 @@ std::optional<std::uint32_t> edgeBetween(const roadmap::RoadmapGraph& g, std::ui
 
 TEST(OmplPrivacyBaseline, SameCostsAsPrivmapOnRandomQueries) {
   const TinyArm arm;
-  roadmap::RoadmapSettings settings;
-  settings.vertices = 80;
-  settings.seed = 11;
-  settings.threads = 2;
-  const auto built =
-      roadmap::buildRoadmap(arm.checker, settings, scenes::validityHash(arm.scene.scene, "arm"));
-  const roadmap::RoadmapGraph& g = built.graph;
+  const roadmap::RoadmapGraph g = arm.roadmap(80, 11);
   ASSERT_GT(g.edgeCount(), g.vertexCount());
 
   // privmap: label once, then per weight a pass of privacyCosts and Dijkstra.
@@ -165,15 +148,8 @@ TEST(OmplPrivacyBaseline, QueriesAcrossComponentsAndToThemselves) {
   EXPECT_EQ(r[0].motion_cost_calls, 2u);
 
   // Each cost is the objective's motion cost of that edge, walked source → target.
-  const auto si = roadmap::makeOmplSpaceInformation(
-      roadmap::GroupStateSpace::fromGroup(arm.checker.robot(), arm.checker.group()), arm.checker,
-      0.05);
-  const PrivacyObjective objective(si, arm.labeller, 2.0);
-  ompl::base::ScopedState<> a(si), b(si);
-  a[0] = states[0];
-  a[1] = states[1];
-  b[0] = states[2];
-  b[1] = states[3];
+  const PrivacyObjective objective(arm.si, arm.labeller, 2.0);
+  const auto a = arm.state({states.data(), 2}), b = arm.state({states.data() + 2, 2});
   EXPECT_EQ(r[0].cost[1], objective.motionCost(a.get(), b.get()).value());
   EXPECT_EQ(objective.motionCostCalls(), 1u);
   EXPECT_EQ(objective.stateCost(a.get()).value(), 0.0);

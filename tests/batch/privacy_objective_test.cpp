@@ -32,13 +32,10 @@
 #include "privmap/labels/privacy_cost.hpp"
 #include "privmap/roadmap/graph_search.hpp"
 #include "privmap/roadmap/ompl_adapters.hpp"
-#include "privmap/roadmap/roadmap_builder.hpp"
 #include "privmap/roadmap/roadmap_queries.hpp"
 #include "privmap/roadmap/sampling.hpp"
 #include "privmap/roadmap/state_space.hpp"
-#include "privmap/scenes/loaded_scene.hpp"
-#include "privmap/scenes/occluders.hpp"
-#include "privmap/scenes/scene_hash.hpp"
+#include "tiny_arm.hpp"
 
 namespace privmap::batch {
 namespace {
@@ -46,35 +43,9 @@ namespace {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
+using test::TinyArm;
+
 constexpr double kWeights[] = {1.0, 2.0, 5.0, -2.0, -5.0};
-constexpr double kResolution = 0.05;
-
-/// The tiny scene's arm, its OMPL space and a labeller on the given visibility model.
-struct TinyArm {
-  explicit TinyArm(kernels::VisibilitySettings visibility = {})
-      : kernel(scenes::visibilityKernel(scene.scene, scene.device, visibility)) {}
-
-  scenes::LoadedScene scene = scenes::LoadedScene::load(test::testData() / "tiny_scene.yaml");
-  roadmap::ConfigurationChecker checker = scene.checker("arm");
-  roadmap::GroupStateSpace space =
-      roadmap::GroupStateSpace::fromGroup(checker.robot(), checker.group());
-  kernels::VisibilityKernel kernel;
-  EdgeLabeller labeller{checker, kernel, kResolution};
-  ob::SpaceInformationPtr si = roadmap::makeOmplSpaceInformation(space, checker, kResolution);
-
-  /// An OMPL state at q.
-  ob::ScopedState<> state(std::span<const double> q) const {
-    ob::ScopedState<> s(si);
-    for (std::size_t i = 0; i < q.size(); ++i) s[i] = q[i];
-    return s;
-  }
-};
-
-kernels::VisibilitySettings analytic() {
-  kernels::VisibilitySettings v;
-  v.model = kernels::VisibilityModel::Analytic;
-  return v;
-}
 
 /// `count` random motions (pairs of states in the group's bounds, valid or not).
 std::vector<std::pair<std::vector<double>, std::vector<double>>> randomMotions(
@@ -102,7 +73,8 @@ double violationOf(const EdgeLabeller& labeller, std::span<const double> a,
 
 TEST(PrivacyObjective, MotionCostIsThePrivacyCostOfTheLabelledMotion) {
   for (const auto& [name, visibility] :
-       {std::pair{"analytic", analytic()},
+       {std::pair{"analytic",
+                  kernels::VisibilitySettings{.model = kernels::VisibilityModel::Analytic}},
         std::pair{"rays, occlusion", kernels::VisibilitySettings{}}}) {
     SCOPED_TRACE(name);
     const TinyArm arm(visibility);
@@ -129,13 +101,7 @@ TEST(PrivacyObjective, MotionCostIsThePrivacyCostOfTheLabelledMotion) {
 
 TEST(PrivacyObjective, HeuristicsNeverExceedTheCostToGoOnALabelledRoadmap) {
   const TinyArm arm;
-  roadmap::RoadmapSettings settings;
-  settings.vertices = 60;
-  settings.seed = 4;
-  settings.threads = 2;
-  const roadmap::RoadmapGraph g =
-      roadmap::buildRoadmap(arm.checker, settings, scenes::validityHash(arm.scene.scene, "arm"))
-          .graph;
+  const roadmap::RoadmapGraph g = arm.roadmap(60, 4);
   const EdgeLabels labels = labelRoadmap(g, arm.labeller, 2, {});
   std::vector<double> lengths(g.edgeCount()), violations(g.edgeCount()), costs(g.edgeCount());
   for (std::size_t e = 0; e < g.edgeCount(); ++e) {
