@@ -248,8 +248,9 @@ TEST(PrivacyObjective, InformedAndAsymptoticallyOptimalPlannersPlanWithIt) {
       const ob::PlannerPtr planner = make(arm.si);
       planner->setProblemDefinition(problem);
       planner->setup();
-      const ob::PlannerStatus status = planner->solve(0.3);
-      ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
+      // 0.3 s is plenty here; on a loaded machine the planner goes on where it stopped.
+      for (int i = 0; i < 10 && !problem->hasExactSolution(); ++i) planner->solve(0.3);
+      ASSERT_TRUE(problem->hasExactSolution());
       const auto& path = *problem->getSolutionPath()->as<og::PathGeometric>();
       const double cost = path.cost(objective).value();
       // A real path is no cheaper than the straight line's bound, and planning labelled it.

@@ -44,8 +44,11 @@ namespace privmap::batch {
 ///     admissible whenever distanceGoal is at most the length of a path to the goal, as for
 ///     GoalState and GoalStates (the space's distance to the nearest goal state). Other goals
 ///     get the identity cost (0), which is admissible too.
-/// BIT*, AIT* and Informed RRT* order and prune with exactly these two functions. OMPL 1.5 has
-/// no motionCostBestEstimate (it came later), so there is nothing else to override.
+/// BIT*, AIT* and Informed RRT* order and prune with these two functions (and sample with
+/// allocInformedStateSampler, below); OMPL 1.5 has no motionCostBestEstimate (it came later).
+/// Reversing a motion visits the same midpoints up to rounding, so its cost is symmetric, as
+/// OMPL's default isSymmetric() (true on a real-vector space) tells planners, except where a
+/// midpoint lies on the edge of a region's visibility to the last bit.
 ///
 /// Informed sampling. A path of cost c has length at most |w|·c (c ≥ L/|w|), so the states of
 /// every path cheaper than c lie in the path-length informed set of length |w|·c (the prolate
@@ -54,9 +57,9 @@ namespace privmap::batch {
 /// PathLengthDirectInfSampler at the scaled length) for a goal that is a GoalSampleableRegion,
 /// and falls back to OMPL's rejection sampler on the heuristics above for any other goal. Both
 /// are conservative: they never reject a state of a path cheaper than the bound. The set is
-/// tight when the cheap paths are the unseen ones of a preserving weight (c ≈ L/w there) and
-/// loose for a violating weight (w = −5 pays 5·L on unseen length, so the set is 25 times too
-/// long): it then still works, just with less focus.
+/// tight for a best solution that pays the least per length, unseen for w > 1 or seen for
+/// w < −1 (c = L/|w|), and loose for one that pays the most (an unseen path at w = −5 costs
+/// 5·L, and the set then admits paths 25·L long): sampling then still works, with less focus.
 ///
 /// Threads. motionCost and the heuristics may be called from several threads at once: each
 /// thread labels with its own labeller workspace (tbb::enumerable_thread_specific), the
