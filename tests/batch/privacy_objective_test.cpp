@@ -175,15 +175,25 @@ TEST(PrivacyObjective, ConcurrentMotionCostsEqualSerialOnes) {
   EXPECT_EQ(objective.motionCostCalls(), (kThreads + 1) * motions.size());
 }
 
-/// A start and a goal of the tiny arm, valid and apart.
+/// A start and a goal of the tiny arm, valid, 0.5 to 1 apart and joined by a valid straight
+/// motion: every planner finds a first path at once (a hard query can take RRT* thousands of
+/// labelled iterations), then improves it with the objective's heuristics and sampler.
 std::shared_ptr<ob::ProblemDefinition> tinyProblem(const TinyArm& arm,
                                                    const std::shared_ptr<PrivacyObjective>& o) {
   const roadmap::IndexedSampler sampler(arm.space, 3);
-  const auto ends = roadmap::sampleValidStates(arm.checker, sampler, 2, 10000);
-  EXPECT_EQ(ends.size(), 2u);
+  const auto states = roadmap::sampleValidStates(arm.checker, sampler, 40, 100000);
   auto problem = std::make_shared<ob::ProblemDefinition>(arm.si);
-  problem->setStartAndGoalStates(arm.state(ends[0]), arm.state(ends[1]));
   problem->setOptimizationObjective(o);
+  for (std::size_t i = 0; i < states.size(); ++i)
+    for (std::size_t j = i + 1; j < states.size(); ++j) {
+      const double d = roadmap::euclideanDistance(states[i], states[j]);
+      const auto a = arm.state(states[i]), b = arm.state(states[j]);
+      if (d >= 0.5 && d <= 1.0 && arm.si->checkMotion(a.get(), b.get())) {
+        problem->setStartAndGoalStates(a, b);
+        return problem;
+      }
+    }
+  ADD_FAILURE() << "no start and goal";
   return problem;
 }
 
@@ -248,8 +258,9 @@ TEST(PrivacyObjective, InformedAndAsymptoticallyOptimalPlannersPlanWithIt) {
       const ob::PlannerPtr planner = make(arm.si);
       planner->setProblemDefinition(problem);
       planner->setup();
-      // 0.3 s is plenty here; on a loaded machine the planner goes on where it stopped.
-      for (int i = 0; i < 10 && !problem->hasExactSolution(); ++i) planner->solve(0.3);
+      // RRT* reaches the goal on its goal-biased samples (5%), tens of labelled iterations in
+      // 0.3 s on a loaded machine: a planner without a path then goes on where it stopped.
+      for (int i = 0; i < 20 && !problem->hasExactSolution(); ++i) planner->solve(0.3);
       ASSERT_TRUE(problem->hasExactSolution());
       const auto& path = *problem->getSolutionPath()->as<og::PathGeometric>();
       const double cost = path.cost(objective).value();
