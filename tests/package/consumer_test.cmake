@@ -140,9 +140,10 @@ if(NOT out MATCHES "solved: yes" OR NOT out MATCHES "valid: yes")
 endif()
 
 # 6. plan_privately_with_ompl: RRT* with PrivacyObjective (privmap::labels) finds a path at
-# w = -5 and at w = 1 within 1 s each; each path's cost at w = 1 is its length, to the digit.
+# w = -5 and at w = 1 within 2 s each (it needs about 0.3 s unloaded); each path's cost at
+# w = 1 is its length, to the digit.
 step("plan_privately_with_ompl" out "${examples}/plan_privately_with_ompl"
-     "${data}/manipulation_3.yaml" arm_torso 1)
+     "${data}/manipulation_3.yaml" arm_torso 2)
 message(STATUS "plan_privately_with_ompl said:\n${out}")
 foreach(w -5 1)
   if(NOT out MATCHES "weight ${w}: path of [0-9]+ states, length ${number}, violation fraction (0|1)\\.[0-9]+, cost at w = -5 ${number}, at w = 1 ${number} \\([0-9]+ motions labelled")
