@@ -99,7 +99,7 @@ TEST(PrivacyObjective, MotionCostIsThePrivacyCostOfTheLabelledMotion) {
   }
 }
 
-TEST(PrivacyObjective, HeuristicsNeverExceedTheCostToGoOnALabelledRoadmap) {
+TEST(PrivacyObjective, HeuristicsAreAdmissibleAndConsistentOnALabelledRoadmap) {
   const TinyArm arm;
   const roadmap::RoadmapGraph g = arm.roadmap(60, 4);
   const EdgeLabels labels = labelRoadmap(g, arm.labeller, 2, {});
@@ -147,6 +147,15 @@ TEST(PrivacyObjective, HeuristicsNeverExceedTheCostToGoOnALabelledRoadmap) {
     // w < −1, any for |w| = 1), so it is not a trivial 0.
     if (w == 1.0) {
       EXPECT_GT(tight, 0u);
+    }
+    // Consistent: across every edge u - v, h(u) <= c(u, v) + h(v), both ways.
+    for (std::size_t e = 0; e < g.edgeCount(); ++e) {
+      const auto u = arm.state(g.state(g.source(e))), v = arm.state(g.state(g.target(e)));
+      const double hu = objective.motionCostHeuristic(u.get(), goal_state.get()).value();
+      const double hv = objective.motionCostHeuristic(v.get(), goal_state.get()).value();
+      const double slack = 1e-12 * std::max({1.0, hu, hv});
+      EXPECT_LE(hu, costs[e] + hv + slack) << "edge " << e;
+      EXPECT_LE(hv, costs[e] + hu + slack) << "edge " << e;
     }
   }
 }

@@ -17,8 +17,9 @@
 //     undirected edge with its weight (so one direction per roadmap edge, not both); the
 //     objective reaches the planner through a ProblemDefinition.
 //  3. search: each query runs PRM's own A* (PRM::constructSolution: boost::astar_search with
-//     the objective's compare / combine / identity / infinity and its motionCostHeuristic, the
-//     identity here, so A* is Dijkstra) from the start vertex to the goal vertex.
+//     the objective's compare / combine / identity / infinity and its motionCostHeuristic,
+//     distance/|w|, admissible and consistent, so A* finds the cheapest path as Dijkstra
+//     would) from the start vertex to the goal vertex.
 //
 // Why not PRM::solve() (checked with OMPL 1.5.2 on the tiny scene's roadmap): solve() adds the
 // start and goal as new milestones joined to their nearest milestones by new edges, and grows

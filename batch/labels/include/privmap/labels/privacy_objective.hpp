@@ -37,7 +37,8 @@ namespace privmap::batch {
 /// straight-line distance between its ends (triangle inequality), so
 ///   - motionCostHeuristic(s1, s2) = distance(s1, s2)/|w| never exceeds the cost of any path
 ///     s1 → s2 (admissible), and equals the true cost of a straight unseen motion (w > 1) or a
-///     straight fully seen one (w < −1);
+///     straight fully seen one (w < −1). It is also consistent, h(x, g) ≤ c(x, y) + h(y, g)
+///     (triangle inequality again), so an A* on a graph (PRM's search) never reopens a vertex;
 ///   - the cost-to-go heuristic (costToGo, set by the constructor) is, for a goal that is an
 ///     ompl::base::GoalRegion (GoalState, GoalStates, any GoalSampleableRegion),
 ///     max(distanceGoal(s) − threshold, 0)/|w|: OMPL's goalRegionCostToGo divided by |w|. It is
