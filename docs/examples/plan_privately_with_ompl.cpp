@@ -1,6 +1,6 @@
 // plan_privately_with_ompl: an OMPL planner optimizing privmap's privacy cost.
 //
-//   plan_privately_with_ompl <scene.yaml> [group] [seconds per weight, default 10]
+//   plan_privately_with_ompl <scene.yaml> [group] [seconds per weight, default 10] [folder]
 //
 // batch::PrivacyObjective (privmap/labels/privacy_objective.hpp) is an OMPL optimization
 // objective: each motion the planner considers is labelled on the fly with what the camera
@@ -16,6 +16,9 @@
 // all the way (a longer path, cheaper for it) only after some 40 000 labelled motions (10 s on
 // a 2-core machine, the default budget).
 //
+// Given a folder, each path is also written there as a trajectory file for `privmap audit`
+// (rrtstar_w-5.csv, rrtstar_w1.csv: a header of the group's joint names, a state a row).
+//
 // Exit status 0 when both weights found a path; errors come out as one line on stderr.
 
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -26,11 +29,14 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <exception>
+#include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
 #include <numeric>
 #include <span>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -87,11 +93,29 @@ PathExposure labelPath(const og::PathGeometric& path, const batch::EdgeLabeller&
   return out;
 }
 
+/// The path as a trajectory file: the group's joint names, then one state a row.
+void writeTrajectory(const std::filesystem::path& file, const og::PathGeometric& path,
+                     const roadmap::ConfigurationChecker& checker) {
+  std::ofstream out(file);
+  const auto& group = checker.group();
+  for (std::size_t k = 0; k < group.dimension(); ++k)
+    out << (k ? "," : "") << checker.robot().variables()[group.variables[k]].name;
+  out << '\n' << std::setprecision(17);
+  for (std::size_t i = 0; i < path.getStateCount(); ++i) {
+    const std::span<const double> q = roadmap::omplValues(path.getState(i), group.dimension());
+    for (std::size_t k = 0; k < q.size(); ++k) out << (k ? "," : "") << q[k];
+    out << '\n';
+  }
+  if (!out.flush()) throw std::runtime_error(file.string() + ": cannot write the trajectory");
+}
+
 int run(int argc, char** argv) {
   const scenes::LoadedScene scene = scenes::LoadedScene::load(argv[1]);
   if (scene.scene.groups.empty()) throw std::runtime_error(std::string(argv[1]) + ": no groups");
   const std::string group = argc > 2 ? argv[2] : scene.scene.groups.front();
   const double seconds = argc > 3 ? std::stod(argv[3]) : 10.0;
+  const std::filesystem::path folder = argc > 4 ? argv[4] : "";
+  if (!folder.empty()) std::filesystem::create_directories(folder);
 
   // The checker, the camera's visibility kernel (the default model: a ray bundle, people and
   // obstacles occlude) and the labeller must outlive everything OMPL holds.
@@ -145,6 +169,11 @@ int run(int argc, char** argv) {
               << ", violation fraction " << (length > 0.0 ? e.violation() / length : 0.0)
               << ", cost at w = -5 " << e.cost(-5.0) << ", at w = 1 " << e.cost(1.0) << " ("
               << objective->motionCostCalls() << " motions labelled while planning)\n";
+    if (!folder.empty()) {
+      std::ostringstream name;
+      name << "rrtstar_w" << std::setprecision(0) << w << ".csv";
+      writeTrajectory(folder / name.str(), path, checker);
+    }
   }
   return all_solved ? 0 : 1;
 }
@@ -152,8 +181,9 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2 || argc > 4) {
-    std::cerr << "usage: plan_privately_with_ompl <scene.yaml> [group] [seconds per weight]\n";
+  if (argc < 2 || argc > 5) {
+    std::cerr << "usage: plan_privately_with_ompl <scene.yaml> [group] [seconds per weight] "
+                 "[folder]\n";
     return 2;
   }
   try {

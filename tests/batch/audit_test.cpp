@@ -144,7 +144,8 @@ TEST(Audit, DenseLabelsAreTheLabellersOnEveryMotionWithTheirViewIntervals) {
   const LoadedTiny t;
   const auto& g = t.roadmap.graph;
   std::mt19937 rng(5);
-  std::uniform_int_distribution<std::uint32_t> pick(0, static_cast<std::uint32_t>(g.vertexCount() - 1));
+  std::uniform_int_distribution<std::uint32_t> pick(
+      0, static_cast<std::uint32_t>(g.vertexCount() - 1));
   Trajectory traj{"random", {}, {}};
   for (int i = 0; i < 6; ++i) {
     const auto s = g.state(pick(rng));
@@ -158,8 +159,8 @@ TEST(Audit, DenseLabelsAreTheLabellersOnEveryMotionWithTheirViewIntervals) {
   for (std::size_t m = 0; m + 1 < traj.waypoints.size(); ++m) {
     const double L = roadmap::euclideanDistance(traj.waypoints[m], traj.waypoints[m + 1]);
     std::vector<RegionSeen> regions;
-    const MotionTally tally = t.labeller.label(traj.waypoints[m], traj.waypoints[m + 1], L, ws,
-                                               regions);
+    const MotionTally tally =
+        t.labeller.label(traj.waypoints[m], traj.waypoints[m + 1], L, ws, regions);
     const MotionMeasures mm =
         measures(L, tally.segments, tally.violating, tally.exposed_rays, t.labeller.bundleRays());
     length += mm.length;

@@ -143,7 +143,7 @@ endif()
 # w = -5 and at w = 1 within 2 s each (it needs about 0.3 s unloaded); each path's cost at
 # w = 1 is its length, to the digit.
 step("plan_privately_with_ompl" out "${examples}/plan_privately_with_ompl"
-     "${data}/manipulation_3.yaml" arm_torso 2)
+     "${data}/manipulation_3.yaml" arm_torso 2 "${WORK_DIR}/paths")
 message(STATUS "plan_privately_with_ompl said:\n${out}")
 foreach(w -5 1)
   if(NOT out MATCHES "weight ${w}: path of [0-9]+ states, length ${number}, violation fraction (0|1)\\.[0-9]+, cost at w = -5 ${number}, at w = 1 ${number} \\([0-9]+ motions labelled")
@@ -152,6 +152,17 @@ foreach(w -5 1)
   if(NOT CMAKE_MATCH_1 STREQUAL CMAKE_MATCH_6)
     message(FATAL_ERROR "consumer_test: at weight ${w} the path's cost at w = 1 "
                         "(${CMAKE_MATCH_6}) is not its length (${CMAKE_MATCH_1})")
+  endif()
+endforeach()
+
+# 7. The installed privmap audits the planner's two paths (written as trajectory files): the
+# double agent's path, planned to be seen, is audited as seen at least as much as it says.
+step("privmap audit" out "${prefix}/bin/privmap" audit --scene "${data}/manipulation_3.yaml"
+     --group arm_torso --trajectory "${WORK_DIR}/paths" --quiet)
+message(STATUS "privmap audit said:\n${out}")
+foreach(w -5 1)
+  if(NOT out MATCHES "audit: [^\n]*rrtstar_w${w}\\.csv: [0-9]+ waypoints, length ${number}, violation fraction ${number}")
+    message(FATAL_ERROR "consumer_test: privmap audit printed no line for the w = ${w} path")
   endif()
 endforeach()
 

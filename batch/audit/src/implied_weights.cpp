@@ -80,10 +80,14 @@ void toWeights(const LambdaRange& r, WeightInterval& preserving, WeightInterval&
 
 std::string_view verdictName(AuditVerdict verdict) noexcept {
   switch (verdict) {
-    case AuditVerdict::preserving: return "privacy-preserving";
-    case AuditVerdict::agnostic: return "agnostic";
-    case AuditVerdict::violating: return "privacy-violating";
-    case AuditVerdict::no_weight: break;
+    case AuditVerdict::preserving:
+      return "privacy-preserving";
+    case AuditVerdict::agnostic:
+      return "agnostic";
+    case AuditVerdict::violating:
+      return "privacy-violating";
+    case AuditVerdict::no_weight:
+      break;
   }
   return "consistent with no weight";
 }
@@ -95,7 +99,8 @@ WeightFit fitWeights(std::span<const FrontPoint> hull, double violation, double 
   fit.epsilon = epsilon;
   toWeights(within(hull, lambdas, violation, unseen, 1.0 + kRounding), fit.optimal_preserving,
             fit.optimal_violating);
-  const LambdaRange near = within(hull, lambdas, violation, unseen, (1.0 + epsilon) * (1.0 + kRounding));
+  const LambdaRange near =
+      within(hull, lambdas, violation, unseen, (1.0 + epsilon) * (1.0 + kRounding));
   toWeights(near, fit.near_preserving, fit.near_violating);
 
   // On each piece f/g is a ratio of linear functions, monotone: its least value is at a

@@ -77,7 +77,8 @@ std::vector<TrajectoryAudit> auditTrajectories(const EdgeLabeller& labeller,
   std::vector<TrajectoryAudit> audits =
       measureAll(labeller, roadmap.motion_resolution, trajectories, settings, progress);
   std::vector<std::pair<std::vector<double>, std::vector<double>>> ends;
-  for (const Trajectory& t : trajectories) ends.emplace_back(t.waypoints.front(), t.waypoints.back());
+  for (const Trajectory& t : trajectories)
+    ends.emplace_back(t.waypoints.front(), t.waypoints.back());
   QueryOptions options;
   options.threads = settings.threads;
   options.blocked_vertices = {};
@@ -94,8 +95,11 @@ std::vector<TrajectoryAudit> auditTrajectories(const EdgeLabeller& labeller,
 
 namespace {
 
-std::string interval(const WeightInterval& preserving, const WeightInterval& violating) {
+/// "w in [-10, -3.2] and [1, 2]", or "no weight".
+std::string weights(const WeightInterval& preserving, const WeightInterval& violating) {
+  if (violating.empty() && preserving.empty()) return "no weight";
   std::ostringstream s;
+  s << "w in ";
   const auto side = [&](const WeightInterval& w, double sign) {
     s << "[" << general(sign * (sign > 0 ? w.from : w.to), 3) << ", "
       << general(sign * (sign > 0 ? w.to : w.from), 3) << "]";
@@ -103,7 +107,6 @@ std::string interval(const WeightInterval& preserving, const WeightInterval& vio
   if (!violating.empty()) side(violating, -1.0);
   if (!violating.empty() && !preserving.empty()) s << " and ";
   if (!preserving.empty()) side(preserving, 1.0);
-  if (violating.empty() && preserving.empty()) s << "no weight";
   return s.str();
 }
 
@@ -118,11 +121,11 @@ std::string describeAudit(const TrajectoryAudit& a) {
   if (a.roadmap && a.roadmap->solved) {
     const RoadmapComparison& c = *a.roadmap;
     const WeightFit& f = c.fit;
-    s << "; " << verdictName(f.verdict) << " (optimal for w in "
-      << interval(f.optimal_preserving, f.optimal_violating) << ", within "
-      << general(100 * f.epsilon, 3) << "% of the best for w in "
-      << interval(f.near_preserving, f.near_violating) << "; best fit w = "
-      << general(f.best_weight, 4) << ", " << fixed(100 * f.best_gap, 2)
+    s << "; " << verdictName(f.verdict) << " (optimal for "
+      << weights(f.optimal_preserving, f.optimal_violating) << ", within "
+      << general(100 * f.epsilon, 3) << "% of the best for "
+      << weights(f.near_preserving, f.near_violating)
+      << "; best fit w = " << general(f.best_weight, 4) << ", " << fixed(100 * f.best_gap, 2)
       << "% above the best there), length x" << fixed(c.length_ratio, 3) << " the shortest";
     if (c.excess_violation)
       s << ", " << fixed(*c.excess_violation, 3)

@@ -42,8 +42,7 @@ TrajectoryLabels labelTrajectory(const EdgeLabeller& labeller, const Trajectory&
       t0 = trajectory.times[m];
       dt = trajectory.times[m + 1] - t0;
     }
-    const auto n =
-        static_cast<double>(roadmap::motionSegments(length, labeller.resolution()));
+    const auto n = static_cast<double>(roadmap::motionSegments(length, labeller.resolution()));
     const auto time_at = [&](double f) -> std::optional<double> {
       if (!timed) return std::nullopt;
       return t0 + f * dt;
@@ -57,12 +56,12 @@ TrajectoryLabels labelTrajectory(const EdgeLabeller& labeller, const Trajectory&
           const double f0 = static_cast<double>(i) / n, f1 = static_cast<double>(i + 1) / n;
           const double piece = length / n;
           for (const std::uint32_t r : pose.seen)
-            addSeen(out.regions[r], static_cast<double>(m) + f0, static_cast<double>(m) + f1,
-                    piece, time_at(f0), time_at(f1));
+            addSeen(out.regions[r], static_cast<double>(m) + f0, static_cast<double>(m) + f1, piece,
+                    time_at(f0), time_at(f1));
           if (timed) *out.violating_time += dt / n;
         });
-    const MotionMeasures mm = measures(length, tally.segments, tally.violating,
-                                       tally.exposed_rays, labeller.bundleRays());
+    const MotionMeasures mm = measures(length, tally.segments, tally.violating, tally.exposed_rays,
+                                       labeller.bundleRays());
     out.length += mm.length;
     out.violation += mm.violation;
     out.unseen += unseenLength(mm.length, mm.violation);

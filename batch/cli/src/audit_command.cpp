@@ -42,7 +42,8 @@ std::vector<fs::path> trajectoryFiles(const std::vector<fs::path>& given) {
     for (const auto& entry : fs::directory_iterator(p))
       if (entry.is_regular_file() && entry.path().extension() == ".csv")
         inside.push_back(entry.path());
-    if (inside.empty()) throw InputError(p.string() + ": --trajectory: the folder has no .csv file");
+    if (inside.empty())
+      throw InputError(p.string() + ": --trajectory: the folder has no .csv file");
     std::sort(inside.begin(), inside.end());
     files.insert(files.end(), inside.begin(), inside.end());
   }
@@ -56,8 +57,9 @@ std::vector<Trajectory> readTrajectories(const std::vector<fs::path>& files,
   for (const fs::path& file : files) {
     const std::string name = file.string();
     if (name.find_first_of(",\n\"") != std::string::npos)
-      throw InputError(name + ": --trajectory: a file name with a comma, quote or line break "
-                              "cannot name a row of audit.csv");
+      throw InputError(name +
+                       ": --trajectory: a file name with a comma, quote or line break "
+                       "cannot name a row of audit.csv");
     TimedConfigurations table = readTimedConfigurations(file, robot, group);
     if (table.rows.size() < 2)
       throw InputError(name + ": a trajectory needs at least 2 waypoints, found " +
@@ -139,8 +141,8 @@ std::vector<TrajectoryAudit> auditCommand(const AuditOptions& o, std::ostream& o
   }
   const kernels::VisibilitySettings visibility =
       stage ? stage->labels.info.visibility : o.visibility;
-  const double resolution =
-      stage ? stage->labels.info.resolution : o.resolution.value_or(roadmap::kDefaultMotionResolution);
+  const double resolution = stage ? stage->labels.info.resolution
+                                  : o.resolution.value_or(roadmap::kDefaultMotionResolution);
   if (!stage) require(checkResolution(resolution), "--resolution", kCommandLineLiftHint);
   const double motion_resolution =
       stage ? stage->roadmap.info.resolution : roadmap::kDefaultMotionResolution;
@@ -172,16 +174,17 @@ std::vector<TrajectoryAudit> auditCommand(const AuditOptions& o, std::ostream& o
   if (folder) {
     folder->write("audit.csv", auditCsv(audits, regions, stage.has_value()));
     folder->write("audit.jsonl", jsonl);
-    folder->write("manifest.json",
-                  manifestJson(o, inputs, group, visibility, resolution, audits.size()).dump(2) +
-                      "\n");
+    folder->write(
+        "manifest.json",
+        manifestJson(o, inputs, group, visibility, resolution, audits.size()).dump(2) + "\n");
     folder->commit();
   }
   if (o.json) {
     out << jsonl;
   } else {
     for (const TrajectoryAudit& a : audits) out << "audit: " << describeAudit(a) << '\n';
-    if (folder) out << "audit: " << audits.size() << " trajectories -> " << o.output.string() << '\n';
+    if (folder)
+      out << "audit: " << audits.size() << " trajectories -> " << o.output.string() << '\n';
   }
   return audits;
 }
@@ -197,7 +200,8 @@ void addAuditCommand(CLI::App& app, const std::string& command_line) {
   AuditOptions& o = args->options;
   o.command = command_line;
   cmd->add_option("--scene", o.scene, "Scene YAML")->required();
-  cmd->add_option("--group", o.group, "Planning group the trajectories move (default: the roadmap's)");
+  cmd->add_option("--group", o.group,
+                  "Planning group the trajectories move (default: the roadmap's)");
   cmd->add_option("--trajectory", o.trajectories,
                   "Trajectory CSV (joint-name header, optional time column), or a folder of them; "
                   "repeatable")
@@ -220,8 +224,9 @@ void addAuditCommand(CLI::App& app, const std::string& command_line) {
     if (!o.labels.empty())
       for (const char* given : {"--model", "--occlusion", "--rays", "--resolution"})
         if (cmd->count(given))
-          throw InputError(std::string(given) + ": with --labels the labels' own camera model "
-                                                "and resolution are used; leave it out");
+          throw InputError(std::string(given) +
+                           ": with --labels the labels' own camera model "
+                           "and resolution are used; leave it out");
     o.visibility = visibilitySettings(v.model, v.occlusion, v.rays, false);
     if (cmd->count("--resolution")) o.resolution = v.resolution;
     auditCommand(o, std::cout);

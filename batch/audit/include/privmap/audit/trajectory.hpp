@@ -8,7 +8,7 @@
 namespace privmap::batch {
 
 struct Trajectory {
-  std::string name;                           ///< for tables and messages (e.g. its file)
+  std::string name;                            ///< for tables and messages (e.g. its file)
   std::vector<std::vector<double>> waypoints;  ///< group values, in the group's joint order
   /// Time of each waypoint (non-decreasing), or empty: untimed. Within a motion, time runs
   /// linearly with the distance travelled.

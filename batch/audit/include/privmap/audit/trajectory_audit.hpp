@@ -30,10 +30,10 @@ struct AuditSettings {
 
 /// A trajectory against the roadmap's paths for the same start and goal.
 struct RoadmapComparison {
-  bool solved = false;         ///< both ends joined the roadmap and a roadmap path joins them
+  bool solved = false;  ///< both ends joined the roadmap and a roadmap path joins them
   std::size_t hull_vertices = 0, front_paths = 0;
   double agnostic_length = 0.0, agnostic_violation = 0.0;  ///< the shortest roadmap path
-  double length_ratio = 0.0;   ///< the trajectory's length / agnostic_length
+  double length_ratio = 0.0;  ///< the trajectory's length / agnostic_length
   /// The least violation of a roadmap path no longer than the trajectory, and the trajectory's
   /// violation above it (negative: it leaks less than any such roadmap path). Unset when every
   /// roadmap path is longer than the trajectory.

@@ -27,7 +27,7 @@ struct ViewInterval {
 /// What the camera saw of one region along the trajectory.
 struct RegionExposure {
   double seen_length = 0.0;
-  std::optional<double> seen_time;  ///< set for timed trajectories
+  std::optional<double> seen_time;      ///< set for timed trajectories
   std::vector<ViewInterval> intervals;  ///< in trajectory order, disjoint
 };
 
@@ -40,14 +40,14 @@ struct TrajectoryValidity {
 };
 
 struct TrajectoryLabels {
-  double length = 0.0;     ///< L: Σ over motions of the roadmap metric
-  double violation = 0.0;  ///< V: Σ over motions of their violating length
-  double unseen = 0.0;     ///< U: Σ over motions of L − V (summed as the fronts sum it)
-  double exposure = 0.0;   ///< Σ exposure integral (rays model; 0 for the analytic one)
-  std::optional<double> duration;       ///< last time − first time, for timed trajectories
+  double length = 0.0;             ///< L: Σ over motions of the roadmap metric
+  double violation = 0.0;          ///< V: Σ over motions of their violating length
+  double unseen = 0.0;             ///< U: Σ over motions of L − V (summed as the fronts sum it)
+  double exposure = 0.0;           ///< Σ exposure integral (rays model; 0 for the analytic one)
+  std::optional<double> duration;  ///< last time − first time, for timed trajectories
   std::optional<double> violating_time;  ///< time during which some region is in view
-  std::vector<RegionExposure> regions;  ///< per region of the labeller's kernel
-  std::uint64_t segments = 0;           ///< midpoints evaluated
+  std::vector<RegionExposure> regions;   ///< per region of the labeller's kernel
+  std::uint64_t segments = 0;            ///< midpoints evaluated
   double violationFraction() const noexcept { return length > 0.0 ? violation / length : 0.0; }
 };
 
