@@ -25,11 +25,11 @@ add_subdirectory(kernels/foundation)  # privmap::foundation: errors, hashing, fi
 add_subdirectory(kernels)             # privmap::kernels: FK, collision and visibility loops
 add_subdirectory(roadmap)             # privmap::roadmap: robot, validity, PRM*, graph search
 add_subdirectory(scenes)              # privmap::scenes: scene files, meshes, crowds, worlds
-add_subdirectory(batch)               # labels, sweep, fronts, crowds, experiment; bench, cli
+add_subdirectory(batch)               # labels, sweep, fronts, crowds, planners, experiment; …
 
 include(cmake/privmap_layers.cmake)
-privmap_check_layers(foundation kernels roadmap scenes labels sweep fronts crowds experiment bench
-                     cli)
+privmap_check_layers(foundation kernels roadmap scenes labels sweep fronts crowds planners
+                     experiment bench cli)
 
 include(cmake/privmap_install.cmake)
 

@@ -1,9 +1,11 @@
 # The batch layer: the privacy model and its evaluations as library calls (labels, sweep,
-# fronts, crowds), the experiment runner above them, and the benchmarks and command line on top.
+# fronts, crowds, planners), the experiment runner above them, and the benchmarks and command
+# line on top.
 add_subdirectory(labels)      # privmap::labels: edge labels, the labeller, label files, costs
 add_subdirectory(sweep)       # privmap::sweep: queries, weight sweeps, their tables
 add_subdirectory(fronts)      # privmap::fronts: every weight at once, hulls, Pareto fronts
 add_subdirectory(crowds)      # privmap::crowds: crowd instances and studies on one roadmap
+add_subdirectory(planners)    # privmap::planners: OMPL planners measured, via OMPL's Benchmark
 add_subdirectory(experiment)  # privmap::experiment: experiment files, cache, runner, report
 add_subdirectory(bench)       # privmap_bench (private): `privmap bench`
 add_subdirectory(cli)         # privmap_cli (private) and the privmap executable
