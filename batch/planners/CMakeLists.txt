@@ -7,5 +7,9 @@ privmap_add_library(planners
   src/path_privacy.cpp
   src/front_gap.cpp
   src/benchmark_log.cpp
+  src/ompl_seeding.cpp
+  src/planner_study.cpp
+  src/planner_outputs.cpp
+  src/planner_stage.cpp
 )
 target_link_libraries(privmap_planners PUBLIC privmap::fronts privmap::sweep privmap::labels)

@@ -1,0 +1,61 @@
+#include "privmap/planners/planner_stage.hpp"
+
+#include <optional>
+
+#include "privmap/labels/label_settings.hpp"
+#include "privmap/planners/planner_outputs.hpp"
+#include "privmap/scenes/occluders.hpp"
+
+namespace privmap::batch {
+
+PlannerStudyResult runPlannerStage(const scenes::LoadedScene& scene,
+                                   const roadmap::Roadmap& roadmap, const LabelFile& labels,
+                                   const PlannerStudySettings& settings,
+                                   const PlannerStudyOutput& output, const Progress& progress,
+                                   const SweepInputNames& names) {
+  requireValidPlannerStudySettings(settings);
+  requireSweepInputsMatch(scene, roadmap, labels, names);
+  std::optional<OutputFolder> folder;
+  if (!output.folder.empty()) folder.emplace(output.folder, output.inputs_hash);
+
+  const roadmap::ConfigurationChecker checker = scene.checker(roadmap.info.group);
+  const kernels::VisibilityKernel kernel =
+      scenes::visibilityKernel(scene.scene, scene.device, labels.info.visibility);
+  kernels::VisibilitySettings analytic;
+  analytic.model = kernels::VisibilityModel::Analytic;
+  analytic.occlusion = false;
+  const kernels::VisibilityKernel cone_kernel =
+      scenes::visibilityKernel(scene.scene, scene.device, analytic);
+  const EdgeLabeller labeller(checker, kernel, labels.info.resolution);
+  const EdgeLabeller cone(checker, cone_kernel, labels.info.resolution);
+
+  QueryOptions q;
+  q.count = settings.queries;
+  q.seed = settings.seed;
+  q.threads = settings.threads;
+  const std::vector<SweepQuery> queries =
+      makeQueries(roadmap.graph, labeller, roadmap.info.resolution, q);
+  progress.throwIfCancelled();
+
+  const PlannerStudyInputs inputs{roadmap.graph,
+                                  labels.labels,
+                                  labeller,
+                                  cone,
+                                  labels.info.regions,
+                                  roadmap.info.resolution,
+                                  queries,
+                                  describeVisibility(labels.info.visibility)};
+  PlannerStudyResult result = runPlannerStudy(inputs, settings, progress);
+  if (folder) {
+    writePlannerStudyFiles(*folder, result);
+    const nlohmann::json manifest{{"kind", "planners"},
+                                  {"inputs_hash", output.inputs_hash.hex()},
+                                  {"roadmap_checksum", roadmap.checksum.hex()},
+                                  {"labels_checksum", labels.checksum.hex()}};
+    folder->write("manifest.json", manifest.dump(2) + "\n");
+    folder->commit();
+  }
+  return result;
+}
+
+}  // namespace privmap::batch
