@@ -101,6 +101,13 @@ target_link_libraries(batch_tests PRIVATE privmap_cli privmap_bench privmap::fro
 target_compile_definitions(batch_tests PRIVATE PRIVMAP_EXE="$<TARGET_FILE:privmap>")
 add_dependencies(batch_tests privmap)
 
+# Planner studies (batch/planners): OMPL's planners on the tiny scene, apart from batch_tests so
+# that the planners library builds and tests alone.
+privmap_test_suite(planners_tests
+  batch/planner_study_test.cpp
+)
+target_link_libraries(planners_tests PRIVATE privmap::planners privmap_cli TBB::tbb)
+
 # Tests of the build rather than of the code run only in a plain build: an instrumented one
 # (PRIVMAP_SANITIZE, PRIVMAP_FUZZ) installs libraries that need the sanitizer runtime, which the
 # consumer does not link, and formatting does not depend on the build at all.
