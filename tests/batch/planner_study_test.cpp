@@ -239,6 +239,49 @@ TEST(PlannerStudy, SolvedPathsAreValidAndLabelledAsTheirMotions) {
   }
 }
 
+TEST(PlannerStudy, EveryDefaultPlannerRunsUnderItsObjectives) {
+  // The default lists (6 agnostic planners, 3 privacy planners at w = 5 and −5) on one query:
+  // each runs through Benchmark, solves the tiny scene and is measured.
+  const QuickStudy& q = quick();
+  PlannerStudySettings s;
+  s.time_budget = 0.05;
+  s.queries = 1;
+  const PlannerStudyResult r = runPlannerStage(q.scene, q.roadmap, q.labels, s);
+  ASSERT_EQ(r.runs.size(), 12u);
+  ASSERT_TRUE(r.hulls[0].solved);
+  for (const PlannerRun& run : r.runs) {
+    const PlannerObjective& o = r.objectives[run.objective];
+    EXPECT_TRUE(run.solved) << run.planner << " " << o.name();
+    EXPECT_GT(run.privacy.length, 0.0) << run.planner << " " << o.name();
+  }
+  EXPECT_EQ(r.objectives.size(), 3u);
+  EXPECT_EQ(r.logs.size(), 3u);
+}
+
+TEST(PlannerStudy, AQuickPlannersPathsRepeatWithTheirSeed) {
+  // RRTConnect stops at its first solution, well within its budget here, so its raw paths
+  // depend only on the study's reseeding of OMPL (planner_study.hpp): the same in a second
+  // study with the same planner seed, and other paths with another seed.
+  const QuickStudy& q = quick();
+  PlannerStudySettings s = quickSettings();
+  s.agnostic_planners = {"RRTConnect"};
+  s.privacy_planners.clear();
+  s.simplify = false;
+  s.runs = 3;
+  const auto paths = [&](std::uint64_t seed) {
+    s.planner_seed = seed;
+    std::vector<std::vector<std::vector<double>>> out;
+    for (const PlannerRun& run : runPlannerStage(q.scene, q.roadmap, q.labels, s).runs)
+      out.push_back(run.path);
+    return out;
+  };
+  const auto first = paths(7);
+  ASSERT_EQ(first.size(), 6u);
+  EXPECT_EQ(paths(7), first);
+  EXPECT_NE(paths(8), first);
+  EXPECT_NE(first[0], first[1]);  // the runs of one query differ from each other
+}
+
 /// A hull of three paths: (V, U) = (0, 10), (2, 5), (6, 2); lengths 10, 7 (the agnostic
 /// vertex, the shortest) and 8.
 QueryHull threeVertexHull() {

@@ -88,15 +88,19 @@ class Lines {
   std::size_t pos_ = 0, number_ = 0;
 };
 
-void readPlanner(Lines& in, BenchmarkLogPlanner& p) {
-  p.name = std::string(in.next("a planner name"));
-  const long long common = in.count({"common", "properties"}, "'<n> common properties'");
-  for (long long i = 0; i < common; ++i) {
-    const std::string_view line = in.next("a common property");
+/// n lines "<name> = <value>" into `out`.
+void readAssignments(Lines& in, long long n, std::map<std::string, std::string>& out) {
+  for (long long i = 0; i < n; ++i) {
+    const std::string_view line = in.next("'<name> = <value>'");
     const std::size_t eq = line.find(" = ");
     if (eq == std::string_view::npos) in.failPrevious("'<name> = <value>'");
-    p.common[std::string(line.substr(0, eq))] = std::string(line.substr(eq + 3));
+    out[std::string(line.substr(0, eq))] = std::string(line.substr(eq + 3));
   }
+}
+
+void readPlanner(Lines& in, BenchmarkLogPlanner& p) {
+  p.name = std::string(in.next("a planner name"));
+  readAssignments(in, in.count({"common", "properties"}, "'<n> common properties'"), p.common);
   const long long properties =
       in.count({"properties", "for", "each", "run"}, "'<n> properties for each run'");
   for (long long i = 0; i < properties; ++i) {
@@ -159,12 +163,7 @@ BenchmarkLog parseBenchmarkLog(std::string_view text, const std::string& label) 
   }
   if (endsWith(tokens(in.peek()), {"experiment", "properties"})) {
     const long long n = in.count({"experiment", "properties"}, "'<n> experiment properties'");
-    for (long long i = 0; i < n; ++i) {
-      const std::string_view line = in.next("an experiment property");
-      const std::size_t eq = line.find(" = ");
-      if (eq == std::string_view::npos) in.failPrevious("'<name> <TYPE> = <value>'");
-      log.experiment_properties[std::string(line.substr(0, eq))] = std::string(line.substr(eq + 3));
-    }
+    readAssignments(in, n, log.experiment_properties);
   }
   {
     const auto t = tokens(in.next("'Running on <host>'"));

@@ -2,6 +2,7 @@
 
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/RealVectorStateProjections.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/tools/benchmark/Benchmark.h>
@@ -53,6 +54,22 @@ std::vector<std::vector<double>> pathStates(const og::PathGeometric& path, std::
     out.emplace_back(q.begin(), q.end());
   }
   return out;
+}
+
+/// OMPL 1.5.2's default projection of a real-vector space of dimension ≤ 2, the identity
+/// projection, copies `dimension × sizeof(double)` values (a byte count used as a length):
+/// Debian's build, which keeps Eigen's assertions, aborts in the first planner that projects
+/// (KPIECE1), others read past the state. An orthogonal projection on every axis is the same
+/// map, done right.
+void replaceIdentityProjection(const ob::SpaceInformationPtr& si) {
+  const ob::StateSpacePtr& space = si->getStateSpace();
+  const unsigned int d = space->getDimension();
+  if (d > 2) return;  // a random linear projection, which is correct
+  std::vector<unsigned int> axes;
+  for (unsigned int i = 0; i < d; ++i) axes.push_back(i);
+  auto projection = std::make_shared<ob::RealVectorOrthogonalProjectionEvaluator>(space, axes);
+  projection->setup();
+  space->registerDefaultProjection(projection);
 }
 
 /// What every experiment of a study shares.
@@ -107,6 +124,7 @@ void runExperiment(StudyContext& c, std::size_t objective_index, std::size_t que
   detail::reseedOmpl(detail::deriveSeed(seed, {objective_index, query_index}));
   const ob::SpaceInformationPtr si =
       roadmap::makeOmplSpaceInformation(c.space, checker, c.inputs.motion_resolution);
+  replaceIdentityProjection(si);
   og::SimpleSetup setup(si);
   ob::ScopedState<> start(si), goal(si);
   for (std::size_t i = 0; i < c.space.dimension(); ++i) {
