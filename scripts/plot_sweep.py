@@ -57,7 +57,8 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
 
 from plotting.cli import (add_column_options, add_output_option,  # noqa: E402
-                          add_table_option, check_something_to_do, run)
+                          add_table_option, check_labels, check_something_to_do,
+                          column_labels, run)
 from plotting.io import output_prefix, write_figure  # noqa: E402
 from plotting.sweep_data import load_study  # noqa: E402
 from plotting.sweep_figure import build_figure  # noqa: E402
@@ -75,8 +76,7 @@ def parse_args(argv: list[str]) -> argparse.Namespace:
     add_table_option(parser, "a markdown table per study")
     args = parser.parse_args(argv)
     check_something_to_do(parser, args)
-    if args.labels is not None and len(args.labels) != len(args.folders):
-        parser.error(f"--labels: {len(args.labels)} name(s) for {len(args.folders)} folder(s)")
+    check_labels(parser, args)
     return args
 
 
@@ -85,9 +85,8 @@ def main(argv: list[str] | None = None) -> int:
     args = parse_args(sys.argv[1:] if argv is None else argv)
 
     def body() -> int:
-        labels = args.labels or [None] * len(args.folders)
         studies = [load_study(folder, label, args.table)
-                   for folder, label in zip(args.folders, labels)]
+                   for folder, label in zip(args.folders, column_labels(args))]
         prefix = output_prefix(args.output) if args.output else None
         if prefix is not None:
             write_figure(lambda: build_figure(studies, args.title), prefix)

@@ -37,6 +37,17 @@ def check_something_to_do(parser: argparse.ArgumentParser, args: argparse.Namesp
         parser.error("nothing to do: give -o OUT_PREFIX and/or --table")
 
 
+def check_labels(parser: argparse.ArgumentParser, args: argparse.Namespace) -> None:
+    """--labels, when given, names every folder (exits with a usage error otherwise)."""
+    if args.labels is not None and len(args.labels) != len(args.folders):
+        parser.error(f"--labels: {len(args.labels)} name(s) for {len(args.folders)} folder(s)")
+
+
+def column_labels(args: argparse.Namespace) -> list:
+    """The --labels, or None for every folder (each then titles itself)."""
+    return args.labels or [None] * len(args.folders)
+
+
 def run(script: str, body) -> int:
     """Run body() and return its status; a PlotError becomes "SCRIPT: error: ..." on stderr
     and status 1, a reader of stdout that went away (e.g. `| head`) is not an error."""

@@ -13,6 +13,7 @@ import tempfile
 from pathlib import Path
 
 import matplotlib.pyplot as plt
+import numpy as np
 import pandas as pd
 
 from .errors import PlotError
@@ -21,17 +22,22 @@ from .layout import FIGURE_STYLE
 MANIFEST_FILE = "manifest.json"
 
 
-def read_manifest(folder: Path) -> dict:
-    """The folder's manifest.json as a dict; an empty dict when the file is absent."""
-    path = folder / MANIFEST_FILE
+def read_json(path: Path) -> dict:
+    """A JSON file's object as a dict; an empty dict when the file is absent or holds no
+    object. An unreadable file is a PlotError."""
     if not path.is_file():
         return {}
     try:
         with path.open(encoding="utf-8") as handle:
-            manifest = json.load(handle)
+            value = json.load(handle)
     except (OSError, ValueError) as error:
         raise PlotError(f"{path}: cannot read JSON: {error}") from error
-    return manifest if isinstance(manifest, dict) else {}
+    return value if isinstance(value, dict) else {}
+
+
+def read_manifest(folder: Path) -> dict:
+    """The folder's manifest.json as a dict; an empty dict when the file is absent."""
+    return read_json(folder / MANIFEST_FILE)
 
 
 def manifest_title(manifest: dict) -> str | None:
@@ -71,6 +77,30 @@ def open_csv(path: Path, **options) -> pd.DataFrame:
         return pd.read_csv(path, **options)
     except (OSError, ValueError, pd.errors.ParserError) as error:
         raise PlotError(f"{path}: cannot read CSV: {error}") from error
+
+
+def require_rows(frame: pd.DataFrame, columns, path: Path) -> None:
+    """A PlotError unless every one of `columns` is in `frame` and it has a row."""
+    missing = [column for column in columns if column not in frame.columns]
+    if missing:
+        raise PlotError(f"{path}: missing column(s): {', '.join(missing)}")
+    if frame.empty:
+        raise PlotError(f"{path}: no rows")
+
+
+def numeric_columns(frame: pd.DataFrame, columns, path: Path) -> None:
+    """Converts each of `columns` present in `frame` to numbers in place; an empty cell is NaN,
+    any other text is a PlotError naming the file's line and the column."""
+    for column in columns:
+        if column not in frame.columns:
+            continue
+        numbers = pd.to_numeric(frame[column], errors="coerce")
+        bad = numbers.isna() & frame[column].notna()
+        if bad.any():
+            row = int(np.flatnonzero(bad.to_numpy())[0])
+            raise PlotError(f"{path}:{row + 2}: column {column}: "
+                            f"'{frame[column].iloc[row]}' is not a number")
+        frame[column] = numbers
 
 
 def output_prefix(text: str) -> Path:

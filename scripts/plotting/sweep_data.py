@@ -13,7 +13,7 @@ import numpy as np
 import pandas as pd
 
 from .errors import PlotError
-from .io import manifest_title, open_csv, read_manifest
+from .io import manifest_title, numeric_columns, open_csv, read_manifest, require_rows
 from .tables import finite_values
 from .weights import ordered_weights, too_small
 
@@ -37,21 +37,8 @@ def read_runs(folder: Path, need_table: bool) -> pd.DataFrame:
     """Load and check runs.csv: required columns present, numbers numeric, |w| >= 1."""
     path = folder / RUNS_FILE
     runs = open_csv(path)
-    required = REQUIRED_COLUMNS + (TABLE_COLUMNS if need_table else ())
-    missing = [column for column in required if column not in runs.columns]
-    if missing:
-        raise PlotError(f"{path}: missing column(s): {', '.join(missing)}")
-    if runs.empty:
-        raise PlotError(f"{path}: no rows")
-    for column in NUMERIC_COLUMNS:
-        if column in runs.columns:
-            numbers = pd.to_numeric(runs[column], errors="coerce")
-            bad = numbers.isna() & runs[column].notna()
-            if bad.any():
-                row = int(np.flatnonzero(bad.to_numpy())[0])
-                raise PlotError(f"{path}:{row + 2}: column {column}: "
-                                f"'{runs[column].iloc[row]}' is not a number")
-            runs[column] = numbers
+    require_rows(runs, REQUIRED_COLUMNS + (TABLE_COLUMNS if need_table else ()), path)
+    numeric_columns(runs, NUMERIC_COLUMNS, path)
     if runs["weight"].isna().any():
         raise PlotError(f"{path}: empty weight in {int(runs['weight'].isna().sum())} row(s)")
     small = runs.loc[too_small(runs["weight"]), "weight"]

@@ -109,26 +109,30 @@ def set_value_limits(ax, column: str, low: float, high: float) -> None:
     ax.set_ylim(bottom, top)
 
 
-def draw_panel(ax, study: Study, column: str, ylabel: str | None, bottom_row: bool) -> None:
-    """One panel: all weights of a study for one metric, with the means printed on top."""
+def draw_slots(ax, column: str, slots) -> None:
+    """The distributions of one panel, slot x = 0, 1, … each (values, kind): a violin coloured
+    by the kind (or "no path" without values), its mean printed above; then the y limits."""
     text_transform = blended_transform_factory(ax.transData, ax.transAxes)
     low, high = math.inf, -math.inf
-    for x, weight in enumerate(study.weights):
-        values = solved_values(study.runs, weight, column)
-        kind = weight_kind(weight)
-        colour = KIND_COLOURS[kind]
+    for x, (values, kind) in enumerate(slots):
         if values.size == 0:
             ax.text(x, 0.45, "no path", transform=text_transform, rotation=90, ha="center",
                     va="center", fontsize=8, style="italic", color=NO_DATA_COLOUR)
             mean_text = "–"
         else:
-            draw_distribution(ax, x, values, colour)
+            draw_distribution(ax, x, values, KIND_COLOURS[kind])
             low, high = min(low, float(values.min())), max(high, float(values.max()))
             mean_text = format_mean_label(float(values.mean()))
         ax.text(x, MEAN_TEXT_Y, mean_text, transform=text_transform, ha="center", va="center",
                 fontsize=MEAN_FONT_SIZE,
                 color=KIND_TEXT_COLOURS[kind] if values.size else NO_DATA_COLOUR)
     set_value_limits(ax, column, low, high)
+
+
+def draw_panel(ax, study: Study, column: str, ylabel: str | None, bottom_row: bool) -> None:
+    """One panel: all weights of a study for one metric, with the means printed on top."""
+    draw_slots(ax, column, [(solved_values(study.runs, weight, column), weight_kind(weight))
+                            for weight in study.weights])
 
     ax.set_xlim(-0.6, len(study.weights) - 0.4)
     ax.set_xticks(range(len(study.weights)))
@@ -149,10 +153,12 @@ def draw_panel(ax, study: Study, column: str, ylabel: str | None, bottom_row: bo
         ax.set_ylabel(ylabel, fontsize=9.5)
 
 
-def legend_handles() -> list:
-    """The weight kinds' colours, then what the marker and the line mean."""
+def legend_handles(kind_legend: dict | None = None) -> list:
+    """The weight kinds' colours (named by kind_legend, KIND_LEGEND by default), then what the
+    marker and the line mean."""
+    names = kind_legend or KIND_LEGEND
     handles = [Patch(facecolor=KIND_COLOURS[k], edgecolor=KIND_COLOURS[k], alpha=0.55,
-                     label=KIND_LEGEND[k]) for k in KINDS]
+                     label=names[k]) for k in KINDS]
     handles.append(Line2D([], [], marker="o", markersize=5, markerfacecolor="white",
                           markeredgecolor="black", linestyle="none", label="mean (printed above)"))
     handles.append(Line2D([], [], color="black", linewidth=1.2, label="median"))

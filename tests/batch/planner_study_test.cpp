@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "labelled_tiny.hpp"
+#include "privmap/experiment/python_scripts.hpp"
 #include "privmap/foundation/stopwatch.hpp"
 #include "privmap/fronts/query_hull.hpp"
 #include "privmap/labels/label_file.hpp"
@@ -397,6 +398,17 @@ TEST(PlannerStudy, BenchmarkLogReaderNamesTheLineThatLeavesTheFormat) {
                    {"a.log: line "});
   expectInputError([] { parseBenchmarkLog("Experiment x\nRunning on h\n", "b.log"); },
                    {"b.log: line 3: expected", "Starting at"});
+}
+
+TEST(PlannerStudy, PlotScriptDrawsTheViolinsOfAStudy) {
+  if (!plottingAvailable()) GTEST_SKIP() << "no matplotlib and pandas for /usr/bin/python3";
+  const QuickStudy& q = quick();
+  const auto prefix = q.tiny.dir / "figure" / "planners";
+  std::filesystem::create_directories(prefix.parent_path());
+  EXPECT_EQ(runPythonScript("plot_planners.py", {q.folder.string(), "-o", prefix.string()}, true),
+            0);
+  EXPECT_GT(std::filesystem::file_size(prefix.string() + ".png"), 0u);
+  EXPECT_GT(std::filesystem::file_size(prefix.string() + ".pdf"), 0u);
 }
 
 }  // namespace
