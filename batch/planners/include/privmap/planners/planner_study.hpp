@@ -43,7 +43,10 @@
 // the study's seed is the experiment property "seed INTEGER".
 //
 // Solves are serial (a Benchmark runs one planner at a time, and timings of concurrent
-// solves on a shared machine would mean little); the roadmap's hulls use `threads`.
+// solves on a shared machine would mean little); the roadmap's hulls use `threads`. OMPL's
+// seed generator and message handler are process-wide: the study turns OMPL's messages off
+// while it sets up and runs each Benchmark and puts the caller's handler back, so run one
+// planner study at a time in a process (other privmap stages may run beside it).
 
 #include <cstddef>
 #include <span>
@@ -121,7 +124,9 @@ struct PlannerStudyResult {
   const std::vector<std::string>& plannersOf(const PlannerObjective& objective) const noexcept;
 };
 
-/// Runs the study. Throws InputError for invalid settings (requireValidPlannerStudySettings).
+/// Runs the study on inputs.queries (settings.queries and settings.seed are the stage's, to
+/// draw them: planner_stage.hpp). Throws InputError for invalid settings
+/// (requireValidPlannerStudySettings).
 /// Progress: one phase, one step per solve; cancellation is honoured before each solve
 /// (Cancelled). Exceptions from labelling are rethrown after the Benchmark stops.
 PlannerStudyResult runPlannerStudy(const PlannerStudyInputs& inputs,
