@@ -60,16 +60,24 @@ std::vector<std::vector<double>> pathStates(const og::PathGeometric& path, std::
 /// projection, copies `dimension × sizeof(double)` values (a byte count used as a length):
 /// Debian's build, which keeps Eigen's assertions, aborts in the first planner that projects
 /// (KPIECE1), others read past the state. An orthogonal projection on every axis is the same
-/// map, done right.
+/// map, done right. Its cell sizes are given (the default's, a twentieth of each side), which
+/// makes it "user configured": the space's set-up keeps it instead of registering the identity
+/// again. The space information is set up again so that the parameters it lists (which
+/// Benchmark reads) are the new projection's, not the replaced one's, which no longer exists.
 void replaceIdentityProjection(const ob::SpaceInformationPtr& si) {
-  const ob::StateSpacePtr& space = si->getStateSpace();
+  const auto space = si->getStateSpace();
   const unsigned int d = space->getDimension();
   if (d > 2) return;  // a random linear projection, which is correct
+  const ob::RealVectorBounds& bounds = space->as<ob::RealVectorStateSpace>()->getBounds();
   std::vector<unsigned int> axes;
-  for (unsigned int i = 0; i < d; ++i) axes.push_back(i);
-  auto projection = std::make_shared<ob::RealVectorOrthogonalProjectionEvaluator>(space, axes);
-  projection->setup();
-  space->registerDefaultProjection(projection);
+  std::vector<double> cells;
+  for (unsigned int i = 0; i < d; ++i) {
+    axes.push_back(i);
+    cells.push_back((bounds.high[i] - bounds.low[i]) / 20.0);
+  }
+  space->registerDefaultProjection(
+      std::make_shared<ob::RealVectorOrthogonalProjectionEvaluator>(space, cells, axes));
+  si->setup();
 }
 
 /// What every experiment of a study shares.
