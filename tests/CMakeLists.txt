@@ -7,8 +7,11 @@ get_filename_component(PRIVMAP_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" ABSOLU
 # Under the sanitizers (PRIVMAP_SANITIZE) every test runs except these, which run only in the
 # plain build: the benchmarks, whose speed ratios mean nothing under ASan, and the whole-
 # experiment runs, which repeat stages the unit tests already check under the sanitizers, at
-# 10 to 20 times their Release time (about 7 minutes more on 2 cores). docs/testing.md.
+# 10 to 20 times their Release time (about 7 minutes more on 2 cores), and the planner studies
+# on shipped scenes, which repeat the tiny scene's planner checks in OMPL's uninstrumented
+# high-dimensional code (about 15 s each instead of 1). docs/testing.md.
 set(PRIVMAP_RELEASE_ONLY_TESTS
+  Scenes/ShippedPlanners.*
   Cli.QuickBenchReportsFkAndCollisionRates
   BenchVisibility.*
   RunKill.*

@@ -16,15 +16,19 @@
 #include "privmap/foundation/stopwatch.hpp"
 #include "privmap/fronts/query_hull.hpp"
 #include "privmap/labels/label_file.hpp"
+#include "privmap/labels/label_stage.hpp"
 #include "privmap/planners/benchmark_log.hpp"
 #include "privmap/planners/front_gap.hpp"
 #include "privmap/planners/planner_outputs.hpp"
 #include "privmap/planners/planner_registry.hpp"
 #include "privmap/planners/planner_stage.hpp"
 #include "privmap/roadmap/motion_validation.hpp"
+#include "privmap/roadmap/roadmap_builder.hpp"
 #include "privmap/roadmap/roadmap_file.hpp"
 #include "privmap/roadmap/state_space.hpp"
 #include "privmap/scenes/occluders.hpp"
+#include "privmap/scenes/scene_hash.hpp"
+#include "shipped_assets.hpp"
 
 // Whether AddressSanitizer instruments this build (gcc says so by a macro, clang by a feature).
 #if defined(__SANITIZE_ADDRESS__)
@@ -445,6 +449,67 @@ TEST(PlannerStudy, PlotScriptDrawsTheViolinsOfAStudy) {
   EXPECT_GT(std::filesystem::file_size(prefix.string() + ".png"), 0u);
   EXPECT_GT(std::filesystem::file_size(prefix.string() + ".pdf"), 0u);
 }
+
+/// A planner study on a small roadmap of a shipped scene, labelled with the analytic cone: the
+/// Fetch's 8 arm and torso joints or its 5 base and head variables (OMPL's random linear
+/// projection, not the tiny scene's 2-D).
+class ShippedPlanners : public ::testing::TestWithParam<std::pair<const char*, const char*>> {};
+
+TEST_P(ShippedPlanners, PathsOfEachObjectiveAreValidAndMeasured) {
+  if (!test::fetchAssetsPresent())
+    GTEST_SKIP() << "Fetch URDF, allowed collisions or human mesh not generated yet";
+  const auto [file, group] = GetParam();
+  const scenes::LoadedScene scene = scenes::LoadedScene::load(scenes::dataDirectory() / file);
+  roadmap::RoadmapSettings rs;
+  rs.vertices = 60;
+  rs.threads = 2;
+  const auto built =
+      roadmap::buildRoadmap(scene.checker(group), rs, scenes::validityHash(scene.scene, group));
+  const roadmap::Roadmap r =
+      roadmap::parseRoadmap(roadmap::serializeRoadmap(built.info, built.graph), "r");
+  // The analytic cone keeps the test short under the sanitizers (the tiny scene's tests
+  // trace rays).
+  LabelSettings ls;
+  ls.visibility.model = kernels::VisibilityModel::Analytic;
+  ls.visibility.occlusion = false;
+  const LabelResult labelled = computeLabels(scene, r, ls);
+  const LabelFile labels = parseLabels(serializeLabels(labelled.info, labelled.labels), "l");
+
+  PlannerStudySettings s;
+  s.agnostic_planners = {"RRTConnect", "KPIECE1"};
+  s.privacy_planners = {"RRTstar"};
+  s.weights = {5};
+  s.time_budget = 0.2;
+  s.queries = 1;
+  const PlannerStudyResult result = runPlannerStage(scene, r, labels, s);
+  ASSERT_EQ(result.runs.size(), 3u);
+  const roadmap::ConfigurationChecker checker = scene.checker(group);
+  auto ws = checker.makeWorkspace();
+  roadmap::MotionWorkspace motion_ws(checker);
+  std::size_t solved = 0;
+  for (const PlannerRun& run : result.runs) {
+    if (!run.solved) continue;
+    ++solved;
+    for (std::size_t i = 0; i < run.path.size(); ++i) {
+      EXPECT_TRUE(checker.isValid(run.path[i], ws)) << run.planner;
+      if (i == 0) continue;
+      EXPECT_TRUE(
+          roadmap::motionValid(checker, motion_ws, run.path[i - 1], run.path[i], r.info.resolution))
+          << run.planner;
+    }
+    EXPECT_GE(run.privacy.violationFraction(), 0.0);
+    EXPECT_LE(run.privacy.violationFraction(), 1.0);
+    EXPECT_EQ(run.cone.length, run.privacy.length);
+  }
+  EXPECT_GE(solved, 1u);  // RRTConnect's, at least
+  const BenchmarkLog log = parseBenchmarkLog(result.logs[0].text, result.logs[0].file);
+  EXPECT_EQ(log.planners.size(), 2u);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, ShippedPlanners,
+                         ::testing::Values(std::make_pair("manipulation_3.yaml", "arm_torso"),
+                                           std::make_pair("navigation_9.yaml", "base_head")),
+                         [](const auto& info) { return std::string(info.param.second); });
 
 }  // namespace
 }  // namespace privmap::batch
