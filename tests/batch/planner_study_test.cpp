@@ -216,18 +216,19 @@ TEST(PlannerStudy, SolvedPathsAreValidAndLabelledAsTheirMotions) {
   auto ws = checker.makeWorkspace();
   roadmap::MotionWorkspace motion_ws(checker);
   auto label_ws = labeller.makeWorkspace();
+  // The ends are the sweep's: drawn as runSweepStage draws them.
   const std::vector<SweepQuery> queries = [&] {
     QueryOptions q;
     q.count = 2;
     q.seed = 1;
-    return makeQueries(s.roadmap.graph, labeller, s.roadmap.info.resolution, q);
+    return drawStageQueries(s.scene, s.roadmap, s.labels, q);
   }();
   for (const PlannerRun& run : s.result.runs) {
     if (!run.solved) continue;
     const auto& path = run.path;
     ASSERT_GE(path.size(), 2u);
     const SweepQuery& query = queries[run.query];
-    EXPECT_LT(roadmap::euclideanDistance(path.front(), query.start.q), 1e-9);
+    EXPECT_EQ(path.front(), query.start.q);
     EXPECT_LT(roadmap::euclideanDistance(path.back(), query.goal.q), 1e-6);
     double length = 0.0, violation = 0.0;
     for (std::size_t i = 0; i < path.size(); ++i) {
