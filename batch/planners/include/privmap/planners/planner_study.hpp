@@ -26,7 +26,9 @@
 //   privacy front gap REAL, privacy seen length <region> REAL (per region; characters other
 //   than letters, digits and '_' in the region's name become '_', since OMPL's statistics
 //   script turns property names into database columns).
-// Only exact solutions (Benchmark's "solved BOOLEAN") are measured; other runs lack them.
+// Only exact solutions (Benchmark's "solved BOOLEAN") are measured; other runs lack them. A
+// planner that throws while it solves is a run without a solution: Benchmark catches the
+// error and writes it to std::cerr itself (the one output the study cannot keep quiet).
 //
 // Random numbers and what repeats. OMPL 1.5 has one process-wide seed generator whose seed
 // can be set once without complaint (RNG::setSeed); planners keep their RNGs private, so no
