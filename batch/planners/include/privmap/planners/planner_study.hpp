@@ -26,6 +26,8 @@
 //   privacy front gap REAL, privacy seen length <region> REAL (per region; characters other
 //   than letters, digits and '_' in the region's name become '_', since OMPL's statistics
 //   script turns property names into database columns).
+// The logs name planners as Benchmark does after set-up, "geometric_" + Planner::getName()
+// (BIT* with k nearest neighbours calls itself kBITstar); runs.csv uses the registry's names.
 // Only exact solutions (Benchmark's "solved BOOLEAN") are measured; other runs lack them. A
 // planner that throws while it solves is a run without a solution: Benchmark catches the
 // error and writes it to std::cerr itself (the one output the study cannot keep quiet).
