@@ -7,8 +7,11 @@ get_filename_component(PRIVMAP_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" ABSOLU
 # Under the sanitizers (PRIVMAP_SANITIZE) every test runs except these, which run only in the
 # plain build: the benchmarks, whose speed ratios mean nothing under ASan, and the whole-
 # experiment runs, which repeat stages the unit tests already check under the sanitizers, at
-# 10 to 20 times their Release time (about 7 minutes more on 2 cores). docs/testing.md.
+# 10 to 20 times their Release time (about 7 minutes more on 2 cores), and the planner studies
+# on shipped scenes, which repeat the tiny scene's planner checks in OMPL's uninstrumented
+# high-dimensional code (about 15 s each instead of 1). docs/testing.md.
 set(PRIVMAP_RELEASE_ONLY_TESTS
+  Scenes/ShippedPlanners.*
   Cli.QuickBenchReportsFkAndCollisionRates
   BenchVisibility.*
   RunKill.*
@@ -102,6 +105,13 @@ privmap_test_suite(batch_tests
 target_link_libraries(batch_tests PRIVATE privmap_cli privmap_bench privmap::fronts TBB::tbb)
 target_compile_definitions(batch_tests PRIVATE PRIVMAP_EXE="$<TARGET_FILE:privmap>")
 add_dependencies(batch_tests privmap)
+
+# Planner studies (batch/planners): OMPL's planners on the tiny scene, apart from batch_tests so
+# that the planners library builds and tests alone.
+privmap_test_suite(planners_tests
+  batch/planner_study_test.cpp
+)
+target_link_libraries(planners_tests PRIVATE privmap::planners privmap_cli TBB::tbb)
 
 # Tests of the build rather than of the code run only in a plain build: an instrumented one
 # (PRIVMAP_SANITIZE, PRIVMAP_FUZZ) installs libraries that need the sanitizer runtime, which the
