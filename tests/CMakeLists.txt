@@ -100,6 +100,7 @@ privmap_test_suite(batch_tests
   batch/front_shipped_test.cpp
   batch/front_command_test.cpp
   batch/audit_test.cpp
+  batch/experiment_planners_test.cpp
   batch/experiment_fronts_test.cpp
 )
 target_link_libraries(batch_tests PRIVATE privmap_cli privmap_bench privmap::fronts TBB::tbb)

@@ -3,6 +3,7 @@
 privmap_add_library(experiment
   src/experiment.cpp
   src/study_fronts.cpp
+  src/study_planners.cpp
   src/run_manifest.cpp
   src/python_scripts.cpp
   src/stage_inputs.cpp
@@ -11,9 +12,11 @@ privmap_add_library(experiment
   src/crowd_study_folder.cpp
   src/run_report.cpp
   src/front_report.cpp
+  src/planner_report.cpp
   src/run_jobs.cpp
   src/run_stages.cpp
   src/run_fronts.cpp
+  src/run_planners.cpp
   src/run_record.cpp
   src/run_command.cpp
 )
@@ -31,5 +34,5 @@ add_dependencies(privmap_experiment privmap_git_revision)
 set_property(SOURCE src/python_scripts.cpp APPEND PROPERTY COMPILE_DEFINITIONS
              PRIVMAP_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 target_link_libraries(privmap_experiment
-  PUBLIC privmap::crowds privmap::fronts privmap::sweep privmap::labels
+  PUBLIC privmap::crowds privmap::planners privmap::fronts privmap::sweep privmap::labels
   PRIVATE TBB::tbb)

@@ -218,10 +218,10 @@ TEST(PlannerStudy, SolvedPathsAreValidAndLabelledAsTheirMotions) {
   auto label_ws = labeller.makeWorkspace();
   // The ends are the sweep's: drawn as runSweepStage draws them.
   const std::vector<SweepQuery> queries = [&] {
-    QueryOptions q;
-    q.count = 2;
+    SweepSettings q;
+    q.queries = 2;
     q.seed = 1;
-    return drawStageQueries(s.scene, s.roadmap, s.labels, q);
+    return drawStageQueries(s.scene, s.roadmap, s.labels, q).queries;
   }();
   for (const PlannerRun& run : s.result.runs) {
     if (!run.solved) continue;

@@ -18,6 +18,7 @@
 #include "privmap/scenes/crowd.hpp"
 #include "privmap/sweep/sweep_stage.hpp"
 #include "study_fronts.hpp"
+#include "study_planners.hpp"
 
 namespace privmap::batch {
 
@@ -257,7 +258,7 @@ void checkCrowdFronts(const YamlNode& node, Study& study) {
 
 Study readStudy(const YamlNode& node, const Study& defaults, std::size_t line, bool allow_large) {
   node.allowOnly({"name", "title", "scene", "group", "weights", "queries", "seed", "roadmap",
-                  "labels", "crowd", "fronts"});
+                  "labels", "crowd", "fronts", "planners"});
   Study study = defaults;
   study.line = line;
   study.name = readName(node["name"]);
@@ -275,7 +276,11 @@ Study readStudy(const YamlNode& node, const Study& defaults, std::size_t line, b
   checkGroup(group, study, scene_root);
 
   readSettings(node, study, allow_large);
+  if (const auto planners = node.optional("planners"))
+    study.planners = readStudyPlanners(*planners, study);
   if (const auto crowd = node.optional("crowd")) {
+    if (const auto planners = node.optional("planners"); planners && study.planners)
+      planners->fail("a crowd study has no planner study; leave it out");
     if (scene_root && scene_root->has("crowd"))
       crowd->fail("study '" + study.name + "': the scene " + study.scene.filename().string() +
                   " has a crowd of its own; a crowd study's scene is the environment its crowds "

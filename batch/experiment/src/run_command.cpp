@@ -115,6 +115,7 @@ RunSummary runExperiment(const RunOptions& options, std::ostream& out, std::ostr
     timed(st, "labels", runLabelStage);
     timed(st, hasCrowdStudies(st) ? "sweeps and crowds" : "sweeps", runStudyStage);
     if (hasFrontStudies(st)) timed(st, "fronts", runTradeOffStage);
+    if (hasPlannerStudies(st)) timed(st, "planners", runPlannerStage);
     timed(st, "figures", runFigureStage);
   });
   RunSummary summary = writeRunRecord(st, start);

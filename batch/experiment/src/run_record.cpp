@@ -72,6 +72,7 @@ RunSummary writeRunRecord(const RunState& st, Clock::time_point start) {
   facts.stage_seconds = st.stage_seconds;
   facts.overview_figure = figureOf(st, "overview");
   addFrontOutcomes(st, outcomes, facts);
+  addPlannerOutcomes(st, outcomes);
   writeFileAtomically(st.root / "report.md", runReport(facts, outcomes));
 
   RunSummary summary;
@@ -88,6 +89,8 @@ RunSummary writeRunRecord(const RunState& st, Clock::time_point start) {
          {"sweep", stageJson(st.root, job.options.output, job.key, job.cached, job.seconds)}});
     if (const json fronts = frontStageJson(st, *job.study); !fronts.is_null())
       studies.back()["fronts"] = fronts;
+    if (const json planners = plannerStageJson(st, *job.study); !planners.is_null())
+      studies.back()["planners"] = planners;
   }
   for (const CrowdJob& job : st.crowds) {
     const RoadmapJob& r = *job.roadmap;
@@ -104,6 +107,7 @@ RunSummary writeRunRecord(const RunState& st, Clock::time_point start) {
   for (const SweepJob& job : st.sweeps) count(job.cached);
   for (const CrowdJob& job : st.crowds) count(job.cached);
   countFrontStages(st, summary);
+  countPlannerStages(st, summary);
 
   json stages = json::object();
   for (const auto& [name, seconds] : st.stage_seconds) stages[name] = seconds;

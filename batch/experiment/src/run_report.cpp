@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "privmap/experiment/front_report.hpp"
+#include "privmap/experiment/planner_report.hpp"
 #include "privmap/foundation/text_format.hpp"
 
 namespace privmap::batch {
@@ -308,6 +309,7 @@ std::string runReport(const RunFacts& facts, const std::vector<StudyOutcome>& st
          << " | " << num(mean(e, "length")) << " | " << num(ratioMean(e)) << " | "
          << e["solved"].get<std::size_t>() << "/" << e["queries"].get<std::size_t>() << " |\n";
     frontSection(md, s);
+    plannerSection(md, s);
   }
   return md.str();
 }

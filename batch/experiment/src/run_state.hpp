@@ -13,6 +13,7 @@
 #include "privmap/experiment/run_command.hpp"
 #include "privmap/foundation/stopwatch.hpp"
 #include "run_fronts.hpp"
+#include "run_planners.hpp"
 #include "run_jobs.hpp"
 
 namespace privmap::batch::run {
@@ -37,6 +38,7 @@ struct RunState {
   std::vector<SweepJob> sweeps;
   std::vector<CrowdJob> crowds;
   std::vector<FrontJob> fronts;
+  std::vector<PlannerJob> planners;
   std::vector<FigureJob> figures;  ///< queued by the stages, drawn by the figure stage
   bool plotting = false;
   std::vector<std::pair<std::string, double>> stage_seconds;  ///< stage name, seconds

@@ -33,6 +33,19 @@
 //                                      # 1.2, 1.4]}: also the full front and the length budgets
 //                                      # (each > 1; these by default); false: none. Not
 //                                      # for crowd studies (the defaults' does not apply)
+//       planners:                      # optional (studies only, not crowd studies): OMPL's
+//                                      # planners on the study's first queries (docs/planners.md).
+//                                      # true: the defaults below; or a map of:
+//         agnostic: [RRTConnect, RRTstar, BITstar, PRM, LazyPRMstar, KPIECE1]
+//                                      # path-length objective (these by default)
+//         privacy: [RRTstar, BITstar, AITstar]  # PrivacyObjective at each weight (default)
+//         weights: [5, -5]             # |w| >= 1, no repeats (default)
+//         budget: 1.0                  # seconds per solve, > 0 (1)
+//         queries: 10                  # the study's first ones, 1 to the study's (10 or fewer)
+//         runs: 1                      # runs per planner, objective and query (1)
+//         seed: 1                      # OMPL's random numbers (1); solves are time-budgeted,
+//                                      # so paths are not bit-reproducible
+//         simplify: true               # SimpleSetup's path simplification (true)
 //       crowd:                         # optional: makes this a crowd study (below)
 //         sizes: [1, 2, 4, 8, 16, 32]  # required: people per crowd, each >= 1, no repeats
 //         seeds: 3                     # n >= 1: seeds 1..n; or a list [4, 7], each >= 0, no
@@ -65,6 +78,7 @@
 #include "privmap/fronts/length_budgets.hpp"
 #include "privmap/kernels/visibility.hpp"
 #include "privmap/labels/privacy_cost.hpp"
+#include "privmap/planners/planner_study_settings.hpp"
 #include "privmap/scenes/scene.hpp"
 
 namespace privmap::batch {
@@ -113,6 +127,8 @@ struct Study {
   /// held true: every crowd is labelled with occlusion on and off.
   std::optional<StudyCrowd> crowd;
   std::optional<StudyFronts> fronts;  ///< set when the study asks for trade-off fronts
+  /// Set when the study asks for a planner study (its `threads` unset: the run's).
+  std::optional<PlannerStudySettings> planners;
   std::size_t line = 0;               ///< 1-based line of the study in the file, for messages
 };
 

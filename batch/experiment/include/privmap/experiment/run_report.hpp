@@ -22,6 +22,9 @@ struct StudyOutcome {
   nlohmann::json fronts;      ///< its fronts' summary.json; null without fronts
   std::string fronts_folder;  ///< relative to the report
   std::string fronts_figure;  ///< relative to the report; empty when none was drawn
+  nlohmann::json planners;      ///< its planner study's summary.json; null without one
+  std::string planners_folder;  ///< relative to the report
+  std::string planners_figure;  ///< relative to the report; empty when none was drawn
 };
 
 /// One claim of the paper checked on one study.
