@@ -17,11 +17,8 @@ std::vector<std::string> readPlanners(const YamlNode& node) {
   std::vector<std::string> names;
   for (const YamlNode& item : node.items()) {
     const std::string name = item.asString();
-    if (!isKnownPlanner(name)) {
-      std::string known;
-      for (const std::string& k : knownPlannerNames()) known += (known.empty() ? "" : ", ") + k;
-      item.fail("unknown planner '" + name + "' (known: " + known + ")");
-    }
+    if (!isKnownPlanner(name))
+      item.fail("unknown planner '" + name + "' (known: " + knownPlannerList() + ")");
     if (std::find(names.begin(), names.end(), name) != names.end())
       item.fail("planner '" + name + "' is listed twice");
     names.push_back(name);

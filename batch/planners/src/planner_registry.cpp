@@ -22,10 +22,25 @@ namespace {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
+/// OMPL's planner P without its progress properties. ompl::tools::Benchmark reads a planner's
+/// progress properties from a second thread while the planner solves, whenever it has any, and
+/// BIT*'s (its vertex and sample counts) walk the nearest-neighbour structures the solve is
+/// pruning at that moment: OMPL 1.5.2 crashed within minutes of 2 s solves. Without properties
+/// Benchmark starts no such thread; the logs then hold no progress data, which is optional in
+/// OMPL's log format.
+template <class P>
+class WithoutProgressProperties : public P {
+ public:
+  explicit WithoutProgressProperties(const ob::SpaceInformationPtr& si) : P(si) {
+    this->plannerProgressProperties_.clear();
+  }
+};
+
 template <class P>
 ob::PlannerAllocator allocate() {
-  return
-      [](const ob::SpaceInformationPtr& si) -> ob::PlannerPtr { return std::make_shared<P>(si); };
+  return [](const ob::SpaceInformationPtr& si) -> ob::PlannerPtr {
+    return std::make_shared<WithoutProgressProperties<P>>(si);
+  };
 }
 
 const std::vector<std::pair<std::string, ob::PlannerAllocator>>& registry() {
@@ -58,11 +73,16 @@ bool isKnownPlanner(std::string_view name) noexcept {
   return std::find(names.begin(), names.end(), name) != names.end();
 }
 
-void requireKnownPlanner(std::string_view name, const std::string& field) {
-  if (isKnownPlanner(name)) return;
+std::string knownPlannerList() {
   std::string known;
   for (const std::string& n : knownPlannerNames()) known += (known.empty() ? "" : ", ") + n;
-  throw InputError(field + ": unknown planner '" + std::string(name) + "' (known: " + known + ")");
+  return known;
+}
+
+void requireKnownPlanner(std::string_view name, const std::string& field) {
+  if (isKnownPlanner(name)) return;
+  throw InputError(field + ": unknown planner '" + std::string(name) + "' (known: " +
+                   knownPlannerList() + ")");
 }
 
 ob::PlannerAllocator plannerAllocator(std::string_view name, const std::string& field) {

@@ -16,6 +16,9 @@ namespace privmap::batch {
 /// The known names, in the order errors list them.
 const std::vector<std::string>& knownPlannerNames();
 
+/// "RRTConnect, RRTstar, …": the known names for messages.
+std::string knownPlannerList();
+
 /// Whether `name` is a known planner (case-sensitive).
 bool isKnownPlanner(std::string_view name) noexcept;
 
@@ -24,7 +27,8 @@ bool isKnownPlanner(std::string_view name) noexcept;
 void requireKnownPlanner(std::string_view name, const std::string& field);
 
 /// The allocator of the named planner (OMPL's defaults; a planner's own name is its class
-/// name). Throws as requireKnownPlanner for an unknown name.
+/// name). The planner has no progress properties: ompl::tools::Benchmark would read them from
+/// a second thread during the solve, which BIT*'s cannot bear. Throws as requireKnownPlanner for an unknown name.
 ompl::base::PlannerAllocator plannerAllocator(std::string_view name, const std::string& field);
 
 }  // namespace privmap::batch
