@@ -7,7 +7,7 @@
 #
 #   privmap run experiments/planners.yaml         # out/planners/: report.md, figures/, studies/
 #
-# About 9 minutes on 2 cores (240 solves of 2 s, one after another, and two roadmaps). The
+# About 13 minutes on 2 cores (360 solves of 2 s, one after another, and two roadmaps). The
 # paths depend on how far each planner gets in its budget, so they are not bit-reproducible.
 
 name: planners
@@ -39,3 +39,14 @@ studies:
       weights: [5, -5]
       budget: 2
       queries: 10
+  - name: manipulation_3_unsimplified   # the same, without SimpleSetup's path simplification:
+    title: "manipulation_3, paths as the planners return them"
+    scene: ../scenes/manipulation_3.yaml    # (it shortens by length whatever the objective)
+    group: arm_torso
+    planners:
+      agnostic: [RRTConnect, RRTstar, BITstar, PRM, LazyPRMstar, KPIECE1]
+      privacy: [RRTstar, BITstar, AITstar]
+      weights: [5, -5]
+      budget: 2
+      queries: 10
+      simplify: false

@@ -78,12 +78,12 @@ TEST(ExperimentPlanners, MiniatureRunWritesThePlannerStudyCachesItAndReportsIt) 
   dir.write("tiny.yaml", test::readAll(test::testData() / "tiny_scene.yaml"));
   fs::copy(test::testData() / "two_link.yaml", dir / "two_link.yaml");
   fs::copy(test::testData() / "two_link.urdf", dir / "two_link.urdf");
-  const auto file = dir.write(
-      "mini.yaml",
-      "name: mini\ndefaults:\n  queries: 4\n  roadmap: {vertices: 60}\nstudies:\n"
-      "  - name: arm\n    scene: tiny.yaml\n    group: arm\n    weights: [1, -2]\n"
-      "    planners: {agnostic: [RRTConnect, PRM], privacy: [RRTstar], weights: [5, -5], "
-      "budget: 0.05, queries: 2}\n");
+  const auto file =
+      dir.write("mini.yaml",
+                "name: mini\ndefaults:\n  queries: 4\n  roadmap: {vertices: 60}\nstudies:\n"
+                "  - name: arm\n    scene: tiny.yaml\n    group: arm\n    weights: [1, -2]\n"
+                "    planners: {agnostic: [RRTConnect, PRM], privacy: [RRTstar], weights: [5, -5], "
+                "budget: 0.05, queries: 2}\n");
   RunOptions o;
   o.experiment = file;
   o.output = dir / "out";
@@ -91,8 +91,7 @@ TEST(ExperimentPlanners, MiniatureRunWritesThePlannerStudyCachesItAndReportsIt) 
   std::ostringstream out, log;
   const RunSummary first = runExperiment(o, out, log);
   EXPECT_EQ(first.stages_run, 4u) << log.str();  // roadmap, labels, sweep, planners
-  EXPECT_NE(log.str().find("[planners] arm: 8 solves (2 queries"), std::string::npos)
-      << log.str();
+  EXPECT_NE(log.str().find("[planners] arm: 8 solves (2 queries"), std::string::npos) << log.str();
   const fs::path planners = o.output / "studies/arm.planners";
   for (const char* f : {"runs.csv", "summary.json", "manifest.json", "logs/length_q0.log",
                         "logs/privacy_w-5_q1.log"})
@@ -101,7 +100,7 @@ TEST(ExperimentPlanners, MiniatureRunWritesThePlannerStudyCachesItAndReportsIt) 
   EXPECT_EQ(runs.rows.size(), 8u);  // 2 queries x (2 planners + 1 planner x 2 weights)
   const std::string report = test::readAll(o.output / "report.md");
   for (const char* f : {"### OMPL planners", "| RRTConnect | path length |",
-                        "| RRTstar | privacy, w = -5 |", "By accident: the path-length planners"})
+                        "| RRTstar | privacy, w = -5 |", "By accident, the path-length planners: "})
     EXPECT_NE(report.find(f), std::string::npos) << f << " not in\n" << report;
   if (o.plots) EXPECT_TRUE(fs::exists(o.output / "figures/arm.planners.png")) << log.str();
   const json run = json::parse(test::readAll(o.output / "run.json"));

@@ -47,10 +47,12 @@ void plannerSection(std::ostream& md, const StudyOutcome& s) {
   const json& p = s.planners;
   const json& settings = p["settings"];
   md << "\n### OMPL planners\n\n";
-  if (!s.planners_figure.empty()) md << "![" << s.name << " planners](" << s.planners_figure << ")\n\n";
+  if (!s.planners_figure.empty())
+    md << "![" << s.name << " planners](" << s.planners_figure << ")\n\n";
   md << "OMPL's planners through `ompl::tools::Benchmark` on the study's first "
-     << p["queries"].get<std::size_t>() << " queries, " << num(settings["time_budget"].get<double>())
-     << " s per solve" << (settings["simplify"].get<bool>() ? ", paths simplified as SimpleSetup does" : "")
+     << p["queries"].get<std::size_t>() << " queries, "
+     << num(settings["time_budget"].get<double>()) << " s per solve"
+     << (settings["simplify"].get<bool>() ? ", paths simplified as SimpleSetup does" : "")
      << "; every path labelled densely (" << p["camera"].get<std::string>()
      << ", and the exact cone). Length ratio: over the roadmap's shortest path for the query; "
         "front gap: the path's violation minus the least the roadmap's hull reaches at no greater "
@@ -65,21 +67,26 @@ void plannerSection(std::ostream& md, const StudyOutcome& s) {
        << num(mean(g, "violation_fraction")) << " | " << num(mean(g, "violation_fraction_cone"))
        << " | " << num(mean(g, "length_ratio")) << " | " << num(mean(g, "front_gap")) << " |\n";
   const json& groups = p["planners"];
-  md << "\nBy accident: the path-length planners' paths are seen along "
-     << num(pooled(groups, "violation_fraction", 0)) << " of their length on average, "
-     << num(pooled(groups, "front_gap", 0))
-     << " more seen length than a roadmap path no longer than them needs (front gap), at "
-     << num(pooled(groups, "length_ratio", 0)) << " × the roadmap's shortest length.";
-  if (std::isfinite(pooled(groups, "front_gap", 1)))
-    md << " With the privacy objective at a preserving weight they come within "
-       << num(pooled(groups, "front_gap", 1)) << " seen length of the roadmap's front (violation "
-       << num(pooled(groups, "violation_fraction", 1)) << ", length ratio "
-       << num(pooled(groups, "length_ratio", 1)) << ")";
+  const auto line = [&](int sign) {
+    return "violation fraction " + num(pooled(groups, "violation_fraction", sign)) +
+           ", length ratio " + num(pooled(groups, "length_ratio", sign)) + ", front gap " +
+           num(pooled(groups, "front_gap", sign));
+  };
+  md << "\nBy accident, the path-length planners: " << line(0) << ".";
+  if (std::isfinite(pooled(groups, "violation_fraction", 1)))
+    md << " With the privacy objective at a preserving weight: " << line(1) << ".";
   if (std::isfinite(pooled(groups, "violation_fraction", -1)))
-    md << "; at a violating weight they are seen along "
-       << num(pooled(groups, "violation_fraction", -1)) << " of their length (length ratio "
-       << num(pooled(groups, "length_ratio", -1)) << ")";
-  md << ".\n";
+    md << " At a violating weight: " << line(-1) << ".";
+  md << " (Means over the solved runs; a negative front gap is less seen length than any roadmap "
+        "path no longer than the planner's.)";
+  if (s.summary.contains("weights") && !s.summary["weights"].empty()) {
+    md << " The roadmap itself, over the sweep's " << s.summary["weights"][0]["queries"].dump()
+       << " queries, mean violation fraction:";
+    for (const json& e : s.summary["weights"])
+      md << " " << num(mean(e, "violation_fraction"))
+         << " at w = " << num(e["weight"].get<double>()) << ";";
+  }
+  md << "\n";
 }
 
 }  // namespace privmap::batch

@@ -99,8 +99,7 @@ void addPlannerOutcomes(const RunState& st, std::vector<StudyOutcome>& outcomes)
   for (const PlannerJob& job : st.planners)
     for (StudyOutcome& o : outcomes)
       if (o.name == job.study->name) {
-        const json j =
-            json::parse(readFileOr(job.folder / "summary.json", "null"), nullptr, false);
+        const json j = json::parse(readFileOr(job.folder / "summary.json", "null"), nullptr, false);
         o.planners = j.is_discarded() ? json() : j;
         o.planners_folder = "studies/" + plannersName(*job.study);
         if (const std::string f = figureOf(st, plannersName(*job.study)); !f.empty())
@@ -110,7 +109,8 @@ void addPlannerOutcomes(const RunState& st, std::vector<StudyOutcome>& outcomes)
 
 json plannerStageJson(const RunState& st, const Study& study) {
   for (const PlannerJob& job : st.planners)
-    if (job.study == &study) return stageJson(st.root, job.folder, job.key, job.cached, job.seconds);
+    if (job.study == &study)
+      return stageJson(st.root, job.folder, job.key, job.cached, job.seconds);
   return nullptr;
 }
 

@@ -13,8 +13,8 @@
 #include "privmap/experiment/run_command.hpp"
 #include "privmap/foundation/stopwatch.hpp"
 #include "run_fronts.hpp"
-#include "run_planners.hpp"
 #include "run_jobs.hpp"
+#include "run_planners.hpp"
 
 namespace privmap::batch::run {
 

@@ -52,8 +52,8 @@ std::optional<PlannerStudySettings> readStudyPlanners(const YamlNode& node, cons
     if (!node.asBool()) return std::nullopt;
     return s;
   }
-  node.allowOnly({"agnostic", "privacy", "weights", "budget", "queries", "runs", "seed",
-                  "simplify"});
+  node.allowOnly(
+      {"agnostic", "privacy", "weights", "budget", "queries", "runs", "seed", "simplify"});
   if (const auto n = node.optional("agnostic")) s.agnostic_planners = readPlanners(*n);
   if (const auto n = node.optional("privacy")) s.privacy_planners = readPlanners(*n);
   if (s.agnostic_planners.empty() && s.privacy_planners.empty())

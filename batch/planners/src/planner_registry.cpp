@@ -81,8 +81,8 @@ std::string knownPlannerList() {
 
 void requireKnownPlanner(std::string_view name, const std::string& field) {
   if (isKnownPlanner(name)) return;
-  throw InputError(field + ": unknown planner '" + std::string(name) + "' (known: " +
-                   knownPlannerList() + ")");
+  throw InputError(field + ": unknown planner '" + std::string(name) +
+                   "' (known: " + knownPlannerList() + ")");
 }
 
 ob::PlannerAllocator plannerAllocator(std::string_view name, const std::string& field) {

@@ -129,7 +129,7 @@ struct Study {
   std::optional<StudyFronts> fronts;  ///< set when the study asks for trade-off fronts
   /// Set when the study asks for a planner study (its `threads` unset: the run's).
   std::optional<PlannerStudySettings> planners;
-  std::size_t line = 0;               ///< 1-based line of the study in the file, for messages
+  std::size_t line = 0;  ///< 1-based line of the study in the file, for messages
 };
 
 struct Experiment {

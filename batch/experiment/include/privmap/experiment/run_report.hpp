@@ -12,16 +12,16 @@ namespace privmap::batch {
 /// What the report needs of one finished study.
 struct StudyOutcome {
   std::string name, title;
-  std::string scene, group;   ///< scene file stem, planning group
-  std::string model;          ///< "analytic" or "rays 1024, occlusion on"
-  std::size_t regions = 0;    ///< privacy regions in the scene
-  nlohmann::json summary;     ///< the sweep's summary.json
-  std::string sweep_folder;   ///< relative to the report
-  std::string figure;         ///< relative to the report; empty when no figure was drawn
-  bool crowd = false;         ///< a crowd study: `summary` is its summary.json (crowd format)
-  nlohmann::json fronts;      ///< its fronts' summary.json; null without fronts
-  std::string fronts_folder;  ///< relative to the report
-  std::string fronts_figure;  ///< relative to the report; empty when none was drawn
+  std::string scene, group;     ///< scene file stem, planning group
+  std::string model;            ///< "analytic" or "rays 1024, occlusion on"
+  std::size_t regions = 0;      ///< privacy regions in the scene
+  nlohmann::json summary;       ///< the sweep's summary.json
+  std::string sweep_folder;     ///< relative to the report
+  std::string figure;           ///< relative to the report; empty when no figure was drawn
+  bool crowd = false;           ///< a crowd study: `summary` is its summary.json (crowd format)
+  nlohmann::json fronts;        ///< its fronts' summary.json; null without fronts
+  std::string fronts_folder;    ///< relative to the report
+  std::string fronts_figure;    ///< relative to the report; empty when none was drawn
   nlohmann::json planners;      ///< its planner study's summary.json; null without one
   std::string planners_folder;  ///< relative to the report
   std::string planners_figure;  ///< relative to the report; empty when none was drawn

@@ -28,7 +28,8 @@ void requireKnownPlanner(std::string_view name, const std::string& field);
 
 /// The allocator of the named planner (OMPL's defaults; a planner's own name is its class
 /// name). The planner has no progress properties: ompl::tools::Benchmark would read them from
-/// a second thread during the solve, which BIT*'s cannot bear. Throws as requireKnownPlanner for an unknown name.
+/// a second thread during the solve, which BIT*'s cannot bear. Throws as requireKnownPlanner for an
+/// unknown name.
 ompl::base::PlannerAllocator plannerAllocator(std::string_view name, const std::string& field);
 
 }  // namespace privmap::batch
