@@ -81,10 +81,14 @@ void plannerSection(std::ostream& md, const StudyOutcome& s) {
         "path no longer than the planner's.)";
   if (s.summary.contains("weights") && !s.summary["weights"].empty()) {
     md << " The roadmap itself, over the sweep's " << s.summary["weights"][0]["queries"].dump()
-       << " queries, mean violation fraction:";
-    for (const json& e : s.summary["weights"])
-      md << " " << num(mean(e, "violation_fraction"))
-         << " at w = " << num(e["weight"].get<double>()) << ";";
+       << " queries, mean violation fraction";
+    const char* separator = " ";
+    for (const json& e : s.summary["weights"]) {
+      md << separator << num(mean(e, "violation_fraction"))
+         << " at w = " << num(e["weight"].get<double>());
+      separator = ", ";
+    }
+    md << ".";
   }
   md << "\n";
 }

@@ -69,11 +69,11 @@ void runJob(PlannerJob& job, const SceneEntry& scene, StageContext& log) {
 void queueFigures(RunState& st) {
   for (const PlannerJob& job : st.planners) {
     Hasher h;
-    h.string("privmap run planners figure v1").hash(job.key).string(titleOf(*job.study));
+    h.string("privmap run planners figure v2").hash(job.key).string(titleOf(*job.study));
     st.figures.push_back({plannersName(*job.study),
                           "plot_planners.py",
-                          {(st.root / "studies" / plannersName(*job.study)).string(), "--title",
-                           titleOf(*job.study) + ": OMPL planners"},
+                          {(st.root / "studies" / plannersName(*job.study)).string(), "--labels",
+                           job.study->name, "--title", titleOf(*job.study) + ": OMPL planners"},
                           h.digest()});
   }
 }
