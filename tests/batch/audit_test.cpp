@@ -230,6 +230,8 @@ TEST(AuditCommand, WritesItsTablesWholeAndTheSameBytesOnAnyThreadCount) {
     const json j = json::parse(line);
     EXPECT_TRUE(j.contains("regions") && j["regions"].contains("alice"));
     EXPECT_TRUE(j["roadmap"]["solved"].get<bool>());
+    EXPECT_DOUBLE_EQ(j["unseen"].get<double>() + j["violation"].get<double>(),
+                     j["length"].get<double>());
     ++n;
   }
   EXPECT_EQ(n, 2u);
@@ -275,6 +277,8 @@ TEST(AuditCommand, BadInputIsOneLineAndWritesNothing) {
           {"nan.csv:3", "column 'shoulder'", "not a finite number"});
   refused(tinyAudit(t, {writeTrajectory(t.dir, "far.csv", "0.1,0.2\n9,0.3\n")}),
           {"far.csv:3", "column 'shoulder'", "bounds"});
+  refused(tinyAudit(t, {t.dir / "missing.csv"}),
+          {"missing.csv", "cannot read the trajectory file"});
   refused(tinyAudit(t, {writeTrajectory(t.dir, "one.csv", "0.1,0.2\n")}),
           {"one.csv", "at least 2 waypoints, found 1"});
   refused(tinyAudit(t, {writeTrajectory(t.dir, "back.csv", "0.1,0.2,1\n0.2,0.2,0.5\n",

@@ -112,6 +112,7 @@ json auditJson(const TrajectoryAudit& a, const std::vector<std::string>& regions
             {"invalid_motion", orNull(a.validity.invalid_motion)},
             {"length", l.length},
             {"violation", l.violation},
+            {"unseen", l.unseen},
             {"violation_fraction", l.violationFraction()},
             {"exposure", l.exposure},
             {"duration", orNull(l.duration)},

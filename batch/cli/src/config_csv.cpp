@@ -65,7 +65,9 @@ TimedConfigurations readTable(const std::filesystem::path& file, const roadmap::
                               const roadmap::PlanningGroup& group, bool allow_time) {
   const std::string name = file.string();
   std::ifstream in(file);
-  if (!in) throw InputError(name + ": cannot read the configuration file");
+  if (!in)
+    throw InputError(name + ": cannot read the " +
+                     (allow_time ? "trajectory file" : "configuration file"));
 
   std::string line;
   std::size_t line_no = 0;
