@@ -14,6 +14,7 @@ privmap_add_library(roadmap
   src/roadmap_builder.cpp
   src/roadmap_queries.cpp
   src/graph_search.cpp
+  src/bidirectional_search.cpp
 )
 # nanoflann (libnanoflann-dev) is header-only, in /usr/include.
 find_path(PRIVMAP_NANOFLANN_INCLUDE_DIR nanoflann.hpp REQUIRED)

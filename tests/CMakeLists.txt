@@ -98,6 +98,7 @@ privmap_test_suite(batch_tests
   batch/crowd_test.cpp
   batch/front_test.cpp
   batch/front_shipped_test.cpp
+  batch/sweep_shipped_test.cpp
   batch/front_command_test.cpp
   batch/audit_test.cpp
   batch/experiment_planners_test.cpp

@@ -6,6 +6,7 @@ privmap_add_library(bench PRIVATE_TARGET
   src/bench_visibility.cpp
   src/bench_label.cpp
   src/bench_sweep.cpp
+  src/bench_search.cpp
   src/bench_crowds.cpp
   src/bench_front.cpp
   src/label_setting_baseline.cpp

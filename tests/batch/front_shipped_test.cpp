@@ -1,5 +1,6 @@
 // Trade-off fronts on small roadmaps of the shipped scenes: at 200 random weights per query
-// the hull lookups cost what Dijkstra finds, and with the full front the hull is part of it.
+// the hull lookups cost what the sweep's search finds (Dijkstra's costs: sweep_shipped_test),
+// and with the full front the hull is part of it.
 // Skips while the Fetch assets are absent.
 
 #include <gtest/gtest.h>
@@ -8,40 +9,20 @@
 #include <random>
 
 #include "privmap/fronts/front_stage.hpp"
-#include "privmap/labels/label_stage.hpp"
-#include "privmap/roadmap/roadmap_builder.hpp"
-#include "privmap/scenes/scene_hash.hpp"
 #include "shipped_assets.hpp"
+#include "shipped_labelled.hpp"
 
 namespace privmap::batch {
 namespace {
 
 class ShippedFronts : public ::testing::TestWithParam<std::pair<const char*, const char*>> {};
 
-/// A roadmap of the scene as its file holds it (with its checksum), and its labels.
-struct Labelled {
-  roadmap::Roadmap roadmap;
-  LabelFile labels;
-};
-
-Labelled labelled(const scenes::LoadedScene& scene, const char* group, std::size_t vertices) {
-  roadmap::RoadmapSettings settings;
-  settings.vertices = vertices;
-  settings.threads = 2;
-  const auto built = roadmap::buildRoadmap(scene.checker(group), settings,
-                                           scenes::validityHash(scene.scene, group));
-  Labelled l{roadmap::parseRoadmap(roadmap::serializeRoadmap(built.info, built.graph), "r"), {}};
-  const LabelResult result = computeLabels(scene, l.roadmap, LabelSettings{});
-  l.labels = parseLabels(serializeLabels(result.info, result.labels), "l");
-  return l;
-}
-
 TEST_P(ShippedFronts, LookupsCostWhatDijkstraFindsAtRandomWeights) {
   if (!test::fetchAssetsPresent())
     GTEST_SKIP() << "Fetch URDF, allowed collisions or human mesh not generated yet";
   const auto [file, group] = GetParam();
   const scenes::LoadedScene scene = scenes::LoadedScene::load(scenes::dataDirectory() / file);
-  const Labelled l = labelled(scene, group, 300);
+  const test::LabelledRoadmap l = test::labelledRoadmap(scene, group, 300);
   FrontSettings settings;
   settings.queries = 12;
   settings.full = true;

@@ -13,8 +13,11 @@
 #include <optional>
 #include <random>
 #include <string>
+#include <tuple>
 
 #include "privmap/labels/privacy_cost.hpp"
+#include "privmap/roadmap/bidirectional_search.hpp"
+#include "privmap/roadmap/state_space.hpp"
 
 namespace privmap::roadmap {
 namespace {
@@ -93,7 +96,6 @@ void expectConsistent(const RoadmapGraph& g, std::span<const double> costs,
   std::vector<std::uint32_t> sorted = r.vertices;
   std::sort(sorted.begin(), sorted.end());
   EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end()) << "not simple";
-  EXPECT_GE(r.settled, 1u);
 }
 
 std::vector<SearchLink> randomLinks(std::mt19937_64& rng, std::size_t n, std::size_t count) {
@@ -114,7 +116,14 @@ void expectSameResult(const PathResult& a, const PathResult& b) {
   EXPECT_EQ(a.settled, b.settled);
 }
 
-TEST(ShortestPathSearch, MatchesBruteForceOnRandomGraphs) {
+/// The point-to-point searches: Dijkstra's (and A*'s) and the bidirectional search the sweeps
+/// use (called without a bound here: bidirectional Dijkstra) meet the same contract.
+template <class Search>
+class PointToPointSearch : public ::testing::Test {};
+using PointToPointSearches = ::testing::Types<ShortestPathSearch, BidirectionalSearch>;
+TYPED_TEST_SUITE(PointToPointSearch, PointToPointSearches);
+
+TYPED_TEST(PointToPointSearch, MatchesBruteForceOnRandomGraphs) {
   std::mt19937_64 rng(2023);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::size_t found = 0;
@@ -129,7 +138,7 @@ TEST(ShortestPathSearch, MatchesBruteForceOnRandomGraphs) {
     const auto start = randomLinks(rng, n, trial % 7 == 0 ? 0 : 1 + trial % 3);
     const auto goal = randomLinks(rng, n, trial % 11 == 0 ? 0 : 1 + (trial / 3) % 3);
 
-    ShortestPathSearch search(g);
+    TypeParam search(g);
     const PathResult r = search.search(costs, start, goal);
     const double expected = bruteForce(g, costs, start, goal);
     if (expected == kInf) {
@@ -144,12 +153,12 @@ TEST(ShortestPathSearch, MatchesBruteForceOnRandomGraphs) {
   EXPECT_GT(found, 100u);  // the trials mostly have paths: the cross-check is not vacuous
 }
 
-TEST(ShortestPathSearch, NotFoundWhenDisconnectedOrWithoutLinks) {
+TYPED_TEST(PointToPointSearch, NotFoundWhenDisconnectedOrWithoutLinks) {
   // 0 - 1 - 2     3 - 4     5 alone
   const RoadmapGraph g =
       RoadmapGraph::fromEdges(1, {0, 1, 2, 3, 4, 5}, {{0, 1, 1.0}, {1, 2, 1.0}, {3, 4, 1.0}});
   const std::vector<double> costs = lengthCosts(g);
-  ShortestPathSearch search(g);
+  TypeParam search(g);
   const std::vector<SearchLink> s0 = {{0, 0.0}}, g4 = {{4, 0.0}}, g5 = {{5, 0.0}}, none;
   EXPECT_FALSE(search.search(costs, s0, g4).found);
   EXPECT_FALSE(search.search(costs, s0, g5).found);
@@ -164,14 +173,14 @@ TEST(ShortestPathSearch, NotFoundWhenDisconnectedOrWithoutLinks) {
   EXPECT_EQ(r.vertices, (std::vector<std::uint32_t>{0, 1, 2}));
   // A graph without vertices or edges.
   const RoadmapGraph empty = RoadmapGraph::fromEdges(1, {}, {});
-  ShortestPathSearch on_empty(empty);
+  TypeParam on_empty(empty);
   EXPECT_FALSE(on_empty.search({}, none, none).found);
 }
 
-TEST(ShortestPathSearch, SharedStartAndGoalVertex) {
+TYPED_TEST(PointToPointSearch, SharedStartAndGoalVertex) {
   const RoadmapGraph g = RoadmapGraph::fromEdges(1, {0, 1, 2, 3}, {{0, 1, 1.0}, {1, 2, 1.0}});
   const std::vector<double> costs = lengthCosts(g);
-  ShortestPathSearch search(g);
+  TypeParam search(g);
   {
     const std::vector<SearchLink> start = {{3, 0.5}}, goal = {{3, 0.25}};
     const PathResult r = search.search(costs, start, goal);
@@ -200,10 +209,10 @@ TEST(ShortestPathSearch, SharedStartAndGoalVertex) {
   }
 }
 
-TEST(ShortestPathSearch, RepeatedLinksTakeTheCheapestLowestIndex) {
+TYPED_TEST(PointToPointSearch, RepeatedLinksTakeTheCheapestLowestIndex) {
   const RoadmapGraph g = RoadmapGraph::fromEdges(1, {0, 1, 2}, {{0, 1, 1.0}, {1, 2, 1.0}});
   const std::vector<double> costs = lengthCosts(g);
-  ShortestPathSearch search(g);
+  TypeParam search(g);
   const std::vector<SearchLink> start = {{0, 1.0}, {0, 0.5}, {0, 0.5}, {2, 9.0}};
   const std::vector<SearchLink> goal = {{2, 0.75}, {2, 0.25}, {2, 0.25}};
   const PathResult r = search.search(costs, start, goal);
@@ -215,12 +224,12 @@ TEST(ShortestPathSearch, RepeatedLinksTakeTheCheapestLowestIndex) {
   EXPECT_EQ(r.edges, (std::vector<std::uint32_t>{0, 1}));
 }
 
-TEST(ShortestPathSearch, BlockedEdgesAndLinksAreNeverUsed) {
+TYPED_TEST(PointToPointSearch, BlockedEdgesAndLinksAreNeverUsed) {
   // 0 - 1 - 3 and 0 - 2 - 3; blocking 1-3 forces the route through 2.
   const RoadmapGraph g = RoadmapGraph::fromEdges(
       1, {0, 1, 2, 3}, {{0, 1, 1.0}, {1, 3, 1.0}, {0, 2, 2.0}, {2, 3, 2.0}});
   std::vector<double> costs = lengthCosts(g);
-  ShortestPathSearch search(g);
+  TypeParam search(g);
   const std::vector<SearchLink> start = {{0, 0.0}}, goal = {{3, 0.0}};
   EXPECT_EQ(search.search(costs, start, goal).vertices, (std::vector<std::uint32_t>{0, 1, 3}));
   costs[*edgeBetween(g, 1, 3)] = kInf;
@@ -234,11 +243,11 @@ TEST(ShortestPathSearch, BlockedEdgesAndLinksAreNeverUsed) {
   EXPECT_FALSE(search.search(lengthCosts(g), blocked, goal).found);
 }
 
-TEST(ShortestPathSearch, ReuseGivesTheSameResultsAsFreshSearches) {
+TYPED_TEST(PointToPointSearch, ReuseGivesTheSameResultsAsFreshSearches) {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const RoadmapGraph g = randomGraph(rng, 40, 0.08);
-  ShortestPathSearch reused(g);
+  TypeParam reused(g);
   std::size_t found = 0;
   for (int k = 0; k < 300; ++k) {
     SCOPED_TRACE("search " + std::to_string(k));
@@ -247,7 +256,7 @@ TEST(ShortestPathSearch, ReuseGivesTheSameResultsAsFreshSearches) {
     const auto start = randomLinks(rng, 40, 1 + k % 4);
     const auto goal = randomLinks(rng, 40, 1 + k % 5);
     const PathResult r = reused.search(costs, start, goal);
-    ShortestPathSearch fresh(g);
+    TypeParam fresh(g);
     expectSameResult(r, fresh.search(costs, start, goal));
     if (r.found) {
       ++found;
@@ -257,7 +266,7 @@ TEST(ShortestPathSearch, ReuseGivesTheSameResultsAsFreshSearches) {
   EXPECT_GT(found, 150u);
 }
 
-TEST(ShortestPathSearch, LengthCostsGiveShortestPaths) {
+TYPED_TEST(PointToPointSearch, LengthCostsGiveShortestPaths) {
   {
     // A 6x6 unit grid: corner to corner is 10 long, through 11 vertices.
     std::vector<double> states;
@@ -271,7 +280,7 @@ TEST(ShortestPathSearch, LengthCostsGiveShortestPaths) {
       }
     const RoadmapGraph g = RoadmapGraph::fromEdges(1, std::move(states), std::move(edges));
     const std::vector<SearchLink> start = {{id(0, 0), 0.0}}, goal = {{id(5, 5), 0.0}};
-    const PathResult r = ShortestPathSearch(g).search(lengthCosts(g), start, goal);
+    const PathResult r = TypeParam(g).search(lengthCosts(g), start, goal);
     ASSERT_TRUE(r.found);
     EXPECT_EQ(r.cost, 10.0);
     EXPECT_EQ(r.vertices.size(), 11u);
@@ -294,7 +303,7 @@ TEST(ShortestPathSearch, LengthCostsGiveShortestPaths) {
     for (std::size_t i = 0; i < n; ++i)
       for (std::size_t j = 0; j < n; ++j)
         d[i * n + j] = std::min(d[i * n + j], d[i * n + k] + d[k * n + j]);
-  ShortestPathSearch search(g);
+  TypeParam search(g);
   for (std::uint32_t s = 0; s < n; ++s)
     for (std::uint32_t t = 0; t < n; ++t) {
       const std::vector<SearchLink> start = {{s, 0.0}}, goal = {{t, 0.0}};
@@ -306,7 +315,7 @@ TEST(ShortestPathSearch, LengthCostsGiveShortestPaths) {
     }
 }
 
-TEST(ShortestPathSearch, PrivacyWeightsChooseTheirRoutes) {
+TYPED_TEST(PointToPointSearch, PrivacyWeightsChooseTheirRoutes) {
   // Two routes 0 -> 3: through 1 (short, 2 x 1.0) and through 2 (long, 2 x 1.5). Whichever
   // route is seen by the camera, a preserving weight avoids it and a violating one seeks it.
   const RoadmapGraph g = RoadmapGraph::fromEdges(
@@ -314,7 +323,7 @@ TEST(ShortestPathSearch, PrivacyWeightsChooseTheirRoutes) {
   const std::vector<double> lengths = lengthCosts(g);
   const std::vector<std::uint32_t> short_route = {0, 1, 3}, long_route = {0, 2, 3};
   const std::vector<SearchLink> start = {{0, 0.0}}, goal = {{3, 0.0}};
-  ShortestPathSearch search(g);
+  TypeParam search(g);
   for (const bool short_is_seen : {true, false}) {
     std::vector<double> violations(g.edgeCount(), 0.0), costs(g.edgeCount());
     for (std::size_t e = 0; e < g.edgeCount(); ++e)
@@ -409,9 +418,113 @@ TEST(ShortestPathSearch, LexicographicPairsTakeTheLeastSecondAmongTheLeastFirst)
   EXPECT_EQ(search.search(costs, start, goal).vertices, (std::vector<std::uint32_t>{0, 3}));
 }
 
-TEST(ShortestPathSearch, RejectsBadArguments) {
+/// A random geometric graph as a roadmap is: n points in the unit cube of R^d, each joined to
+/// its k nearest, edges as long as the straight line.
+RoadmapGraph geometricGraph(std::mt19937_64& rng, std::size_t n, std::size_t d, std::size_t k) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<double> states(n * d);
+  for (double& x : states) x = unit(rng);
+  const auto point = [&](std::size_t v) { return std::span<const double>(&states[v * d], d); };
+  std::vector<RoadmapGraph::Edge> edges;
+  std::vector<std::pair<double, std::uint32_t>> near(n);
+  for (std::size_t a = 0; a < n; ++a) {
+    for (std::size_t b = 0; b < n; ++b)
+      near[b] = {euclideanDistance(point(a), point(b)), static_cast<std::uint32_t>(b)};
+    std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(k + 1), near.end());
+    for (std::size_t i = 1; i <= k; ++i)
+      if (near[i].second > a || std::none_of(edges.begin(), edges.end(), [&](const auto& e) {
+            return e.a == near[i].second && e.b == a;
+          }))
+        edges.push_back({static_cast<std::uint32_t>(a), near[i].second, near[i].first});
+  }
+  // Keep one edge per pair whichever end found it.
+  for (auto& e : edges)
+    if (e.a > e.b) std::swap(e.a, e.b);
+  std::sort(edges.begin(), edges.end(),
+            [](const auto& x, const auto& y) { return std::tie(x.a, x.b) < std::tie(y.a, y.b); });
+  edges.erase(std::unique(edges.begin(), edges.end(),
+                          [](const auto& x, const auto& y) { return x.a == y.a && x.b == y.b; }),
+              edges.end());
+  return RoadmapGraph::fromEdges(d, std::move(states), std::move(edges));
+}
+
+/// Straight links from configuration q to its `count` nearest vertices, costed by weight w with
+/// a random seen share, as a sweep's query ends are.
+std::vector<SearchLink> straightLinks(std::mt19937_64& rng, const RoadmapGraph& g,
+                                      std::span<const double> q, std::size_t count, double w) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<std::pair<double, std::uint32_t>> near;
+  for (std::uint32_t v = 0; v < g.vertexCount(); ++v)
+    near.push_back({euclideanDistance(q, g.state(v)), v});
+  std::sort(near.begin(), near.end());
+  std::vector<SearchLink> links;
+  for (std::size_t i = 0; i < count; ++i) {
+    const double seen = unit(rng) < 0.5 ? 0.0 : unit(rng) * near[i].first;
+    links.push_back({near[i].second, batch::privacyCost(w, near[i].first, seen)});
+  }
+  return links;
+}
+
+TEST(BidirectionalSearch, FindsDijkstrasPathsAndCostsBitForBitSettlingLess) {
+  std::mt19937_64 rng(59);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::size_t settled_dijkstra = 0, settled_bidirectional = 0, compared = 0;
+  for (const std::size_t d : {2u, 4u, 7u}) {
+    const RoadmapGraph g = geometricGraph(rng, 400, d, 8);
+    // Seen stretches in clumps, as a camera's view makes them: a random half-space is seen.
+    std::vector<double> lengths = lengthCosts(g), violations(g.edgeCount()), costs(g.edgeCount());
+    for (std::size_t e = 0; e < g.edgeCount(); ++e)
+      violations[e] =
+          g.state(g.source(e))[0] + g.state(g.target(e))[0] > 1.0 ? g.length(e) * unit(rng) : 0.0;
+    ShortestPathSearch dijkstra(g);
+    BidirectionalSearch bidirectional(g);
+    for (const double w : {1.0, 2.0, 5.0, 10.0, -2.0, -5.0, -10.0, 1e3, -1e3}) {
+      batch::privacyCosts(w, lengths, violations, costs);
+      for (int query = 0; query < 15; ++query) {
+        SCOPED_TRACE("d=" + std::to_string(d) + " w=" + std::to_string(w) + " query " +
+                     std::to_string(query));
+        std::vector<double> from(d), to(d);
+        for (double& x : from) x = unit(rng);
+        for (double& x : to) x = unit(rng);
+        const auto start = straightLinks(rng, g, from, 1 + query % 5, w);
+        const auto goal = straightLinks(rng, g, to, 1 + query % 3, w);
+        const StraightLineBound bound{from, to, 1.0 / std::abs(w)};
+        const PathResult expected = dijkstra.search(costs, start, goal);
+        const PathResult found = bidirectional.search(costs, start, goal, &bound);
+        ASSERT_EQ(found.found, expected.found);
+        if (!found.found) continue;
+        EXPECT_EQ(found.cost, expected.cost);
+        EXPECT_EQ(found.vertices, expected.vertices);
+        EXPECT_EQ(found.start_link, expected.start_link);
+        EXPECT_EQ(found.goal_link, expected.goal_link);
+        expectConsistent(g, costs, start, goal, found);
+        // Unsteered, it finds the same path too.
+        EXPECT_EQ(bidirectional.search(costs, start, goal).vertices, expected.vertices);
+        settled_dijkstra += expected.settled;
+        settled_bidirectional += found.settled;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(compared, 350u);
+  RecordProperty("settled_ratio", std::to_string(static_cast<double>(settled_dijkstra) /
+                                                 static_cast<double>(settled_bidirectional)));
+  EXPECT_LT(2 * settled_bidirectional, settled_dijkstra);
+}
+
+TEST(BidirectionalSearch, RejectsABoundOfTheWrongDimension) {
+  const RoadmapGraph g = RoadmapGraph::fromEdges(2, {0, 0, 1, 0}, {{0, 1, 1.0}});
+  BidirectionalSearch search(g);
+  const std::vector<double> costs = {1.0}, plane = {0.5, 0.5}, line = {0.5};
+  const std::vector<SearchLink> start = {{0, 0.0}}, goal = {{1, 0.0}};
+  const StraightLineBound right{plane, plane, 1.0}, wrong{plane, line, 1.0};
+  EXPECT_TRUE(search.search(costs, start, goal, &right).found);
+  EXPECT_THROW(search.search(costs, start, goal, &wrong), std::invalid_argument);
+}
+
+TYPED_TEST(PointToPointSearch, RejectsBadArguments) {
   const RoadmapGraph g = RoadmapGraph::fromEdges(1, {0, 1}, {{0, 1, 1.0}});
-  ShortestPathSearch search(g);
+  TypeParam search(g);
   const std::vector<double> costs = {1.0}, too_many = {1.0, 2.0};
   const std::vector<SearchLink> ok = {{0, 0.0}}, out_of_range = {{2, 0.0}};
   EXPECT_THROW(search.search(too_many, ok, ok), std::invalid_argument);

@@ -13,6 +13,7 @@
 #include "privmap/bench/bench_front.hpp"
 #include "privmap/bench/bench_label.hpp"
 #include "privmap/bench/bench_roadmap.hpp"
+#include "privmap/bench/bench_search.hpp"
 #include "privmap/bench/bench_sweep.hpp"
 #include "privmap/bench/bench_visibility.hpp"
 #include "privmap/foundation/stopwatch.hpp"
@@ -147,6 +148,7 @@ constexpr Benchmark kBenchmarks[] = {{"fk", benchFk},
                                      {"roadmap", benchRoadmapEntry},
                                      {"label", benchLabelEntry},
                                      {"sweep", benchSweepEntry},
+                                     {"search", benchSearch},
                                      {"crowds", benchCrowdsEntry},
                                      {"front", benchFrontEntry}};
 

@@ -16,6 +16,9 @@ void addBenchCommand(CLI::App& app) {
   bench->add_option("--threads", options->threads, "Threads for the parallel measurements")
       ->capture_default_str()
       ->check(CLI::Range(1, 1024));
+  bench->add_option("--vertices", options->vertices, "Roadmap sizes of the search benchmark")
+      ->delimiter(',')
+      ->check(CLI::Range(2, 10000000));
   bench->callback([name, options] { runBenchmarks(*name, *options, std::cout); });
 }
 

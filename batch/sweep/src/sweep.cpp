@@ -9,7 +9,7 @@
 
 #include "privmap/foundation/thread_arena.hpp"
 #include "privmap/labels/privacy_cost.hpp"
-#include "privmap/roadmap/graph_search.hpp"
+#include "privmap/roadmap/bidirectional_search.hpp"
 
 namespace privmap::batch {
 
@@ -48,20 +48,19 @@ void addConnection(PathRecord& r, const QueryConnection& c) {
 }
 
 /// One search and the metrics of its path.
-PathRecord answer(roadmap::ShortestPathSearch& search, const roadmap::RoadmapGraph& graph,
+PathRecord answer(roadmap::BidirectionalSearch& search, const roadmap::RoadmapGraph& graph,
                   const EdgeMeasures& edges, std::size_t regions, const SweepQuery& query,
                   double weight, std::span<const double> costs,
                   std::vector<roadmap::SearchLink>& start, std::vector<roadmap::SearchLink>& goal) {
-  start.clear();
-  goal.clear();
-  for (const auto& c : query.start.connections)
-    start.push_back(
-        {c.vertex, batch::privacyCost(weight, c.measures.length, c.measures.violation)});
-  for (const auto& c : query.goal.connections)
-    goal.push_back({c.vertex, batch::privacyCost(weight, c.measures.length, c.measures.violation)});
+  queryLinks(query, weight, start, goal);
 
+  // Steered by the straight-line bound: every weight's cost is at least L/|w|
+  // (privacy_cost.hpp). Ends given as bare links, without configurations, go unsteered.
+  const roadmap::StraightLineBound bound{query.start.q, query.goal.q, 1.0 / std::abs(weight)};
+  const bool steered =
+      query.start.q.size() == graph.dimension() && query.goal.q.size() == graph.dimension();
   const auto t0 = Clock::now();
-  roadmap::PathResult path = search.search(costs, start, goal);
+  roadmap::PathResult path = search.search(costs, start, goal, steered ? &bound : nullptr);
   PathRecord r;
   r.search_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   r.settled = path.settled;
@@ -78,6 +77,17 @@ PathRecord answer(roadmap::ShortestPathSearch& search, const roadmap::RoadmapGra
 }
 
 }  // namespace
+
+void queryLinks(const SweepQuery& query, double weight, std::vector<roadmap::SearchLink>& start,
+                std::vector<roadmap::SearchLink>& goal) {
+  const auto links = [weight](const QueryEnd& end, std::vector<roadmap::SearchLink>& out) {
+    out.clear();
+    for (const QueryConnection& c : end.connections)
+      out.push_back({c.vertex, privacyCost(weight, c.measures.length, c.measures.violation)});
+  };
+  links(query.start, start);
+  links(query.goal, goal);
+}
 
 void measureRecord(PathRecord& r, const roadmap::RoadmapGraph& graph, const EdgeMeasures& edges,
                    std::size_t regions, const SweepQuery& query) {
@@ -150,11 +160,11 @@ SweepResult runSweep(const roadmap::RoadmapGraph& graph, const EdgeMeasures& edg
   }
 
   struct Scratch {
-    roadmap::ShortestPathSearch search;
+    roadmap::BidirectionalSearch search;
     std::vector<roadmap::SearchLink> start, goal;
   };
   tbb::enumerable_thread_specific<Scratch> scratch([&] {
-    return Scratch{roadmap::ShortestPathSearch(graph), {}, {}};
+    return Scratch{roadmap::BidirectionalSearch(graph), {}, {}};
   });
   std::vector<PathRecord> all(queries.size() * passes.size());
   runWithThreads(threads, [&] {

@@ -13,6 +13,8 @@ namespace privmap::batch {
 struct BenchOptions {
   bool quick = false;       ///< shorter runs, for tests and smoke checks
   std::size_t threads = 2;  ///< the parallel measurement's thread count
+  /// Roadmap sizes, for the benchmarks that take them (search); empty: their defaults.
+  std::vector<std::size_t> vertices;
 };
 
 /// Names of the benchmarks, in the order `privmap bench` runs them.

@@ -1,6 +1,8 @@
 #pragma once
 // The weight sweep itself: for each privacy weight, edge costs from the cached labels only
-// (paper eq. 1 and 2) and a uniform cost search per query; no ray is traced per weight.
+// (paper eq. 1 and 2) and a search per query; no ray is traced per weight. The search is
+// bidirectional, steered by the straight-line bound L/|w| (roadmap/bidirectional_search.hpp):
+// the costs Dijkstra's search finds, bit for bit, and its paths but between exact ties.
 //
 // Work is parallel over (query, weight) pairs with TBB, one search workspace per thread; each
 // pair's answer depends only on its inputs, so results are the same for any thread count.
@@ -10,6 +12,7 @@
 #include <vector>
 
 #include "privmap/labels/edge_labels.hpp"
+#include "privmap/roadmap/graph_search.hpp"
 #include "privmap/roadmap/roadmap_graph.hpp"
 #include "privmap/sweep/sweep_queries.hpp"
 
@@ -67,6 +70,11 @@ void measureRecord(PathRecord& r, const roadmap::RoadmapGraph& graph, const Edge
 /// reports when it finds this path.
 double weightedPathCost(double weight, const PathRecord& path, const EdgeMeasures& edges,
                         const SweepQuery& query);
+
+/// The search links of a query's two ends at a weight: one per connection, costed by
+/// privacyCost as the sweep costs them (`start` and `goal` are overwritten).
+void queryLinks(const SweepQuery& query, double weight, std::vector<roadmap::SearchLink>& start,
+                std::vector<roadmap::SearchLink>& goal);
 
 /// Answers every query at every weight (weights must be valid: |w| >= 1). regions: the number
 /// of privacy regions. threads = 0: all cores. `blocked` (empty: none) marks edges no path may
