@@ -148,3 +148,11 @@ if(PRIVMAP_CLANG_FORMAT AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
   add_test(NAME format.clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format)
   set_tests_properties(format.clang_format PROPERTIES LABELS format)
 endif()
+
+# The figure scripts' own tests, on Debian's interpreter (scripts/setup installs matplotlib and
+# pandas for it).
+if(EXISTS /usr/bin/python3)
+  add_test(NAME scripts.plot_batch
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_batch_test.py)
+  set_tests_properties(scripts.plot_batch PROPERTIES LABELS scripts TIMEOUT 300)
+endif()

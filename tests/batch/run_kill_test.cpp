@@ -189,12 +189,12 @@ TEST(RunKill, PlotProcessesDieWithPrivmap) {
   if (!plottingAvailable()) GTEST_SKIP() << "no Python with matplotlib and pandas";
   test::TempDir dir;
   const fs::path experiment = writeExperiment(dir);
-  // Stand-in plot scripts that record their pid and hang, as a stuck plot would.
+  // A stand-in for the process that draws every figure: it records its pid and hangs, as a
+  // stuck plot would.
   const fs::path pid_file = dir / "plot.pid";
-  for (const char* script : {"plot_sweep.py", "plot_crowds.py"})
-    dir.write(std::string("scripts/") + script, "import os, time\nopen('" + pid_file.string() +
-                                                    "', 'w').write(str(os.getpid()))\n"
-                                                    "time.sleep(120)\n");
+  dir.write("scripts/plot_batch.py", "import os, time\nopen('" + pid_file.string() +
+                                         "', 'w').write(str(os.getpid()))\n"
+                                         "time.sleep(120)\n");
   ::setenv("PRIVMAP_SCRIPTS_DIR", (dir / "scripts").c_str(), 1);
   const pid_t run = start({"run", experiment.string(), "-o", (dir / "out").string()});
   ::unsetenv("PRIVMAP_SCRIPTS_DIR");

@@ -145,24 +145,66 @@ void runJob(CrowdJob& job, StageContext& log) {
            fixed(job.seconds, 1) + " s");
 }
 
-void runJob(FigureJob& f, const fs::path& figures, StageContext& log) {
-  const fs::path prefix = figures / f.name;
-  const fs::path stamp = figures / ("." + f.name + ".key");
-  if (fs::exists(prefix.string() + ".png") && fs::exists(prefix.string() + ".pdf") &&
-      readFileOr(stamp, "") == f.key.hex()) {
-    f.cached = f.drawn = true;
-    return;
+namespace {
+
+fs::path stampOf(const FigureJob& f, const fs::path& figures) {
+  return figures / ("." + f.name + ".key");
+}
+
+/// The figure's PNG and PDF exist and were drawn from the same inputs (its stamp holds the key).
+bool figureCached(const FigureJob& f, const fs::path& figures) {
+  const std::string prefix = (figures / f.name).string();
+  return fs::exists(prefix + ".png") && fs::exists(prefix + ".pdf") &&
+         readFileOr(stampOf(f, figures), "") == f.key.hex();
+}
+
+/// plot_batch.py's results, one {"status", "seconds"} per job; empty when it left none.
+json readBatchResults(const fs::path& file, std::size_t jobs) {
+  const json results = json::parse(readFileOr(file, ""), nullptr, /*allow_exceptions=*/false);
+  return results.is_array() && results.size() == jobs ? results : json::array();
+}
+
+}  // namespace
+
+void runFigureJobs(std::vector<FigureJob>& figures_to_draw, const fs::path& figures,
+                   StageContext& log) {
+  std::vector<FigureJob*> pending;
+  json jobs = json::array();
+  for (FigureJob& f : figures_to_draw) {
+    if (figureCached(f, figures)) {
+      f.cached = f.drawn = true;
+      continue;
+    }
+    std::vector<std::string> args = f.args;
+    args.push_back("-o");
+    args.push_back((figures / f.name).string());
+    jobs.push_back({{"script", f.script}, {"args", std::move(args)}});
+    pending.push_back(&f);
   }
+  if (pending.empty()) return;
+
   const auto t0 = Clock::now();
-  std::vector<std::string> args = f.args;
-  args.push_back("-o");
-  args.push_back(prefix.string());
-  f.drawn = runPythonScript(f.script, args, /*quiet_stdout=*/true) == 0;
-  f.seconds = secondsSince(t0);
-  if (f.drawn) writeFileAtomically(stamp, f.key.hex());
-  log.line("[figure] " + f.name +
-           (f.drawn ? ": drawn in " + fixed(f.seconds, 1) + " s"
-                    : ": " + f.script + " failed (see above)"));
+  const fs::path jobs_file = figures / ".plot_jobs.json",
+                 results_file = figures / ".plot_results.json";
+  writeFileAtomically(jobs_file, jobs.dump(1) + "\n");
+  fs::remove(results_file);
+  runPythonScript("plot_batch.py", {jobs_file.string(), results_file.string()},
+                  /*quiet_stdout=*/true);
+  const json results = readBatchResults(results_file, pending.size());
+  for (std::size_t i = 0; i < pending.size(); ++i) {
+    FigureJob& f = *pending[i];
+    f.drawn = !results.empty() && results[i].value("status", 1) == 0;
+    f.seconds = results.empty() ? 0.0 : results[i].value("seconds", 0.0);
+    if (f.drawn) writeFileAtomically(stampOf(f, figures), f.key.hex());
+    log.line("[figure] " + f.name +
+             (f.drawn ? ": drawn in " + fixed(f.seconds, 1) + " s"
+                      : ": " + f.script + " failed (see above)"));
+  }
+  std::error_code ignored;
+  fs::remove(jobs_file, ignored);
+  fs::remove(results_file, ignored);
+  log.line("[figure] " + std::to_string(pending.size()) + " figures in one Python process, " +
+           fixed(secondsSince(t0), 1) + " s");
 }
 
 }  // namespace privmap::batch::run

@@ -214,7 +214,7 @@ void runFigureStage(RunState& st) {
                           {folderOf(*job.study), "--title", titleOf(*job.study)},
                           h.digest()});
   }
-  runAll(st.figures, [&](FigureJob& f) { runJob(f, st.root / "figures", st.log); });
+  runFigureJobs(st.figures, st.root / "figures", st.log);
   std::size_t cached = 0;
   for (const FigureJob& f : st.figures) cached += f.cached;
   if (cached) st.log.line("[figure] " + std::to_string(cached) + " figures cached");
