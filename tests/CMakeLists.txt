@@ -150,8 +150,8 @@ if(PRIVMAP_CLANG_FORMAT AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
 endif()
 
 # The figure scripts' own tests, on Debian's interpreter (scripts/setup installs matplotlib and
-# pandas for it).
-if(EXISTS /usr/bin/python3)
+# pandas for it); once, in the plain build: they run no C++.
+if(EXISTS /usr/bin/python3 AND NOT PRIVMAP_SANITIZE)
   add_test(NAME scripts.plot_batch
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_batch_test.py)
   set_tests_properties(scripts.plot_batch PROPERTIES LABELS scripts TIMEOUT 300)
