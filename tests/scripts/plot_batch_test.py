@@ -43,35 +43,40 @@ class PlotBatch(unittest.TestCase):
     def tearDown(self) -> None:
         self.tmp.cleanup()
 
-    def batch(self, jobs: list) -> tuple[subprocess.CompletedProcess, list]:
+    def batch(self, jobs: list, workers: int = 1) -> tuple[subprocess.CompletedProcess, list]:
         jobs_file, results_file = self.dir / "jobs.json", self.dir / "results.json"
         jobs_file.write_text(json.dumps(jobs))
-        done = run(str(SCRIPTS / "plot_batch.py"), str(jobs_file), str(results_file))
+        results_file.unlink(missing_ok=True)
+        done = run(str(SCRIPTS / "plot_batch.py"), str(jobs_file), str(results_file),
+                   "--workers", str(workers))
         results = json.loads(results_file.read_text()) if results_file.exists() else []
         return done, results
 
     def test_same_bytes_as_alone_and_a_failure_costs_only_itself(self) -> None:
         a, b = write_sweep(self.dir / "a", 0.0), write_sweep(self.dir / "b", 0.2)
-        jobs = [
-            {"script": "plot_sweep.py", "args": [str(a), "-o", str(self.dir / "fig_a")]},
-            {"script": "plot_sweep.py", "args": [str(self.dir / "missing"), "-o",
-                                                 str(self.dir / "fig_missing")]},
-            {"script": "plot_sweep.py", "args": [str(a), str(b), "--labels", "A", "B", "-o",
-                                                 str(self.dir / "fig_ab")]},
-            {"script": "plot_sweep.py", "args": ["--no-such-option"]},
-        ]
-        done, results = self.batch(jobs)
-        self.assertEqual(done.returncode, 0, done.stderr)
-        self.assertEqual([r["status"] for r in results], [0, 1, 0, 2])
-        self.assertTrue(all(r["seconds"] >= 0 for r in results))
-        self.assertIn("plot_sweep.py: error:", done.stderr)
-        self.assertFalse((self.dir / "fig_missing.png").exists())
         alone = run(str(SCRIPTS / "plot_sweep.py"), str(a), str(b), "--labels", "A", "B", "-o",
                     str(self.dir / "alone_ab"))
         self.assertEqual(alone.returncode, 0, alone.stderr)
-        for ext in (".png", ".pdf"):
-            self.assertEqual((self.dir / ("fig_ab" + ext)).read_bytes(),
-                             (self.dir / ("alone_ab" + ext)).read_bytes(), ext)
+        for workers in (1, 2):
+            with self.subTest(workers=workers):
+                out = self.dir / f"w{workers}"
+                jobs = [
+                    {"script": "plot_sweep.py", "args": [str(a), "-o", str(out / "fig_a")]},
+                    {"script": "plot_sweep.py", "args": [str(self.dir / "missing"), "-o",
+                                                         str(out / "fig_missing")]},
+                    {"script": "plot_sweep.py", "args": [str(a), str(b), "--labels", "A", "B",
+                                                         "-o", str(out / "fig_ab")]},
+                    {"script": "plot_sweep.py", "args": ["--no-such-option"]},
+                ]
+                done, results = self.batch(jobs, workers)
+                self.assertEqual(done.returncode, 0, done.stderr)
+                self.assertEqual([r["status"] for r in results], [0, 1, 0, 2])
+                self.assertTrue(all(r["seconds"] >= 0 for r in results))
+                self.assertIn("plot_sweep.py: error:", done.stderr)
+                self.assertFalse((out / "fig_missing.png").exists())
+                for ext in (".png", ".pdf"):
+                    self.assertEqual((out / ("fig_ab" + ext)).read_bytes(),
+                                     (self.dir / ("alone_ab" + ext)).read_bytes(), ext)
         self.assertEqual(sorted(p.name for p in self.dir.glob("*.partial")), [])
 
     def test_a_job_list_that_is_not_one_is_refused(self) -> None:

@@ -167,7 +167,7 @@ json readBatchResults(const fs::path& file, std::size_t jobs) {
 }  // namespace
 
 void runFigureJobs(std::vector<FigureJob>& figures_to_draw, const fs::path& figures,
-                   StageContext& log) {
+                   std::size_t workers, StageContext& log) {
   std::vector<FigureJob*> pending;
   json jobs = json::array();
   for (FigureJob& f : figures_to_draw) {
@@ -188,7 +188,8 @@ void runFigureJobs(std::vector<FigureJob>& figures_to_draw, const fs::path& figu
                  results_file = figures / ".plot_results.json";
   writeFileAtomically(jobs_file, jobs.dump(1) + "\n");
   fs::remove(results_file);
-  runPythonScript("plot_batch.py", {jobs_file.string(), results_file.string()},
+  runPythonScript("plot_batch.py",
+                  {jobs_file.string(), results_file.string(), "--workers", std::to_string(workers)},
                   /*quiet_stdout=*/true);
   const json results = readBatchResults(results_file, pending.size());
   for (std::size_t i = 0; i < pending.size(); ++i) {
@@ -203,8 +204,8 @@ void runFigureJobs(std::vector<FigureJob>& figures_to_draw, const fs::path& figu
   std::error_code ignored;
   fs::remove(jobs_file, ignored);
   fs::remove(results_file, ignored);
-  log.line("[figure] " + std::to_string(pending.size()) + " figures in one Python process, " +
-           fixed(secondsSince(t0), 1) + " s");
+  log.line("[figure] " + std::to_string(pending.size()) + " figures from one Python start-up (" +
+           std::to_string(workers) + " workers), " + fixed(secondsSince(t0), 1) + " s");
 }
 
 }  // namespace privmap::batch::run

@@ -114,10 +114,11 @@ void runJob(LabelJob& job, StageContext& log);
 void runJob(SweepJob& job, const SceneEntry& scene, StageContext& log);
 void runJob(CrowdJob& job, StageContext& log);
 /// `figures`: the run's figures folder (the key is stamped beside the files).
-/// Draws the figures not cached in `figures` (checked by their stamps) in one Python process
-/// (scripts/plot_batch.py), stamping each one drawn; a failed figure is logged, not thrown.
+/// Draws the figures not cached in `figures` (checked by their stamps) from one Python start-up
+/// (scripts/plot_batch.py, `workers` processes drawing at once), stamping each one drawn; a
+/// failed figure is logged, not thrown.
 void runFigureJobs(std::vector<FigureJob>& jobs, const std::filesystem::path& figures,
-                   StageContext& log);
+                   std::size_t workers, StageContext& log);
 
 /// The first 16 hex digits of a key: the name part of a cached output.
 std::string key16(const ContentHash& h);

@@ -3,6 +3,9 @@
 
 #include <tbb/task_group.h>
 
+#include <algorithm>
+#include <thread>
+
 #include "privmap/experiment/python_scripts.hpp"
 #include "privmap/labels/label_settings.hpp"
 #include "privmap/scenes/scene_hash.hpp"
@@ -214,7 +217,9 @@ void runFigureStage(RunState& st) {
                           {folderOf(*job.study), "--title", titleOf(*job.study)},
                           h.digest()});
   }
-  runFigureJobs(st.figures, st.root / "figures", st.log);
+  const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
+  runFigureJobs(st.figures, st.root / "figures",
+                st.options.threads ? std::min(st.options.threads, cores) : cores, st.log);
   std::size_t cached = 0;
   for (const FigureJob& f : st.figures) cached += f.cached;
   if (cached) st.log.line("[figure] " + std::to_string(cached) + " figures cached");
