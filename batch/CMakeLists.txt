@@ -10,3 +10,16 @@ add_subdirectory(planners)    # privmap::planners: OMPL planners measured, via O
 add_subdirectory(experiment)  # privmap::experiment: experiment files, cache, runner, report
 add_subdirectory(bench)       # privmap_bench (private): `privmap bench`
 add_subdirectory(cli)         # privmap_cli (private) and the privmap executable
+
+# `import privmap` (docs/python.md). Off in the sanitizer build by default: an ASan-built
+# extension needs the sanitizer runtime preloaded into an uninstrumented interpreter.
+if(PRIVMAP_SANITIZE)
+  set(privmap_python_default OFF)
+else()
+  set(privmap_python_default ON)
+endif()
+option(PRIVMAP_BUILD_PYTHON "Build the Python module (pybind11, for /usr/bin/python3)"
+       ${privmap_python_default})
+if(PRIVMAP_BUILD_PYTHON)
+  add_subdirectory(python)    # privmap_python: `import privmap`, above everything else
+endif()

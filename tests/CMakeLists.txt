@@ -124,6 +124,11 @@ if(PRIVMAP_SANITIZE OR PRIVMAP_FUZZ)
   return()
 endif()
 
+# `import privmap` (tests/python/), when the module is built (PRIVMAP_BUILD_PYTHON).
+if(TARGET privmap_python)
+  add_subdirectory(python)
+endif()
+
 # The installed package, as a program outside this repository uses it: installs this build
 # into a fresh prefix under the build tree, builds docs/examples against that prefix alone and
 # runs the examples on a shipped scene (tests/package/consumer_test.cmake). About a minute on
