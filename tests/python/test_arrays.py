@@ -5,7 +5,7 @@ import unittest
 
 import numpy as np
 
-from support import PrivmapTestCase, privmap, tiny_files, work_dir
+from support import TINY_SCENE, PrivmapTestCase, privmap, tiny_files, work_dir
 
 
 class ExportedArrays(PrivmapTestCase):
@@ -102,6 +102,28 @@ class ExportedArrays(PrivmapTestCase):
         frame = pd.DataFrame(self.privmap.Labels.load(labels_file, r).table())
         self.assertEqual(len(frame), r.edge_count)
         self.assertIn("seen:alice", frame.columns)
+
+
+class NoCopyOnLoad(PrivmapTestCase):
+    def test_taking_every_view_of_a_large_roadmap_costs_no_memory(self):
+        from measure_load_memory import resident_bytes
+
+        scene = self.privmap.Scene.load(TINY_SCENE)
+        path = work_dir() / "large.roadmap"
+        if not path.exists():
+            self.privmap.build_roadmap(scene, "arm", vertices=20000).save(path)
+        roadmap = self.privmap.Roadmap.load(path)
+        before = resident_bytes()
+        views = [roadmap.vertices, roadmap.offsets, roadmap.targets, roadmap.arc_lengths]
+        size = sum(a.nbytes for a in views)
+        self.assertGreater(size, 4_000_000)
+        self.assertGreater(sum(float(a.sum()) for a in views), 0.0)
+        grown = resident_bytes() - before
+        self.assertLess(grown, size / 8)
+        # The measurement sees a copy: the same arrays copied grow the process by their size.
+        copies = [np.array(a) + 0 for a in views]
+        self.assertGreater(resident_bytes() - before - grown, size / 2)
+        del copies
 
 
 class SameFilesAsTheCommandLine(PrivmapTestCase):
