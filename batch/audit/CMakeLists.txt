@@ -6,6 +6,7 @@ privmap_add_library(audit
   src/implied_weights.cpp
   src/trajectory_audit.cpp
   src/audit_outputs.cpp
+  src/audit_stage.cpp
 )
 target_link_libraries(privmap_audit PUBLIC privmap::fronts privmap::sweep privmap::labels
                                            nlohmann_json::nlohmann_json PRIVATE TBB::tbb)

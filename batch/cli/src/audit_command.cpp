@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "privmap/audit/audit_outputs.hpp"
+#include "privmap/audit/audit_stage.hpp"
 #include "privmap/cli/commands.hpp"
 #include "privmap/cli/config_csv.hpp"
 #include "privmap/cli/option_checks.hpp"
@@ -69,12 +70,6 @@ std::vector<Trajectory> readTrajectories(const std::vector<fs::path>& files,
   return trajectories;
 }
 
-void requireValidEpsilon(double epsilon) {
-  if (!(std::isfinite(epsilon) && epsilon >= 0.0))
-    throw InputError("--epsilon: must be a finite number >= 0 (the near-optimal margin), found " +
-                     numberText(epsilon));
-}
-
 /// The inputs hash of an audit folder: the files' bytes, the checksums and every setting.
 ContentHash auditInputsHash(const AuditOptions& o, const std::vector<fs::path>& files,
                             const std::optional<StageFileInputs>& stage, const std::string& group,
@@ -107,7 +102,7 @@ json manifestJson(const AuditOptions& o, const ContentHash& inputs, const std::s
 }  // namespace
 
 std::vector<TrajectoryAudit> auditCommand(const AuditOptions& o, std::ostream& out) {
-  requireValidEpsilon(o.settings.epsilon);
+  require(checkAuditEpsilon(o.settings.epsilon), "--epsilon", {});
   if (o.roadmap.empty() != o.labels.empty())
     throw InputError(o.roadmap.empty() ? "--labels: needs the roadmap it labels (--roadmap)"
                                        : "--roadmap: needs its labels (--labels)");
@@ -129,23 +124,13 @@ std::vector<TrajectoryAudit> auditCommand(const AuditOptions& o, std::ostream& o
   else
     scene_only.emplace(scenes::LoadedScene::load(o.scene));
   const scenes::LoadedScene& scene = stage ? stage->scene : *scene_only;
-  std::string group = o.group;
-  if (stage) {
-    const std::string& built = stage->roadmap.info.group;
-    if (!group.empty() && group != built)
-      throw InputError("--group: '" + group + "' is not the group of " + o.roadmap.string() +
-                       " ('" + built + "')");
-    group = built;
-  } else if (group.empty()) {
-    throw InputError("--group: required without --roadmap (which group the trajectories move)");
-  }
-  const kernels::VisibilitySettings visibility =
-      stage ? stage->labels.info.visibility : o.visibility;
-  const double resolution = stage ? stage->labels.info.resolution
-                                  : o.resolution.value_or(roadmap::kDefaultMotionResolution);
-  if (!stage) require(checkResolution(resolution), "--resolution", kCommandLineLiftHint);
-  const double motion_resolution =
-      stage ? stage->roadmap.info.resolution : roadmap::kDefaultMotionResolution;
+  std::optional<AuditAgainst> against;
+  if (stage) against.emplace(AuditAgainst{stage->roadmap, stage->labels, o.roadmap.string()});
+  const AuditMeasurement measurement =
+      auditMeasurement({o.group, o.visibility, o.resolution}, against ? &*against : nullptr);
+  const std::string& group = measurement.group;
+  const kernels::VisibilitySettings& visibility = measurement.visibility;
+  const double resolution = measurement.resolution;
 
   const roadmap::ConfigurationChecker checker = scene.checker(group);
   const std::vector<Trajectory> trajectories =
@@ -157,15 +142,9 @@ std::vector<TrajectoryAudit> auditCommand(const AuditOptions& o, std::ostream& o
     folder.emplace(o.output, inputs);  // refuses a folder of other results first
   }
 
-  const kernels::VisibilityKernel kernel =
-      scenes::visibilityKernel(scene.scene, scene.device, visibility);
-  const EdgeLabeller labeller(checker, kernel, resolution);
   const Progress progress = progressBars(o.quiet || trajectories.size() < 100);
-  const std::vector<TrajectoryAudit> audits =
-      stage ? auditTrajectories(labeller,
-                                {stage->roadmap.graph, stage->labels.labels, motion_resolution},
-                                trajectories, o.settings, progress)
-            : auditTrajectories(labeller, motion_resolution, trajectories, o.settings, progress);
+  const std::vector<TrajectoryAudit> audits = auditInScene(
+      scene, measurement, against ? &*against : nullptr, trajectories, o.settings, progress);
 
   std::vector<std::string> regions;
   for (const auto& r : scene.scene.regions) regions.push_back(r.name);

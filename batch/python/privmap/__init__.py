@@ -27,6 +27,10 @@ from ._privmap import (
     sweep,
 )
 
+for _name in ("Error", "Fronts", "Labels", "Roadmap", "Scene", "Sweep"):
+    globals()[_name].__module__ = __name__  # privmap.Scene, not privmap._privmap.Scene
+del _name
+
 __all__ = [
     "Error",
     "Fronts",

@@ -13,13 +13,11 @@
 #include "interruptible_call.hpp"
 #include "json_objects.hpp"
 #include "privmap/audit/audit_outputs.hpp"
-#include "privmap/audit/trajectory_audit.hpp"
+#include "privmap/audit/audit_stage.hpp"
 #include "privmap/foundation/input_error.hpp"
 #include "privmap/foundation/number_range.hpp"
 #include "privmap/foundation/text_format.hpp"
 #include "privmap/labels/label_settings.hpp"
-#include "privmap/roadmap/motion_validation.hpp"
-#include "privmap/scenes/occluders.hpp"
 
 namespace py = pybind11;
 
@@ -33,9 +31,8 @@ using Waypoints = py::array_t<double, py::array::c_style | py::array::forcecast>
 
 /// The waypoints as a Trajectory: k x d with k >= 2, each value finite and within its joint's
 /// bounds; `times` empty or one per waypoint, finite and non-decreasing.
-batch::Trajectory trajectoryOf(const Waypoints& waypoints, const std::optional<Waypoints>& times,
-                               const roadmap::ConfigurationChecker& checker,
-                               const std::string& name) {
+Trajectory trajectoryOf(const Waypoints& waypoints, const std::optional<Waypoints>& times,
+                        const roadmap::ConfigurationChecker& checker, const std::string& name) {
   const roadmap::PlanningGroup& group = checker.group();
   if (waypoints.ndim() != 2 || static_cast<std::size_t>(waypoints.shape(1)) != group.dimension())
     throw InputError(name + ": expected a k x " + std::to_string(group.dimension()) + " array of " +
@@ -44,7 +41,7 @@ batch::Trajectory trajectoryOf(const Waypoints& waypoints, const std::optional<W
   if (rows < 2)
     throw InputError(name + ": a trajectory needs at least 2 waypoints, found " +
                      std::to_string(rows));
-  batch::Trajectory t{name, {}, {}};
+  Trajectory t{name, {}, {}};
   const auto w = waypoints.unchecked<2>();
   for (std::size_t i = 0; i < rows; ++i) {
     std::vector<double> q(group.dimension());
@@ -83,49 +80,34 @@ py::object audit(const SceneHandle& scene, const Waypoints& waypoints,
                  double epsilon, const std::string& model, bool occlusion, double rays,
                  std::optional<double> resolution, std::size_t threads, const std::string& name,
                  const py::object& progress) {
-  if (!(std::isfinite(epsilon) && epsilon >= 0.0))
-    throw InputError("epsilon: must be a finite number >= 0 (the near-optimal margin), found " +
-                     numberText(epsilon));
+  require(checkAuditEpsilon(epsilon), "epsilon", {});
   if (roadmap.has_value() != labels.has_value())
     throw InputError(roadmap ? "roadmap: needs its labels (labels=)"
                              : "labels: needs the roadmap it labels (roadmap=)");
+  std::optional<AuditAgainst> against;
   if (roadmap) {
     requireSweepInputsMatch(*scene.scene, *roadmap->roadmap, *labels->file,
                             inputNames(scene, *roadmap, *labels));
-    const std::string& built = roadmap->roadmap->info.group;
-    if (group && *group != built)
-      throw InputError("group: '" + *group + "' is not the group of " + roadmap->label + " ('" +
-                       built + "')");
-    group = built;
-  } else if (!group) {
-    throw InputError("group: required without a roadmap (which group the trajectory moves)");
+    against.emplace(AuditAgainst{*roadmap->roadmap, *labels->file, roadmap->label});
   }
-  // With labels, their own camera model and resolution measure the trajectory.
-  const kernels::VisibilitySettings visibility =
-      labels ? labels->file->info.visibility
-             : visibilitySettings(model, occlusion ? "on" : "off", rays, false);
-  const double label_resolution = labels ? labels->file->info.resolution
-                                         : resolution.value_or(roadmap::kDefaultMotionResolution);
-  if (!labels) require(checkResolution(label_resolution), "resolution", {});
-  const double motion_resolution =
-      roadmap ? roadmap->roadmap->info.resolution : roadmap::kDefaultMotionResolution;
+  AuditRequest request;
+  request.group = group.value_or("");
+  request.visibility = visibilitySettings(model, occlusion ? "on" : "off", rays, false);
+  request.resolution = resolution;
+  request.group_field = "group";
+  request.resolution_field = "resolution";
+  const AuditMeasurement measurement = auditMeasurement(request, against ? &*against : nullptr);
 
   const scenes::LoadedScene& loaded = *scene.scene;
-  const roadmap::ConfigurationChecker checker = loaded.checker(*group);
-  const std::vector<batch::Trajectory> trajectories{trajectoryOf(waypoints, times, checker, name)};
-  batch::AuditSettings settings;
+  const std::vector<Trajectory> trajectories{
+      trajectoryOf(waypoints, times, loaded.checker(measurement.group), name)};
+  AuditSettings settings;
   settings.epsilon = epsilon;
   settings.threads = threads;
-  const std::vector<batch::TrajectoryAudit> audits = callInterruptibly(
+  const std::vector<TrajectoryAudit> audits = callInterruptibly(
       [&](const Progress& p) {
-        const kernels::VisibilityKernel kernel =
-            scenes::visibilityKernel(loaded.scene, loaded.device, visibility);
-        const batch::EdgeLabeller labeller(checker, kernel, label_resolution);
-        if (roadmap)
-          return batch::auditTrajectories(
-              labeller, {roadmap->roadmap->graph, labels->file->labels, motion_resolution},
-              trajectories, settings, p);
-        return batch::auditTrajectories(labeller, motion_resolution, trajectories, settings, p);
+        return auditInScene(loaded, measurement, against ? &*against : nullptr, trajectories,
+                            settings, p);
       },
       progress);
   std::vector<std::string> regions;
