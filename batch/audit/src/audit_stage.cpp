@@ -44,8 +44,7 @@ SettingCheck checkAuditEpsilon(double epsilon) {
 std::vector<TrajectoryAudit> auditInScene(const scenes::LoadedScene& scene,
                                           const AuditMeasurement& m, const AuditAgainst* against,
                                           const std::vector<Trajectory>& trajectories,
-                                          const AuditSettings& settings,
-                                          const Progress& progress) {
+                                          const AuditSettings& settings, const Progress& progress) {
   const roadmap::ConfigurationChecker checker = scene.checker(m.group);
   const kernels::VisibilityKernel kernel =
       scenes::visibilityKernel(scene.scene, scene.device, m.visibility);
