@@ -2,7 +2,6 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
-#include <cmath>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -18,10 +17,7 @@
 #include "privmap/foundation/input_error.hpp"
 #include "privmap/foundation/output_folder.hpp"
 #include "privmap/foundation/output_path.hpp"
-#include "privmap/foundation/text_format.hpp"
 #include "privmap/labels/label_settings.hpp"
-#include "privmap/roadmap/motion_validation.hpp"
-#include "privmap/scenes/occluders.hpp"
 
 namespace privmap::batch {
 
