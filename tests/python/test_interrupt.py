@@ -35,6 +35,21 @@ class Interrupting(PrivmapTestCase):
         whole = time.monotonic() - start
         self.assertLess(stopped_after, whole)
 
+    def test_a_sigint_from_another_thread_stops_a_labelling(self):
+        # The signal arrives while the GIL is released; the calling thread's polling of
+        # Python's signal handlers notices it (the progress callback only records).
+        roadmap = self.privmap.build_roadmap(self.scene, "arm", vertices=self.VERTICES)
+        reports = []
+        timer = threading.Timer(0.5, os.kill, (os.getpid(), signal.SIGINT))
+        timer.start()
+        with self.assertRaises(KeyboardInterrupt):
+            self.privmap.label(self.scene, roadmap, rays=4096, threads=1,
+                               progress=lambda *report: reports.append(report))
+        timer.join()
+        phase, done, total = reports[-1]
+        self.assertEqual(phase, "label arm")
+        self.assertLess(done, total)
+
     def test_an_exception_in_the_progress_callback_cancels_the_call(self):
         class Stop(Exception):
             pass
