@@ -1,8 +1,10 @@
 """What the module's tests share: the privmap executable, the tiny test scene, and a roadmap
 with its labels built by the command line once per test process."""
 
+import atexit
 import functools
 import os
+import shutil
 import subprocess
 import tempfile
 import unittest
@@ -34,8 +36,10 @@ def cli_error(*args):
 
 @functools.lru_cache(maxsize=None)
 def work_dir():
-    """A temporary folder for the whole test process."""
-    return Path(tempfile.mkdtemp(prefix="privmap-python-"))
+    """A temporary folder for the whole test process, removed when it exits."""
+    folder = Path(tempfile.mkdtemp(prefix="privmap-python-"))
+    atexit.register(shutil.rmtree, folder, ignore_errors=True)
+    return folder
 
 
 @functools.lru_cache(maxsize=None)
