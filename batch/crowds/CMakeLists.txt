@@ -3,6 +3,7 @@
 privmap_add_library(crowds
   src/crowd_instance.cpp
   src/crowd_study.cpp
+  src/nested_crowd.cpp
   src/crowd_outputs.cpp
 )
 target_link_libraries(privmap_crowds PUBLIC privmap::sweep privmap::labels PRIVATE TBB::tbb)

@@ -2,6 +2,8 @@
 // full labelling and against the same people written as a fixed scene, occlusion against the
 // occlusion-free model, and a small crowd study's folder.
 
+#include "privmap/scenes/crowd.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -342,6 +344,79 @@ TEST(CrowdStudy, WritesRunsInstancesAndSummaryWithCrowdColumns) {
     }
   }
   EXPECT_EQ(instance_rows, 4u);
+}
+
+TEST(CrowdStudy, GrowingEachSeedsCrowdGivesWhatComputingEveryCrowdFromScratchGives) {
+  // The work floor with a free privacy region too, which a grown crowd renumbers.
+  std::string text = test::readAll(scenes::dataDirectory() / "workfloor.yaml");
+  const std::string robot = "robot: robots/fetch.yaml";
+  ASSERT_NE(text.find(robot), std::string::npos);
+  text.replace(text.find(robot), robot.size(),
+               "robot: " + (scenes::dataDirectory() / "robots/fetch.yaml").string());
+  text += "\nprivacy_regions:\n  - {name: window, center: [0.5, 0.5, 1.2], radius: 0.5}\n";
+  test::TempDir dir;
+  const scenes::LoadedScene environment = scenes::LoadedScene::load(dir.write("env.yaml", text));
+  roadmap::RoadmapSettings rs;
+  rs.vertices = 100;
+  rs.seed = 3;
+  const roadmap::Roadmap r = asRoadmap(roadmap::buildRoadmap(
+      environment.checker("base_head"), rs, scenes::validityHash(environment.scene, "base_head")));
+
+  // Nested by construction: a crowd's first people are the smaller crowd of its seed.
+  const auto nine = scenes::generateCrowd(crowdIn(-3.0, 3.0, -2.0, 2.0, 9, 2), {}, "crowd",
+                                          environment.scene.obstacles);
+  const auto five = scenes::generateCrowd(crowdIn(-3.0, 3.0, -2.0, 2.0, 5, 2), {}, "crowd",
+                                          environment.scene.obstacles);
+  for (std::size_t i = 0; i < five.size(); ++i) {
+    EXPECT_EQ(five[i].name, nine[i].name);
+    EXPECT_TRUE(five[i].pose.isApprox(nine[i].pose, 0.0)) << i;
+  }
+
+  CrowdStudySettings s;
+  s.spec = crowdIn(-3.0, 3.0, -2.0, 2.0, 0);
+  s.sizes = {2, 5, 9, 9};
+  s.seeds = {1, 2};
+  s.instance.weights = {1, 10, -10};
+  s.instance.queries = 4;
+  s.instance.threads = 2;
+  const CrowdStudyResult grown = runCrowdStudy(environment, "base_head", r, s);
+  s.reuse_smaller_crowds = false;
+  const CrowdStudyResult scratch = runCrowdStudy(environment, "base_head", r, s);
+  ASSERT_EQ(grown.instances.size(), scratch.instances.size());
+  std::size_t labelled_grown = 0, labelled_scratch = 0;
+  for (std::size_t i = 0; i < grown.instances.size(); ++i) {
+    const CrowdInstanceResult &g = grown.instances[i], &f = scratch.instances[i];
+    SCOPED_TRACE(std::to_string(g.size) + " people, seed " + std::to_string(g.seed));
+    ASSERT_EQ(g.labels.size(), 2u);
+    for (std::size_t m = 0; m < 2; ++m) {
+      EXPECT_EQ(g.labels[m].info.regions, f.labels[m].info.regions);
+      EXPECT_TRUE(g.labels[m].labels == f.labels[m].labels)
+          << (m ? "without" : "with") << " occlusion";
+    }
+    EXPECT_EQ(g.stats.blocked_edges, f.stats.blocked_edges);
+    ASSERT_EQ(g.runs.size(), f.runs.size());
+    for (std::size_t k = 0; k < g.runs.size(); ++k) {
+      EXPECT_EQ(g.runs[k].solved, f.runs[k].solved);
+      EXPECT_EQ(g.runs[k].length, f.runs[k].length);
+      EXPECT_EQ(g.runs[k].violation_fraction, f.runs[k].violation_fraction);
+      EXPECT_EQ(g.runs[k].violation_fraction_unoccluded, f.runs[k].violation_fraction_unoccluded);
+    }
+    if (g.size > 2) {
+      labelled_grown += g.stats.labelled_edges;
+      labelled_scratch += f.stats.labelled_edges;
+    }
+  }
+  EXPECT_LT(labelled_grown, labelled_scratch) << "growing labels only near the new people";
+  // The free region is seen, so its renumbering was exercised.
+  const CrowdLabelFile& last = grown.instances.back().labels[1];
+  const auto window = static_cast<std::uint32_t>(
+      std::find(last.info.regions.begin(), last.info.regions.end(), "window") -
+      last.info.regions.begin());
+  std::size_t seeing_window = 0;
+  for (std::size_t e = 0; e < last.labels.edgeCount(); ++e)
+    for (const RegionSeen& seen : last.labels.regionsSeen(e))
+      seeing_window += seen.region == window;
+  EXPECT_GT(seeing_window, 0u);
 }
 
 }  // namespace

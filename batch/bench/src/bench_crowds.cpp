@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "privmap/crowds/crowd_instance.hpp"
+#include "privmap/crowds/nested_crowd.hpp"
 #include "privmap/foundation/stopwatch.hpp"
 #include "privmap/labels/edge_labeller.hpp"
 #include "privmap/roadmap/roadmap_builder.hpp"
@@ -50,40 +51,31 @@ scenes::CrowdSpec workFloorCrowd() {
 // The roadmap built once in the empty environment, and its edges' envelopes.
 struct CrowdRoadmap {
   const roadmap::RoadmapSettings& settings;
-  const roadmap::RoadmapGraph& graph;
+  const roadmap::Roadmap& roadmap;
   const EdgeEnvelopes& envelopes;
 };
 
 struct InstanceRun {
-  std::size_t blocked_edges = 0, checked_edges = 0;
+  std::size_t blocked_edges = 0, checked_edges = 0, labelled_edges = 0;
   std::uint64_t labelled_segments = 0;
   double mask_seconds = 0.0, label_seconds = 0.0;
 };
 
-// The instance: mask, then label what is in someone's reach.
-InstanceRun runInstance(const CrowdRoadmap& r, const scenes::LoadedScene& crowd,
-                        const roadmap::ConfigurationChecker& crowd_checker, std::size_t threads) {
-  const auto& g = r.graph;
-  const double resolution = r.settings.resolution;
-  const std::vector<scenes::Human> people(crowd.scene.humans.begin(), crowd.scene.humans.end());
-  InstanceRun out;
-  const auto t0 = Clock::now();
-  const CrowdMask mask = maskCrowd(g, r.envelopes, crowd_checker, people, resolution, threads);
-  out.mask_seconds = secondsSince(t0);
-  const auto active = edgesInReach(r.envelopes, mask, crowd.scene);
-  kernels::VisibilitySettings with, without;
-  without.occlusion = false;
-  const auto k_with = scenes::visibilityKernel(crowd.scene, crowd.device, with);
-  const auto k_without = scenes::visibilityKernel(crowd.scene, crowd.device, without);
-  labelCrowd(g, r.envelopes, active, EdgeLabeller(crowd_checker, k_with, resolution),
-             EdgeLabeller(crowd_checker, k_without, resolution), threads);
-  out.label_seconds = secondsSince(t0) - out.mask_seconds;
-  const auto& offsets = r.envelopes.midpoints.offsets;
-  for (std::size_t e = 0; e < g.edgeCount(); ++e)
-    if (active[e]) out.labelled_segments += offsets[e + 1] - offsets[e];
-  out.blocked_edges = mask.blocked_edges;
-  out.checked_edges = mask.checked_edges;
-  return out;
+// The instance as a crowd study runs it (runCrowdInstance: mask, then label what is in
+// someone's reach), grown from `layer`'s smaller crowd of the same seed when it holds one; its
+// queries (one, agnostic) are not timed.
+InstanceRun runInstance(const CrowdRoadmap& r, const scenes::LoadedScene& environment,
+                        const scenes::CrowdSpec& spec, std::size_t threads, CrowdLayer* layer) {
+  CrowdInstanceSettings settings;
+  settings.label_resolution = r.settings.resolution;
+  settings.weights = {1.0};
+  settings.queries = 1;
+  settings.threads = threads;
+  CrowdInstanceStats stats;
+  runCrowdInstance(environment, kGroup, r.roadmap, r.envelopes, spec, settings, stats, nullptr,
+                   layer);
+  return {stats.blocked_edges, stats.checked_edges, stats.labelled_edges,
+          stats.segments,      stats.mask_seconds,  stats.label_seconds};
 }
 
 struct RebuildRun {
@@ -104,9 +96,10 @@ RebuildRun runRebuild(const CrowdRoadmap& r, const scenes::LoadedScene& crowd,
   return out;
 }
 
-json sizeJson(std::size_t n, const InstanceRun& i, const RebuildRun& b,
+json sizeJson(std::size_t n, const InstanceRun& i, const InstanceRun& grown, const RebuildRun& b,
               std::size_t roadmap_segments) {
   const double instance = i.mask_seconds + i.label_seconds;
+  const double grown_instance = grown.mask_seconds + grown.label_seconds;
   const double rebuild = b.build_seconds + b.relabel_seconds;
   return {{"people", n},
           {"blocked_edges", i.blocked_edges},
@@ -120,12 +113,16 @@ json sizeJson(std::size_t n, const InstanceRun& i, const RebuildRun& b,
                                : 0.0},
           {"label_microseconds_per_roadmap_segment",
            1e6 * i.label_seconds / static_cast<double>(roadmap_segments)},
+          {"grown_motion_checked_edges", grown.checked_edges},
+          {"grown_labelled_edges", grown.labelled_edges},
+          {"grown_instance_seconds", grown_instance},
           {"rebuild_roadmap_seconds", b.build_seconds},
           {"rebuild_label_seconds", b.relabel_seconds},
           {"rebuild_seconds", rebuild},
           {"rebuild_label_microseconds_per_segment",
            1e6 * b.relabel_seconds / static_cast<double>(std::max<std::uint64_t>(1, b.segments))},
-          {"speedup_instance_over_rebuild", rebuild / instance}};
+          {"speedup_instance_over_rebuild", rebuild / instance},
+          {"speedup_grown_instance_over_rebuild", rebuild / grown_instance}};
 }
 
 }  // namespace
@@ -139,25 +136,28 @@ json benchCrowds(bool quick, std::size_t threads) {
   settings.threads = threads;
   const auto built =
       roadmap::buildRoadmap(checker, settings, scenes::validityHash(environment.scene, kGroup));
-  const auto& g = built.graph;
+  const roadmap::Roadmap built_roadmap{built.info, built.graph, {}};
+  const auto& g = built_roadmap.graph;
   const auto t0 = Clock::now();
   const EdgeEnvelopes envelopes =
       edgeEnvelopes(g, checker, settings.resolution, settings.resolution, threads);
   const double envelope_seconds = secondsSince(t0);
-  const CrowdRoadmap r{settings, g, envelopes};
+  const CrowdRoadmap r{settings, built_roadmap, envelopes};
 
   scenes::CrowdSpec spec = workFloorCrowd();
   json sizes = json::array();
   const std::vector<std::size_t> counts =
-      quick ? std::vector<std::size_t>{1, 8} : std::vector<std::size_t>{1, 2, 4, 8, 16, 32};
+      quick ? std::vector<std::size_t>{1, 8} : std::vector<std::size_t>{1, 2, 4, 8, 16, 32, 64};
+  // Each size also grown from the one before (nested crowds: the same labels, less work).
+  CrowdLayer layer;
   for (const std::size_t n : counts) {
     spec.count = n;
+    const InstanceRun instance = runInstance(r, environment, spec, threads, nullptr);
+    const InstanceRun grown = runInstance(r, environment, spec, threads, &layer);
     const scenes::LoadedScene crowd =
         scenes::LoadedScene::fromScene(sceneWithCrowd(environment.scene, spec), environment.device);
-    const auto crowd_checker = crowd.checker(kGroup);
-    const InstanceRun instance = runInstance(r, crowd, crowd_checker, threads);
-    const RebuildRun rebuild = runRebuild(r, crowd, crowd_checker, threads);
-    sizes.push_back(sizeJson(n, instance, rebuild, envelopes.midpoints.apex.size()));
+    const RebuildRun rebuild = runRebuild(r, crowd, crowd.checker(kGroup), threads);
+    sizes.push_back(sizeJson(n, instance, grown, rebuild, envelopes.midpoints.apex.size()));
   }
   return {{"scene", "workfloor.yaml"},   {"group", kGroup},
           {"vertices", g.vertexCount()}, {"edges", g.edgeCount()},

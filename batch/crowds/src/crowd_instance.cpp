@@ -7,6 +7,7 @@
 #include <set>
 #include <string>
 
+#include "privmap/crowds/nested_crowd.hpp"
 #include "privmap/foundation/input_error.hpp"
 #include "privmap/foundation/stopwatch.hpp"
 #include "privmap/foundation/thread_arena.hpp"
@@ -45,13 +46,6 @@ void placeRobot(const roadmap::ConfigurationChecker& checker,
   }
 }
 
-Box personBox(const scenes::Human& h) {
-  Box box;
-  for (const Eigen::Vector3f& v : scenes::loadMeshCached(h.mesh).vertices)
-    box.extend(h.pose * (h.scale * v.cast<double>()));
-  return box;
-}
-
 bool meetsAny(const Box& box, const std::vector<Box>& others) {
   for (const Box& o : others)
     if (box.intersects(o)) return true;
@@ -76,6 +70,13 @@ bool motionClearOfPeople(const roadmap::ConfigurationChecker& checker, roadmap::
 }
 
 }  // namespace
+
+Box personBox(const scenes::Human& h) {
+  Box box;
+  for (const Eigen::Vector3f& v : scenes::loadMeshCached(h.mesh).vertices)
+    box.extend(h.pose * (h.scale * v.cast<double>()));
+  return box;
+}
 
 EdgeEnvelopes edgeEnvelopes(const roadmap::RoadmapGraph& graph,
                             const roadmap::ConfigurationChecker& checker, double motion_resolution,
@@ -212,6 +213,17 @@ std::vector<std::uint8_t> edgesInReach(const EdgeEnvelopes& envelopes, const Cro
 
 namespace {
 
+/// A grown crowd's mask: what its new people block (`mask`) and what the smaller crowd blocked.
+void extendMask(CrowdMask& mask, const CrowdMask& smaller) {
+  mask.blocked_edges = 0;
+  for (std::size_t v = 0; v < mask.vertex_blocked.size(); ++v)
+    mask.vertex_blocked[v] |= smaller.vertex_blocked[v];
+  for (std::size_t e = 0; e < mask.edge_blocked.size(); ++e) {
+    mask.edge_blocked[e] |= smaller.edge_blocked[e];
+    mask.blocked_edges += mask.edge_blocked[e];
+  }
+}
+
 /// The instance's two label files (with occlusion, then without), its blocked edges with them.
 void keepLabelFiles(const scenes::Scene& crowd, const roadmap::Roadmap& roadmap,
                     const CrowdLabels& labels, const CrowdMask& mask,
@@ -299,8 +311,8 @@ std::vector<CrowdRun> runCrowdInstance(const scenes::LoadedScene& environment,
                                        const EdgeEnvelopes& envelopes,
                                        const scenes::CrowdSpec& spec,
                                        const CrowdInstanceSettings& settings,
-                                       CrowdInstanceStats& stats,
-                                       std::vector<CrowdLabelFile>* keep) {
+                                       CrowdInstanceStats& stats, std::vector<CrowdLabelFile>* keep,
+                                       CrowdLayer* layer) {
   const auto& graph = roadmap.graph;
   const scenes::LoadedScene crowd =
       scenes::LoadedScene::fromScene(sceneWithCrowd(environment.scene, spec), environment.device);
@@ -312,16 +324,31 @@ std::vector<CrowdRun> runCrowdInstance(const scenes::LoadedScene& environment,
   stats.seed = spec.seed;
   stats.people = people.size();
   stats.edges = graph.edgeCount();
+  // A smaller crowd of this seed is this crowd's first people (nested_crowd.hpp).
+  const bool grows = layer && layer->seed == spec.seed && layer->size <= spec.count &&
+                     layer->mask.edge_blocked.size() == graph.edgeCount();
+  const std::vector<scenes::Human> new_people(
+      people.begin() + static_cast<std::ptrdiff_t>(grows ? layer->size : 0), people.end());
 
   auto t = Clock::now();
-  const CrowdMask mask =
-      maskCrowd(graph, envelopes, checker, people, roadmap.info.resolution, settings.threads);
+  CrowdMask mask =
+      maskCrowd(graph, envelopes, checker, new_people, roadmap.info.resolution, settings.threads);
+  if (grows) extendMask(mask, layer->mask);
   stats.mask_seconds = secondsSince(t);
   stats.blocked_edges = mask.blocked_edges;
   stats.checked_edges = mask.checked_edges;
 
   t = Clock::now();
   const std::vector<std::uint8_t> active = edgesInReach(envelopes, mask, crowd.scene);
+  // Growing, only edges near the new people are labelled; the others keep the smaller crowd's.
+  std::vector<std::uint8_t> relabel = active, take_fresh(active.size(), 1);
+  if (grows) {
+    const std::vector<std::uint8_t> near = edgesNearNewPeople(envelopes, crowd.scene, new_people);
+    for (std::size_t e = 0; e < active.size(); ++e) {
+      relabel[e] = active[e] && near[e];
+      take_fresh[e] = !active[e] || near[e];
+    }
+  }
   kernels::VisibilitySettings with, without;
   with.rays = without.rays = settings.rays;
   without.occlusion = false;
@@ -329,11 +356,20 @@ std::vector<CrowdRun> runCrowdInstance(const scenes::LoadedScene& environment,
   const auto kernel_off = scenes::visibilityKernel(crowd.scene, crowd.device, without);
   const EdgeLabeller on(checker, kernel_on, settings.label_resolution);
   const EdgeLabeller off(checker, kernel_off, settings.label_resolution);
-  const CrowdLabels labels = labelCrowd(graph, envelopes, active, on, off, settings.threads);
+  CrowdLabels labels = labelCrowd(graph, envelopes, relabel, on, off, settings.threads);
+  std::vector<std::string> regions;
+  for (const scenes::PrivacyRegion& r : crowd.scene.regions) regions.push_back(r.name);
+  if (grows) {
+    const std::vector<std::uint32_t> map = regionMap(layer->regions, regions);
+    labels.with_occlusion =
+        spliceLabels(labels.with_occlusion, layer->labels.with_occlusion, take_fresh, map);
+    labels.without_occlusion =
+        spliceLabels(labels.without_occlusion, layer->labels.without_occlusion, take_fresh, map);
+  }
   stats.label_seconds = secondsSince(t);
   for (std::size_t e = 0; e < active.size(); ++e) {
-    stats.labelled_edges += active[e];
-    if (active[e]) stats.segments += labels.with_occlusion.segments[e];
+    stats.labelled_edges += relabel[e];
+    if (relabel[e]) stats.segments += labels.with_occlusion.segments[e];
   }
   stats.rays_traced = labels.stats_with.rays_traced + labels.stats_without.rays_traced;
   if (keep)
@@ -359,6 +395,8 @@ std::vector<CrowdRun> runCrowdInstance(const scenes::LoadedScene& environment,
   std::vector<CrowdRun> runs =
       answerOnBothModels(graph, crowd.scene.regions.size(), models, mask, settings);
   stats.search_seconds = secondsSince(t);
+  if (layer)
+    *layer = {spec.count, spec.seed, std::move(regions), std::move(mask), std::move(labels)};
   return runs;
 }
 

@@ -1,5 +1,8 @@
 #include "privmap/crowds/crowd_study.hpp"
 
+#include <map>
+
+#include "privmap/crowds/nested_crowd.hpp"
 #include "privmap/foundation/stopwatch.hpp"
 #include "privmap/foundation/text_format.hpp"
 
@@ -29,6 +32,9 @@ CrowdStudyResult runCrowdStudy(const scenes::LoadedScene& environment, const std
                     settings.instance.label_resolution, settings.instance.threads);
   study.summary.envelope_seconds = secondsSince(start);
 
+  // Per seed, the largest crowd so far: sizes run in the order given, so ascending sizes grow
+  // each seed's crowd step by step.
+  std::map<std::uint64_t, CrowdLayer> layers;
   progress.start("crowds", settings.sizes.size() * settings.seeds.size());
   for (const std::size_t size : settings.sizes)
     for (const std::uint64_t seed : settings.seeds) {
@@ -38,8 +44,9 @@ CrowdStudyResult runCrowdStudy(const scenes::LoadedScene& environment, const std
       CrowdInstanceResult& i = study.instances.emplace_back();
       i.size = size;
       i.seed = seed;
+      CrowdLayer* layer = settings.reuse_smaller_crowds ? &layers[seed] : nullptr;
       i.runs = runCrowdInstance(environment, group, roadmap, envelopes, spec, settings.instance,
-                                i.stats, &i.labels);
+                                i.stats, &i.labels, layer);
       std::size_t solved = 0;
       for (const CrowdRun& r : i.runs) solved += r.solved;
       study.summary.runs += i.runs.size();

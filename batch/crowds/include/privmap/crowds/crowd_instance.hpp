@@ -43,6 +43,9 @@ EdgeEnvelopes edgeEnvelopes(const roadmap::RoadmapGraph& graph,
 /// the order a scene file with the same people would give (every human's, then free ones).
 scenes::Scene sceneWithCrowd(const scenes::Scene& environment, const scenes::CrowdSpec& crowd);
 
+/// A person's bounding box (their mesh as placed): what the mask and the nested crowds cull by.
+Eigen::AlignedBox3d personBox(const scenes::Human& person);
+
 /// Which vertices and edges the crowd blocks: a vertex where the robot collides with someone,
 /// every edge at such a vertex, and every edge whose motion (checked at the roadmap's
 /// resolution) passes through someone. Only vertices and edges whose robot boxes meet a new
@@ -109,15 +112,18 @@ struct CrowdLabelFile {
   EdgeLabels labels;
 };
 
+struct CrowdLayer;
+
 /// Places the crowd (spec.count people by spec.seed), masks, labels (occlusion on and off)
 /// and answers the queries on both labels. `environment`: the scene the roadmap was built in.
 /// `keep` (may be null) receives the instance's two label files (with occlusion, then without).
-std::vector<CrowdRun> runCrowdInstance(const scenes::LoadedScene& environment,
-                                       const std::string& group, const roadmap::Roadmap& roadmap,
-                                       const EdgeEnvelopes& envelopes,
-                                       const scenes::CrowdSpec& spec,
-                                       const CrowdInstanceSettings& settings,
-                                       CrowdInstanceStats& stats,
-                                       std::vector<CrowdLabelFile>* keep = nullptr);
+/// `layer` (may be null): when it holds a smaller crowd of the same seed, its mask and labels
+/// are extended rather than recomputed (nested_crowd.hpp: the same bits); either way it then
+/// holds this instance, for the next.
+std::vector<CrowdRun> runCrowdInstance(
+    const scenes::LoadedScene& environment, const std::string& group,
+    const roadmap::Roadmap& roadmap, const EdgeEnvelopes& envelopes, const scenes::CrowdSpec& spec,
+    const CrowdInstanceSettings& settings, CrowdInstanceStats& stats,
+    std::vector<CrowdLabelFile>* keep = nullptr, CrowdLayer* layer = nullptr);
 
 }  // namespace privmap::batch

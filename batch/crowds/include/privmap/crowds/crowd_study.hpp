@@ -22,6 +22,10 @@ struct CrowdStudySettings {
   std::vector<std::size_t> sizes;
   std::vector<std::uint64_t> seeds;
   CrowdInstanceSettings instance;
+  /// Grow each seed's crowd from its previous, smaller size (nested_crowd.hpp): the same
+  /// labels, masks and runs, with the work only near the new people. False computes every
+  /// instance from scratch.
+  bool reuse_smaller_crowds = true;
 };
 
 struct CrowdStudySummary {
