@@ -125,8 +125,8 @@ PathResult BidirectionalSearch::search(std::span<const double> edge_costs,
   detail::checkEdgeCostCount(*graph_, edge_costs.size());
   detail::checkLinks(*graph_, start);
   detail::checkLinks(*graph_, goal);
-  if (bound && (bound->start.size() != graph_->dimension() ||
-                bound->goal.size() != graph_->dimension()))
+  if (bound &&
+      (bound->start.size() != graph_->dimension() || bound->goal.size() != graph_->dimension()))
     throw std::invalid_argument("search bound: the start and goal configurations need " +
                                 std::to_string(graph_->dimension()) + " values each");
   beginGeneration(bound);
