@@ -29,7 +29,7 @@ add_subdirectory(batch)               # labels … planners, experiment; bench, 
 
 include(cmake/privmap_layers.cmake)
 privmap_check_layers(foundation kernels roadmap scenes labels sweep fronts audit crowds planners
-                     experiment bench cli)
+                     view experiment bench cli)
 
 include(cmake/privmap_install.cmake)
 

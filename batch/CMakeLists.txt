@@ -7,6 +7,7 @@ add_subdirectory(fronts)      # privmap::fronts: every weight at once, hulls, Pa
 add_subdirectory(audit)       # privmap::audit: any trajectory's privacy and implied weights
 add_subdirectory(crowds)      # privmap::crowds: crowd instances and studies on one roadmap
 add_subdirectory(planners)    # privmap::planners: OMPL planners measured, via OMPL's Benchmark
+add_subdirectory(view)        # privmap::view: glTF scenes, the viewer page, headless stills
 add_subdirectory(experiment)  # privmap::experiment: experiment files, cache, runner, report
 add_subdirectory(bench)       # privmap_bench (private): `privmap bench`
 add_subdirectory(cli)         # privmap_cli (private) and the privmap executable
