@@ -12,6 +12,8 @@ privmap_add_library(cli PRIVATE_TARGET
   src/inspect_visibility.cpp
   src/roadmap_command.cpp
   src/export_command.cpp
+  src/view_inputs.cpp
+  src/view_command.cpp
   src/label_command.cpp
   src/stage_file_inputs.cpp
   src/sweep_command.cpp

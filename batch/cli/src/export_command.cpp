@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "privmap/cli/commands.hpp"
+#include "privmap/cli/view_command.hpp"
 #include "privmap/foundation/atomic_file.hpp"
 #include "privmap/foundation/input_error.hpp"
 #include "privmap/foundation/output_path.hpp"
@@ -156,9 +157,18 @@ nlohmann::json roadmapJson(const roadmap::Roadmap& roadmap, const LabelFile* lab
 }
 
 void exportCommand(const ExportOptions& options) {
+  if (options.format == "gltf" || options.format == "glb") {
+    if (options.scene.empty()) throw InputError("--scene: needed by --format " + options.format);
+    exportGltf({options.scene, options.group, options.roadmap, options.labels, options.paths,
+                options.path_ids},
+               options.output,
+               options.format == "glb" ? view::GltfContainer::Binary : view::GltfContainer::Text);
+    return;
+  }
   if (options.format != "graphml" && options.format != "json")
     throw InputError("--format: unknown format '" + options.format +
-                     "' (expected graphml or json)");
+                     "' (expected graphml, json, gltf or glb)");
+  if (options.roadmap.empty()) throw InputError("--roadmap: needed by --format " + options.format);
   requireSafeOutput("-o", options.output,
                     {{"--roadmap", options.roadmap}, {"--labels", options.labels}});
   const roadmap::Roadmap r = roadmap::loadRoadmap(options.roadmap);
@@ -176,14 +186,18 @@ void exportCommand(const ExportOptions& options) {
   writeFileAtomically(options.output, text.str());
 }
 void addExportCommand(CLI::App& app) {
-  auto* cmd =
-      app.add_subcommand("export", "Write a roadmap as GraphML (networkx, OMPL layout) or JSON");
+  auto* cmd = app.add_subcommand(
+      "export", "Write a roadmap as GraphML (networkx, OMPL layout) or JSON, a scene as glTF");
   auto options = std::make_shared<ExportOptions>();
-  cmd->add_option("--roadmap", options->roadmap, "Roadmap file")->required();
+  cmd->add_option("--roadmap", options->roadmap, "Roadmap file (graphml, json; gltf with paths)");
   cmd->add_option("--labels", options->labels,
                   "Label file of the roadmap (adds V, exposure, seen lengths)");
-  cmd->add_option("--format", options->format, "graphml or json")
-      ->check(CLI::IsMember({"graphml", "json"}))
+  cmd->add_option("--scene", options->scene, "gltf, glb: the scene to draw");
+  cmd->add_option("--group", options->group, "gltf, glb: planning group (default: the roadmap's)");
+  cmd->add_option("--paths", options->paths, "gltf, glb: sweep folder written with --save-paths");
+  cmd->add_option("--path", options->path_ids, "gltf, glb: path Q:W or Q to animate; repeatable");
+  cmd->add_option("--format", options->format, "graphml, json, gltf or glb")
+      ->check(CLI::IsMember({"graphml", "json", "gltf", "glb"}))
       ->required();
   cmd->add_option("-o,--output", options->output, "Output file")->required();
   cmd->callback([options] { exportCommand(*options); });

@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
   batch::addRoadmapCommand(app);
   batch::addLabelCommand(app);
   batch::addExportCommand(app);
+  batch::addViewCommand(app);
   batch::addSweepCommand(app, command_line);
   batch::addFrontCommand(app, command_line);
   batch::addAuditCommand(app, command_line);

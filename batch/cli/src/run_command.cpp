@@ -18,7 +18,10 @@ void addRunCommand(CLI::App& app, const std::string& command_line) {
   cmd->add_option("experiment", options->experiment, "Experiment YAML")->required();
   cmd->add_option("-o,--output", options->output, "Output folder (default: out/<experiment name>)");
   addThreadsOption(*cmd, options->threads);
-  cmd->add_flag("!--no-plots", options->plots, "Do not draw figures");
+  cmd->add_flag("!--no-plots", options->plots, "Do not draw figures (nor pictures)");
+  options->pictures = true;
+  cmd->add_flag("!--no-pictures", options->pictures,
+                "Do not draw the scene and path pictures (headless Chromium)");
   cmd->callback([options] { runExperiment(*options, std::cout, std::cerr); });
 }
 

@@ -15,6 +15,7 @@ void addInspectCommand(CLI::App& app);  ///< inspect scene|fk|collision|visibili
 void addRoadmapCommand(CLI::App& app);  ///< roadmap
 void addLabelCommand(CLI::App& app);    ///< label
 void addExportCommand(CLI::App& app);   ///< export
+void addViewCommand(CLI::App& app);     ///< view
 void addSweepCommand(CLI::App& app, const std::string& command_line);  ///< sweep
 void addFrontCommand(CLI::App& app, const std::string& command_line);  ///< front
 void addAuditCommand(CLI::App& app, const std::string& command_line);  ///< audit

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "privmap/labels/label_file.hpp"
 #include "privmap/roadmap/roadmap_file.hpp"
@@ -18,6 +19,11 @@ struct ExportOptions {
   std::string format;  ///< "graphml" or "json"
   std::filesystem::path output;
   std::filesystem::path labels;  ///< optional: the roadmap's label file
+  // gltf and glb (view_command.hpp): the scene, its robot and the paths a sweep saved.
+  // (Defaults in place: callers that name only the fields above stay warning-free.)
+  std::filesystem::path scene{}, paths{};
+  std::string group{};
+  std::vector<std::string> path_ids{};
 };
 
 /// GraphML as OMPL's PlannerData::printGraphML lays it out (node key "coords": the state as
@@ -35,7 +41,8 @@ void writeGraphml(const roadmap::Roadmap& roadmap, const LabelFile* labels, std:
 nlohmann::json roadmapJson(const roadmap::Roadmap& roadmap, const LabelFile* labels = nullptr);
 
 /// Reads the roadmap (and labels) and writes them in the format atomically. InputError for a
-/// bad roadmap, labels of another roadmap or an unknown format.
+/// bad roadmap, labels of another roadmap or an unknown format. gltf and glb write the scene
+/// instead (exportGltf), with the roadmap's paths as animations.
 void exportCommand(const ExportOptions& options);
 
 }  // namespace privmap::batch
