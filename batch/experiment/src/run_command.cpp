@@ -117,6 +117,7 @@ RunSummary runExperiment(const RunOptions& options, std::ostream& out, std::ostr
     if (hasFrontStudies(st)) timed(st, "fronts", runTradeOffStage);
     if (hasPlannerStudies(st)) timed(st, "planners", runPlannerStage);
     timed(st, "figures", runFigureStage);
+    runPictureStage(st);  // not a timed stage: run.json is the same with or without pictures
   });
   RunSummary summary = writeRunRecord(st, start);
   out << "run " << st.experiment.name << ": " << summary.studies << " studies, "

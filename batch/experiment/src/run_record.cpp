@@ -73,7 +73,7 @@ RunSummary writeRunRecord(const RunState& st, Clock::time_point start) {
   facts.overview_figure = figureOf(st, "overview");
   addFrontOutcomes(st, outcomes, facts);
   addPlannerOutcomes(st, outcomes);
-  writeFileAtomically(st.root / "report.md", runReport(facts, outcomes));
+  writeFileAtomically(st.root / "report.md", runReport(facts, outcomes) + picturesReport(st));
 
   RunSummary summary;
   summary.studies = st.experiment.studies.size();

@@ -14,6 +14,7 @@
 #include "privmap/foundation/stopwatch.hpp"
 #include "run_fronts.hpp"
 #include "run_jobs.hpp"
+#include "run_pictures.hpp"
 #include "run_planners.hpp"
 
 namespace privmap::batch::run {
@@ -41,6 +42,8 @@ struct RunState {
   std::vector<PlannerJob> planners;
   std::vector<FigureJob> figures;  ///< queued by the stages, drawn by the figure stage
   bool plotting = false;
+  std::vector<PictureJob> pictures;  ///< per weight study, when the run draws pictures
+  std::string picture_note;          ///< why the run draws no pictures (no Chromium)
   std::vector<std::pair<std::string, double>> stage_seconds;  ///< stage name, seconds
 };
 

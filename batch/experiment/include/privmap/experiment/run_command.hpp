@@ -8,6 +8,7 @@
 //   cache/sweeps/<study>_<key>/                    a sweep folder per distinct sweep
 //   studies/<study>                                a link to the study's current sweep folder
 //   figures/<study>.png|pdf, figures/overview.png|pdf   (when /usr/bin/python3 can plot)
+//   cache/pictures/<study>_<key>/, figures/<study>.scene.png|.paths.png   (pictures, Chromium)
 //   report.md, run.json
 // A stage whose output already exists for the same key is skipped ("cached"): a rerun with
 // nothing changed does no work; a changed weight reruns only that study's sweep; a changed
@@ -28,6 +29,9 @@ struct RunOptions {
   std::filesystem::path output;  ///< empty: out/<experiment name>
   std::size_t threads = 0;       ///< 0: all cores
   bool plots = true;             ///< draw figures when Python can
+  /// Also draw each study's scene and paths through the viewer in headless Chromium (with
+  /// plots; seconds per picture, so off unless asked: the command line asks).
+  bool pictures = false;
   std::string command;           ///< the command line, for run.json
   /// Polled between chunks of work by every stage: true stops the run (Cancelled); every
   /// finished stage stays cached.
