@@ -107,6 +107,18 @@ target_link_libraries(batch_tests PRIVATE privmap_cli privmap_bench privmap::fro
 target_compile_definitions(batch_tests PRIVATE PRIVMAP_EXE="$<TARGET_FILE:privmap>")
 add_dependencies(batch_tests privmap)
 
+# The viewer (batch/view): glTF read back by assimp, the page rendered by headless Chromium
+# (PNG decoded with libpng), the view and export commands; apart so only these link assimp.
+find_package(PNG REQUIRED)
+privmap_test_suite(view_tests
+  batch/view_gltf_test.cpp
+  batch/view_render_test.cpp
+  batch/view_command_test.cpp
+)
+target_link_libraries(view_tests PRIVATE privmap_cli assimp::assimp PNG::PNG)
+target_compile_definitions(view_tests PRIVATE PRIVMAP_EXE="$<TARGET_FILE:privmap>")
+add_dependencies(view_tests privmap)
+
 # Planner studies (batch/planners): OMPL's planners on the tiny scene, apart from batch_tests so
 # that the planners library builds and tests alone.
 privmap_test_suite(planners_tests

@@ -1,8 +1,8 @@
 // privmap's viewer: draws window.PRIVMAP_VIEW (view_data.js, written by privmap) with three.js
 // r111. The same page serves people (orbit controls, a time slider, play, path toggles) and the
-// headless renderer (URL parameters, docs/viewer.md). When the first frame is drawn it logs
-// "privmap-view: ok" and the screen position of every person and cone ("privmap-view: probe"),
-// and sets the title, so a renderer knows the page loaded without an error.
+// headless renderer (URL parameters, docs/viewer.md). Each frame drawn logs its size
+// ("privmap-view: frame"), the screen position of every person and cone ("privmap-view: probe")
+// and "privmap-view: ok", and sets the title, so a renderer knows the page works.
 (function () {
   "use strict";
   var data = window.PRIVMAP_VIEW;
@@ -64,7 +64,7 @@
     for (r = 0; r < rings; r++)
       for (c = 0; c < sides; c++) {
         var a = 1 + r * sides + c, b = 1 + r * sides + (c + 1) % sides;
-        indices.push(a, a + sides, b + sides, a, b + sides, b);
+        indices.push(a, b + sides, a + sides, a, b, b + sides);  // outward, as the side's
       }
     for (c = 0; c < sides; c++) indices.push(0, 1 + (c + 1) % sides, 1 + c);
     return indexedGeometry(positions, indices);
@@ -179,7 +179,9 @@
     return path.seen.length ? path.seen[Math.min(k, path.seen.length - 1)] : [];
   }
   function coneMesh(opacity, layer) {
-    var m = new THREE.Mesh(coneGeometry, new THREE.MeshBasicMaterial({color: CONE, transparent: true, opacity: opacity, depthWrite: false, side: THREE.DoubleSide}));
+    // Front faces only: one layer of pink over what the cone covers, so a person inside it
+    // still shows their colour.
+    var m = new THREE.Mesh(coneGeometry, new THREE.MeshBasicMaterial({color: CONE, transparent: true, opacity: opacity, depthWrite: false}));
     m.renderOrder = 2;
     m.layers.set(layer);
     scene.add(m);
@@ -194,7 +196,7 @@
 
   var tracks = data.paths.map(function (path, index) {
     var layer = index + 1;
-    var track = {path: path, layer: layer, spheres: [], cone: coneMesh(0.42, layer), snapshots: []};
+    var track = {path: path, layer: layer, spheres: [], cone: coneMesh(0.4, layer), snapshots: []};
     var material = new THREE.MeshLambertMaterial({color: ROBOT});
     robot.spheres.forEach(function (s) {
       var m = new THREE.Mesh(sphereGeometry, material);
@@ -336,6 +338,12 @@
     });
     drawLegends(views, width);
     document.getElementById("clock").textContent = tracks.length ? (100 * time).toFixed(0) + " %" : "";
+    // Every frame reports itself: a headless window resizes once after loading, and the
+    // renderer reads the probes of the last frame.
+    console.log("privmap-view: frame " + width + " " + height);
+    probes.forEach(function (p) { console.log("privmap-view: probe " + p.join(" ")); });
+    console.log("privmap-view: ok");
+    if (document.title.indexOf("privmap-view: error") !== 0) document.title = "privmap-view: ok";
   }
 
   // --- controls ------------------------------------------------------------------------------
@@ -384,7 +392,4 @@
   window.addEventListener("resize", render);
 
   render();
-  probes.forEach(function (p) { console.log("privmap-view: probe " + p.join(" ")); });
-  console.log("privmap-view: ok");
-  if (document.title.indexOf("privmap-view: error") !== 0) document.title = "privmap-view: ok";
 })();

@@ -151,6 +151,7 @@ StillResult renderStill(const fs::path& chromium, const fs::path& page, const fs
     if (!message) continue;
     result.console.push_back(*message);
     if (*message == "privmap-view: ok") loaded = true;
+    if (message->starts_with("privmap-view: frame ")) result.probes.clear();  // the last counts
     if (message->starts_with("privmap-view: probe ")) result.probes.push_back(parseProbe(*message));
     if (result.error.empty() && (message->starts_with("privmap-view: error") ||
                                  message->starts_with("Uncaught")))

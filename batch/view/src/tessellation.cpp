@@ -85,9 +85,9 @@ TriangleMesh cylinderMesh(double radius, double length, const Eigen::Isometry3d&
 TriangleMesh sectorMesh(double half_angle, double range, int sides, int rings) {
   TriangleMesh m;
   const std::uint32_t apex = addVertex(m, Eigen::Vector3d::Zero());
-  // The cap, from its rim (angle half_angle) to the pole on the axis.
+  // The cap, from the pole on the axis out to its rim (angle half_angle): outward faces.
   for (int r = 0; r <= rings; ++r) {
-    const double theta = half_angle * (1.0 - static_cast<double>(r) / rings);
+    const double theta = half_angle * static_cast<double>(r) / rings;
     for (int c = 0; c < sides; ++c) {
       const double phi = 2.0 * std::numbers::pi * c / sides;
       addVertex(m, range * Eigen::Vector3d(std::sin(theta) * std::cos(phi),
@@ -96,7 +96,8 @@ TriangleMesh sectorMesh(double half_angle, double range, int sides, int rings) {
   }
   stitchRings(m, 1, rings + 1, sides);
   const auto n = static_cast<std::uint32_t>(sides);
-  for (std::uint32_t c = 0; c < n; ++c) m.triangles.push_back({apex, 1 + (c + 1) % n, 1 + c});
+  const std::uint32_t rim = 1 + static_cast<std::uint32_t>(rings) * n;
+  for (std::uint32_t c = 0; c < n; ++c) m.triangles.push_back({apex, rim + (c + 1) % n, rim + c});
   return m;
 }
 

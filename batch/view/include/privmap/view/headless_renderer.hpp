@@ -26,7 +26,8 @@ struct StillRequest {
   double timeout_seconds = 90.0;
 };
 
-/// A point the page reported on screen: a person's torso or a cone's centre, in pixels.
+/// A point the page reported on screen in its last frame: a person's torso or a cone's centre,
+/// in pixels.
 struct ScreenProbe {
   std::string kind;  ///< "person" or "cone"
   int x = 0, y = 0;
