@@ -61,8 +61,8 @@ TEST(ViewCommand, BadInputIsOneLineAndWritesNothing) {
   expectCleanFailure(privmap("view --scene " + t.scene.string() + " --roadmap " + other.string() +
                              " --paths " + t.sweep.string() + " -o " + out.string()),
                      "manifest.json: inputs.roadmap.checksum: the paths are of roadmap");
-  expectCleanFailure(privmap("view --scene " + t.scene.string() + " --paths " +
-                             t.sweep.string() + " -o " + out.string()),
+  expectCleanFailure(privmap("view --scene " + t.scene.string() + " --paths " + t.sweep.string() +
+                             " -o " + out.string()),
                      "--paths: needs --roadmap");
   EXPECT_FALSE(fs::exists(out));
   // An output folder that holds something else.
@@ -75,9 +75,9 @@ TEST(ViewCommand, BadInputIsOneLineAndWritesNothing) {
   expectCleanFailure(
       privmap("export " + t.inputs() + " --path 3:-7 --format glb -o " + glb.string()),
       "no such path");
-  expectCleanFailure(privmap("export --roadmap " + t.roadmap.string() + " --format glb -o " +
-                             glb.string()),
-                     "--scene: needed by --format glb");
+  expectCleanFailure(
+      privmap("export --roadmap " + t.roadmap.string() + " --format glb -o " + glb.string()),
+      "--scene: needed by --format glb");
   EXPECT_FALSE(fs::exists(glb));
 }
 

@@ -18,10 +18,9 @@ struct SweptTiny : LabelledTiny {
 
   SweptTiny() {
     sweep = dir / "sweep";
-    const CommandRun run = privmap("sweep --scene " + scene.string() + " --roadmap " +
-                                   roadmap.string() + " --labels " + labels.string() +
-                                   " --queries 6 --weights 1,5,-5 --save-paths -o " +
-                                   sweep.string());
+    const CommandRun run = privmap(
+        "sweep --scene " + scene.string() + " --roadmap " + roadmap.string() + " --labels " +
+        labels.string() + " --queries 6 --weights 1,5,-5 --save-paths -o " + sweep.string());
     EXPECT_EQ(run.status, 0) << run.err;
   }
 

@@ -2,10 +2,10 @@
 // an independent parser (assimp's importer): its nodes, its animations' durations and its key
 // poses against forward kinematics.
 
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <assimp/Importer.hpp>
 #include <functional>
 
 #include "privmap/cli/view_inputs.hpp"
@@ -112,8 +112,8 @@ TEST(ViewGltf, ReadBackByAssimpWithTheTreeAnimationsAndKeyPosesOfForwardKinemati
   ASSERT_NE(scene, nullptr) << importer.GetErrorString();
   // privmap > environment (a node per mesh), privacy (a sphere and its "seen" child per
   // region), robot (a node per link), and the cone on the camera link.
-  const std::size_t expected = 1 + 1 + v.view.meshes.size() + 1 + 2 * v.view.regions.size() + 1 +
-                               v.view.links.size() + 1;
+  const std::size_t expected =
+      1 + 1 + v.view.meshes.size() + 1 + 2 * v.view.regions.size() + 1 + v.view.links.size() + 1;
   EXPECT_EQ(countNodes(scene->mRootNode), expected);
   ASSERT_NE(findNode(scene->mRootNode, "camera_cone"), nullptr);
   EXPECT_EQ(findNode(scene->mRootNode, "camera_cone")->mParent->mName.C_Str(),

@@ -52,8 +52,8 @@ Image decodePng(const std::string& bytes) {
 }
 
 std::string describe(const std::array<int, 3>& c) {
-  return "rgb(" + std::to_string(c[0]) + ", " + std::to_string(c[1]) + ", " +
-         std::to_string(c[2]) + ")";
+  return "rgb(" + std::to_string(c[0]) + ", " + std::to_string(c[1]) + ", " + std::to_string(c[2]) +
+         ")";
 }
 
 const view::ScreenProbe* probe(const view::StillResult& r, const std::string& kind) {
@@ -145,8 +145,9 @@ TEST(ViewRender, AFailingPageIsReportedNotSaved) {
   const std::optional<std::filesystem::path> chromium = view::findChromium();
   if (!chromium) GTEST_SKIP() << "Chromium is not installed (/usr/bin/chromium)";
   const std::vector<view::PageFile> page{
-      {"index.html", "<!DOCTYPE html><html><body><script>undefinedFunction();</script>"
-                     "</body></html>"}};
+      {"index.html",
+       "<!DOCTYPE html><html><body><script>undefinedFunction();</script>"
+       "</body></html>"}};
   const std::vector<view::StillRequest> requests{{"", 200, 100}};
   const std::vector<view::StillResult> stills = view::renderStills(*chromium, page, requests);
   ASSERT_EQ(stills.size(), 1u);

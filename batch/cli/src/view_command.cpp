@@ -42,9 +42,9 @@ void viewCommand(const ViewOptions& options, std::ostream& out) {
                                         .dump(2) +
                                     "\n");
   folder.commit();
-  out << "view: " << v.view.name << " (" << v.view.group << "), " << v.tracks.size()
-      << " paths" << (edges ? ", roadmap edges" : "") << " -> "
-      << (options.output / "index.html").string() << '\n';
+  out << "view: " << v.view.name << " (" << v.view.group << "), " << v.tracks.size() << " paths"
+      << (edges ? ", roadmap edges" : "") << " -> " << (options.output / "index.html").string()
+      << '\n';
 }
 
 void exportGltf(const ViewInputs& inputs, const std::filesystem::path& output,

@@ -40,8 +40,7 @@ std::optional<std::size_t> representativeQuery(const SweepResult& result) {
   for (std::size_t q = 0; q < result.queries; ++q) {
     if (!result.at(q, 0).solved || !result.at(q, 1).solved || !result.at(q, 2).solved) continue;
     const bool clear = result.ends_in_view[q] == 0;
-    const double gap =
-        result.at(q, 0).violationFraction() - result.at(q, 2).violationFraction();
+    const double gap = result.at(q, 0).violationFraction() - result.at(q, 2).violationFraction();
     if (!best || (clear && !best_clear) || (clear == best_clear && gap > best_gap)) {
       best = q;
       best_gap = gap;
@@ -78,8 +77,8 @@ std::vector<view::PathTrack> pictureTracks(const RunState& st, PictureJob& job) 
                                       drawn.queries, weights, st.options.threads);
   const std::optional<std::size_t> query = representativeQuery(result);
   if (!query) {
-    job.note = "no query is solved at w = " + numberText(weights[0]) + ", 1 and " +
-               numberText(weights[2]);
+    job.note =
+        "no query is solved at w = " + numberText(weights[0]) + ", 1 and " + numberText(weights[2]);
     return {};
   }
   job.query = *query;
@@ -92,8 +91,7 @@ std::vector<view::PathTrack> pictureTracks(const RunState& st, PictureJob& job) 
   for (std::size_t w = 0; w < weights.size(); ++w) {
     const PathRecord& record = result.at(*query, w);
     const view::ViewPath path{view::pathName(*query, weights[w]) + " (" + roles[w] + ")", *query,
-                              weights[w],
-                              waypoints(record, roadmap.graph, drawn.queries[*query])};
+                              weights[w], waypoints(record, roadmap.graph, drawn.queries[*query])};
     tracks.push_back(view::trackPath(labeller, path));
     // The report quotes the sweep's own measures of the path (from the labels).
     job.paths.push_back({roles[w], weights[w], record.violationFraction(), record.length});
@@ -207,12 +205,13 @@ std::string picturesReport(const RunState& st) {
   if (st.pictures.empty() && st.picture_note.empty()) return {};
   std::string md = "\n## Pictures: what the camera sees\n\n";
   if (!st.picture_note.empty()) return md + "No pictures were drawn: " + st.picture_note + ".\n";
-  md += "Drawn by privmap's viewer page in headless Chromium. Per study: the scene with the "
-        "camera's cone (pink, 42°, 2 m) at four poses along the agnostic path; then one query's "
-        "violating, agnostic and preserving paths, each trace red where the camera sees a "
-        "privacy region and blue where it does not, with cone snapshots along it. People the "
-        "cone sees are drawn in their colour, the others grey. Open a study's `page/index.html` "
-        "to play the paths.\n";
+  md +=
+      "Drawn by privmap's viewer page in headless Chromium. Per study: the scene with the "
+      "camera's cone (pink, 42°, 2 m) at four poses along the agnostic path; then one query's "
+      "violating, agnostic and preserving paths, each trace red where the camera sees a "
+      "privacy region and blue where it does not, with cone snapshots along it. People the "
+      "cone sees are drawn in their colour, the others grey. Open a study's `page/index.html` "
+      "to play the paths.\n";
   for (const PictureJob& job : st.pictures) {
     const Study& s = *job.sweep->study;
     md += "\n### " + s.name + ": " + titleOf(s) + "\n\n";
@@ -221,14 +220,15 @@ std::string picturesReport(const RunState& st) {
       continue;
     }
     md += "![" + s.name + " scene](figures/" + figureName(job, "scene") + ")\n\n";
-    md += "Query " + std::to_string(job.query) + ":\n\n| path | w | violation fraction | length |\n"
+    md += "Query " + std::to_string(job.query) +
+          ":\n\n| path | w | violation fraction | length |\n"
           "| --- | ---: | ---: | ---: |\n";
     for (const PicturePath& p : job.paths)
       md += "| " + p.role + " | " + numberText(p.weight) + " | " + fixed(p.violation_fraction, 4) +
             " | " + fixed(p.length, 3) + " |\n";
     md += "\n![" + s.name + " paths](figures/" + figureName(job, "paths") + ")\n\n";
-    md += "Interactive: [" + fs::relative(job.folder / "page/index.html", st.root).string() +
-          "](" + fs::relative(job.folder / "page/index.html", st.root).string() + ")\n";
+    md += "Interactive: [" + fs::relative(job.folder / "page/index.html", st.root).string() + "](" +
+          fs::relative(job.folder / "page/index.html", st.root).string() + ")\n";
   }
   return md;
 }

@@ -57,13 +57,14 @@ class GltfBuilder {
     }
     std::vector<std::uint32_t> indices;
     for (const auto& t : mesh.triangles) indices.insert(indices.end(), t.begin(), t.end());
-    const int pos = accessor(positions, "VEC3", kArrayBuffer,
-                             json{{"min", {lo.x(), lo.y(), lo.z()}}, {"max", {hi.x(), hi.y(), hi.z()}}});
+    const int pos =
+        accessor(positions, "VEC3", kArrayBuffer,
+                 json{{"min", {lo.x(), lo.y(), lo.z()}}, {"max", {hi.x(), hi.y(), hi.z()}}});
     const int idx = accessor(indices, "SCALAR", kElementArrayBuffer, json::object());
-    doc_["meshes"].push_back(
-        {{"name", name},
-         {"primitives",
-          json::array({json{{"attributes", {{"POSITION", pos}}}, {"indices", idx}, {"material", material}}})}});
+    doc_["meshes"].push_back({{"name", name},
+                              {"primitives", json::array({json{{"attributes", {{"POSITION", pos}}},
+                                                               {"indices", idx},
+                                                               {"material", material}}})}});
     return static_cast<int>(doc_["meshes"].size() - 1);
   }
 
@@ -81,9 +82,8 @@ class GltfBuilder {
   int accessor(const std::vector<T>& values, const char* type, int target, json extra) {
     static_assert(sizeof(T) == 4);
     const int components = std::string(type) == "SCALAR" ? 1 : std::string(type) == "VEC3" ? 3 : 4;
-    json view = {{"buffer", 0},
-                 {"byteOffset", bin_.size()},
-                 {"byteLength", values.size() * sizeof(T)}};
+    json view = {
+        {"buffer", 0}, {"byteOffset", bin_.size()}, {"byteLength", values.size() * sizeof(T)}};
     if (target) view["target"] = target;
     const std::size_t at = bin_.size();
     bin_.resize(at + values.size() * sizeof(T));
@@ -140,8 +140,7 @@ std::vector<int> addRobot(GltfBuilder& b, const ViewScene& scene, int robot) {
   }
   const Eigen::Isometry3d cone(scene.camera.in_link);
   json n = trsNode("camera_cone", cone);
-  n["mesh"] = b.mesh("camera_cone",
-                     detail::sectorMesh(scene.camera.half_angle, scene.camera.range),
+  n["mesh"] = b.mesh("camera_cone", detail::sectorMesh(scene.camera.half_angle, scene.camera.range),
                      b.material(kConeColour, 0.35, "camera_cone"));
   b.node(std::move(n), nodes[scene.camera.link]);
   return nodes;
@@ -150,13 +149,14 @@ std::vector<int> addRobot(GltfBuilder& b, const ViewScene& scene, int robot) {
 void addAnimation(GltfBuilder& b, const ViewScene& scene, const PathTrack& track,
                   const std::vector<int>& link_nodes, const std::vector<int>& seen_nodes) {
   std::vector<float> times(track.times.begin(), track.times.end());
-  const int key_times = b.accessor(times, "SCALAR", 0,
-                                   json{{"min", {times.front()}}, {"max", {times.back()}}});
+  const int key_times =
+      b.accessor(times, "SCALAR", 0, json{{"min", {times.front()}}, {"max", {times.back()}}});
   json samplers = json::array(), channels = json::array();
   const auto channel = [&](int input, int output, const char* interpolation, int node,
                            const char* path) {
     samplers.push_back({{"input", input}, {"output", output}, {"interpolation", interpolation}});
-    channels.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", node}, {"path", path}}}});
+    channels.push_back(
+        {{"sampler", samplers.size() - 1}, {"target", {{"node", node}, {"path", path}}}});
   };
   for (std::size_t l = 0; l < scene.links.size(); ++l) {
     std::vector<float> translation, rotation;
@@ -167,8 +167,8 @@ void addAnimation(GltfBuilder& b, const ViewScene& scene, const PathTrack& track
       translation.insert(translation.end(), {float(t.x()), float(t.y()), float(t.z())});
       rotation.insert(rotation.end(), {float(q.x()), float(q.y()), float(q.z()), float(q.w())});
     }
-    channel(key_times, b.accessor(translation, "VEC3", 0, json::object()), "LINEAR",
-            link_nodes[l], "translation");
+    channel(key_times, b.accessor(translation, "VEC3", 0, json::object()), "LINEAR", link_nodes[l],
+            "translation");
     channel(key_times, b.accessor(rotation, "VEC4", 0, json::object()), "LINEAR", link_nodes[l],
             "rotation");
   }
@@ -252,7 +252,8 @@ std::string writeGltf(const ViewScene& scene, std::span<const PathTrack> paths,
                       GltfContainer container) {
   GltfBuilder b;
   // privmap's frame is z-up, glTF's y-up: the root turns z into y.
-  const int root = b.node({{"name", "privmap"}, {"rotation", {-0.7071067811865476, 0, 0, 0.7071067811865476}}}, -1);
+  const int root = b.node(
+      {{"name", "privmap"}, {"rotation", {-0.7071067811865476, 0, 0, 0.7071067811865476}}}, -1);
   const int environment = b.node({{"name", "environment"}}, root);
   for (const ViewMesh& m : scene.meshes) {
     const bool human = m.kind == ViewMesh::Kind::Human;
@@ -263,16 +264,17 @@ std::string writeGltf(const ViewScene& scene, std::span<const PathTrack> paths,
   std::vector<int> seen_nodes;
   for (const ViewRegion& r : scene.regions) {
     const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
-    const int region = b.node(
-        {{"name", r.name},
-         {"translation", {r.center.x(), r.center.y(), r.center.z()}},
-         {"mesh", b.mesh(r.name, detail::sphereMesh(zero, r.radius), b.material(r.colour, 0.25, "privacy:" + r.name))}},
-        privacy);
-    seen_nodes.push_back(b.node({{"name", "seen:" + r.name},
-                                 {"scale", {0, 0, 0}},
-                                 {"mesh", b.mesh("seen:" + r.name, detail::sphereMesh(zero, 0.5 * r.radius),
-                                                 b.material(r.colour, 1.0, "seen:" + r.name))}},
-                                region));
+    const int region = b.node({{"name", r.name},
+                               {"translation", {r.center.x(), r.center.y(), r.center.z()}},
+                               {"mesh", b.mesh(r.name, detail::sphereMesh(zero, r.radius),
+                                               b.material(r.colour, 0.25, "privacy:" + r.name))}},
+                              privacy);
+    seen_nodes.push_back(
+        b.node({{"name", "seen:" + r.name},
+                {"scale", {0, 0, 0}},
+                {"mesh", b.mesh("seen:" + r.name, detail::sphereMesh(zero, 0.5 * r.radius),
+                                b.material(r.colour, 1.0, "seen:" + r.name))}},
+               region));
   }
   const int robot = b.node({{"name", "robot"}}, root);
   const std::vector<int> link_nodes = addRobot(b, scene, robot);

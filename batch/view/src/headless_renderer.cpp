@@ -61,7 +61,7 @@ int runProcess(const std::vector<std::string>& argv, const fs::path& log, double
   if (pid == 0) {
     prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (getppid() != parent) _exit(127);  // the parent ended before the line above
-    setpgid(0, 0);  // its own group, so a timeout ends Chromium's helpers too
+    setpgid(0, 0);                        // its own group, so a timeout ends Chromium's helpers too
     if (null >= 0) dup2(null, 0), dup2(null, 1);
     if (err >= 0) dup2(err, 2);
     execv(args[0], args.data());
@@ -120,24 +120,24 @@ StillResult renderStill(const fs::path& chromium, const fs::path& page, const fs
   std::error_code ec;
   fs::remove_all(scratch / "profile", ec);
   fs::remove(shot, ec);
-  std::vector<std::string> argv = {chromium.string(),
-                                   "--headless",
-                                   "--disable-gpu",
-                                   "--use-angle=swiftshader",
-                                   "--enable-unsafe-swiftshader",
-                                   "--disable-quic",
-                                   "--no-first-run",
-                                   "--disable-background-networking",
-                                   "--disable-component-update",
-                                   "--disable-sync",
-                                   "--hide-scrollbars",
-                                   "--force-device-scale-factor=1",
-                                   "--enable-logging=stderr",
-                                   "--v=0",
-                                   "--user-data-dir=" + (scratch / "profile").string(),
-                                   "--window-size=" + std::to_string(request.width) + "," +
-                                       std::to_string(request.height),
-                                   "--screenshot=" + shot.string()};
+  std::vector<std::string> argv = {
+      chromium.string(),
+      "--headless",
+      "--disable-gpu",
+      "--use-angle=swiftshader",
+      "--enable-unsafe-swiftshader",
+      "--disable-quic",
+      "--no-first-run",
+      "--disable-background-networking",
+      "--disable-component-update",
+      "--disable-sync",
+      "--hide-scrollbars",
+      "--force-device-scale-factor=1",
+      "--enable-logging=stderr",
+      "--v=0",
+      "--user-data-dir=" + (scratch / "profile").string(),
+      "--window-size=" + std::to_string(request.width) + "," + std::to_string(request.height),
+      "--screenshot=" + shot.string()};
   if (geteuid() == 0) argv.push_back("--no-sandbox");  // Chromium refuses root otherwise
   argv.push_back("file://" + fs::absolute(page).string() +
                  (request.query.empty() ? "" : "?" + request.query));
@@ -153,8 +153,8 @@ StillResult renderStill(const fs::path& chromium, const fs::path& page, const fs
     if (*message == "privmap-view: ok") loaded = true;
     if (message->starts_with("privmap-view: frame ")) result.probes.clear();  // the last counts
     if (message->starts_with("privmap-view: probe ")) result.probes.push_back(parseProbe(*message));
-    if (result.error.empty() && (message->starts_with("privmap-view: error") ||
-                                 message->starts_with("Uncaught")))
+    if (result.error.empty() &&
+        (message->starts_with("privmap-view: error") || message->starts_with("Uncaught")))
       result.error = "the page failed: " + *message;
   }
   if (result.error.empty() && status != 0)

@@ -36,8 +36,8 @@ PathTrack trackPath(const batch::EdgeLabeller& labeller, const ViewPath& path) {
     if (length == 0.0) continue;
     const double start = t.length;
     const std::uint32_t n = labeller.visitMidpoints(
-        a, b, length, ws, [&](std::uint32_t, const roadmap::CameraPose&,
-                              const kernels::PoseVisibility& seen) {
+        a, b, length, ws,
+        [&](std::uint32_t, const roadmap::CameraPose&, const kernels::PoseVisibility& seen) {
           t.seen.emplace_back(seen.seen.begin(), seen.seen.end());
         });
     const double step = length / n;

@@ -54,17 +54,16 @@ TriangleMesh sphereMesh(const Eigen::Vector3d& center, double radius, int rings)
     const double theta = std::numbers::pi * r / rings;
     for (int c = 0; c < columns; ++c) {
       const double phi = 2.0 * std::numbers::pi * c / columns;
-      addVertex(m, center + radius * Eigen::Vector3d(std::sin(theta) * std::cos(phi),
-                                                     std::sin(theta) * std::sin(phi),
-                                                     std::cos(theta)));
+      addVertex(
+          m, center + radius * Eigen::Vector3d(std::sin(theta) * std::cos(phi),
+                                               std::sin(theta) * std::sin(phi), std::cos(theta)));
     }
   }
   stitchRings(m, 0, rings + 1, columns);
   return m;
 }
 
-TriangleMesh cylinderMesh(double radius, double length, const Eigen::Isometry3d& pose,
-                          int sides) {
+TriangleMesh cylinderMesh(double radius, double length, const Eigen::Isometry3d& pose, int sides) {
   TriangleMesh m;
   for (const double z : {0.5 * length, -0.5 * length})
     for (int c = 0; c < sides; ++c) {

@@ -33,9 +33,8 @@ void extend(Eigen::AlignedBox3d& box, const kernels::TriangleMesh& mesh) {
 Colour personColour(std::size_t person) noexcept {
   // Distinct from the pink cone, the grey obstacles and each other.
   static constexpr Colour kPalette[] = {
-      {0.12f, 0.47f, 0.71f}, {1.00f, 0.50f, 0.05f}, {0.17f, 0.63f, 0.17f},
-      {0.58f, 0.40f, 0.74f}, {0.55f, 0.34f, 0.29f}, {0.09f, 0.75f, 0.81f},
-      {0.74f, 0.74f, 0.13f}, {0.84f, 0.15f, 0.16f}};
+      {0.12f, 0.47f, 0.71f}, {1.00f, 0.50f, 0.05f}, {0.17f, 0.63f, 0.17f}, {0.58f, 0.40f, 0.74f},
+      {0.55f, 0.34f, 0.29f}, {0.09f, 0.75f, 0.81f}, {0.74f, 0.74f, 0.13f}, {0.84f, 0.15f, 0.16f}};
   return kPalette[person % std::size(kPalette)];
 }
 
@@ -67,9 +66,9 @@ ViewScene viewScene(const scenes::LoadedScene& loaded, const std::string& group)
                         personColour(h), scenes::loadMesh(person.mesh, person.scale, person.pose)});
   }
   for (const scenes::PrivacyRegion& r : scene.regions)
-    v.regions.push_back({r.name, r.center, r.radius, r.human,
-                         r.human >= 0 ? personColour(static_cast<std::size_t>(r.human))
-                                      : kFreeRegionColour});
+    v.regions.push_back(
+        {r.name, r.center, r.radius, r.human,
+         r.human >= 0 ? personColour(static_cast<std::size_t>(r.human)) : kFreeRegionColour});
   const kernels::KinematicTree& tree = robot.tree();
   for (std::size_t l = 0; l < tree.linkCount(); ++l)
     v.links.push_back({robot.linkNames()[l], tree.parent[l]});

@@ -113,9 +113,8 @@ std::vector<PageFile> assetFiles() {
   for (const char* name : {"index.html", "privmap_viewer.js", "privmap_viewer.css"})
     files.push_back({name, readAsset(assets, name, "PRIVMAP_VIEW_ASSETS_DIR")});
   files.push_back({"three/three.min.js", readAsset(three, "three.min.js", "PRIVMAP_THREE_DIR")});
-  files.push_back({"three/OrbitControls.js",
-                   readAsset(three / "examples/js/controls", "OrbitControls.js",
-                             "PRIVMAP_THREE_DIR")});
+  files.push_back({"three/OrbitControls.js", readAsset(three / "examples/js/controls",
+                                                       "OrbitControls.js", "PRIVMAP_THREE_DIR")});
   return files;
 }
 

@@ -17,10 +17,10 @@ namespace privmap::batch {
 
 struct ViewInputs {
   std::filesystem::path scene;
-  std::string group;                ///< empty: the roadmap's, else the scene's first
-  std::filesystem::path roadmap;    ///< optional; needed by paths
-  std::filesystem::path labels;     ///< optional: the roadmap's labels (camera model of tracks)
-  std::filesystem::path paths;      ///< optional: a sweep folder with paths.jsonl
+  std::string group;                  ///< empty: the roadmap's, else the scene's first
+  std::filesystem::path roadmap;      ///< optional; needed by paths
+  std::filesystem::path labels;       ///< optional: the roadmap's labels (camera model of tracks)
+  std::filesystem::path paths;        ///< optional: a sweep folder with paths.jsonl
   std::vector<std::string> path_ids;  ///< "Q:W" or "Q"; empty: the folder's first query
 };
 

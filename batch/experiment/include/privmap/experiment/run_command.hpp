@@ -32,7 +32,7 @@ struct RunOptions {
   /// Also draw each study's scene and paths through the viewer in headless Chromium (with
   /// plots; seconds per picture, so off unless asked: the command line asks).
   bool pictures = false;
-  std::string command;           ///< the command line, for run.json
+  std::string command;  ///< the command line, for run.json
   /// Polled between chunks of work by every stage: true stops the run (Cancelled); every
   /// finished stage stays cached.
   std::function<bool()> cancelled;

@@ -36,7 +36,7 @@ struct ScreenProbe {
 
 struct StillResult {
   bool ok = false;
-  std::string error;  ///< one line: why there is no picture
+  std::string error;                 ///< one line: why there is no picture
   std::vector<std::string> console;  ///< the page's console lines
   std::vector<ScreenProbe> probes;
   std::string png;  ///< the picture's bytes (when ok)
