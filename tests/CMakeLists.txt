@@ -7,9 +7,10 @@ get_filename_component(PRIVMAP_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" ABSOLU
 # Under the sanitizers (PRIVMAP_SANITIZE) every test runs except these, which run only in the
 # plain build: the benchmarks, whose speed ratios mean nothing under ASan, and the whole-
 # experiment runs, which repeat stages the unit tests already check under the sanitizers, at
-# 10 to 20 times their Release time (about 7 minutes more on 2 cores), and the planner studies
-# on shipped scenes, which repeat the tiny scene's planner checks in OMPL's uninstrumented
-# high-dimensional code (about 15 s each instead of 1). docs/testing.md.
+# 10 to 20 times their Release time (about 7 minutes more on 2 cores; the run with pictures
+# also starts a browser twice), and the planner studies on shipped scenes, which repeat the tiny
+# scene's planner checks in OMPL's uninstrumented high-dimensional code (about 15 s each
+# instead of 1). docs/testing.md.
 set(PRIVMAP_RELEASE_ONLY_TESTS
   Scenes/ShippedPlanners.*
   Cli.QuickBenchReportsFkAndCollisionRates
@@ -17,7 +18,8 @@ set(PRIVMAP_RELEASE_ONLY_TESTS
   RunKill.*
   RunCommand.MiniatureExperimentEndToEndWithItsCache
   RunCommand.CrowdStudyEndToEndWithItsCacheAndFigure
-  RunCommand.AnInterruptedRunResumesIntoItsFolderWithTheSameResults)
+  RunCommand.AnInterruptedRunResumesIntoItsFolderWithTheSameResults
+  RunPictures.DrawnOnceThenCachedAndNothingElseChanges)
 
 function(privmap_test_suite name)
   add_executable(${name} ${ARGN})
@@ -114,6 +116,7 @@ privmap_test_suite(view_tests
   batch/view_gltf_test.cpp
   batch/view_render_test.cpp
   batch/view_command_test.cpp
+  batch/view_run_test.cpp
 )
 target_link_libraries(view_tests PRIVATE privmap_cli assimp::assimp PNG::PNG)
 target_compile_definitions(view_tests PRIVATE PRIVMAP_EXE="$<TARGET_FILE:privmap>")

@@ -22,7 +22,10 @@ void addRunCommand(CLI::App& app, const std::string& command_line) {
   options->pictures = true;
   cmd->add_flag("!--no-pictures", options->pictures,
                 "Do not draw the scene and path pictures (headless Chromium)");
-  cmd->callback([options] { runExperiment(*options, std::cout, std::cerr); });
+  cmd->callback([options] {
+    if (!options->plots) options->pictures = false;  // --no-plots: no figures of any kind
+    runExperiment(*options, std::cout, std::cerr);
+  });
 }
 
 }  // namespace privmap::batch

@@ -156,7 +156,7 @@ std::string figureName(const PictureJob& job, const char* picture) {
 }  // namespace
 
 void runPictureStage(RunState& st) {
-  if (!st.options.pictures || !st.options.plots || st.sweeps.empty()) return;
+  if (!st.options.pictures || st.sweeps.empty()) return;
   const std::optional<fs::path> chromium = view::findChromium();
   if (!chromium) {
     st.picture_note =

@@ -47,7 +47,7 @@ struct PictureJob {
 };
 
 /// Draws (or finds cached) the pictures of every weight study, when the run draws pictures
-/// (RunOptions::pictures and ::plots) and Chromium is there.
+/// (RunOptions::pictures) and Chromium is there.
 void runPictureStage(RunState& st);
 
 /// report.md's "Pictures" section (empty when the run draws none).

@@ -29,8 +29,8 @@ struct RunOptions {
   std::filesystem::path output;  ///< empty: out/<experiment name>
   std::size_t threads = 0;       ///< 0: all cores
   bool plots = true;             ///< draw figures when Python can
-  /// Also draw each study's scene and paths through the viewer in headless Chromium (with
-  /// plots; seconds per picture, so off unless asked: the command line asks).
+  /// Also draw each study's scene and paths through the viewer in headless Chromium (seconds
+  /// per picture, so off unless asked: the command line asks unless --no-plots).
   bool pictures = false;
   std::string command;  ///< the command line, for run.json
   /// Polled between chunks of work by every stage: true stops the run (Cancelled); every
