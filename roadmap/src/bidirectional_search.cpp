@@ -156,35 +156,34 @@ PathResult BidirectionalSearch::search(std::span<const double> edge_costs,
   return result;
 }
 
+/// Follows the side's parents from v to the vertex a link entered, appending each edge and the
+/// vertex it leads to; returns that link's index.
+std::uint32_t BidirectionalSearch::followParents(const Side& side, std::uint32_t v,
+                                                 PathResult& result) const {
+  while (side.nodes[v].parent != kNone) {
+    result.edges.push_back(side.nodes[v].via);
+    v = side.nodes[v].parent;
+    result.vertices.push_back(v);
+  }
+  return side.nodes[v].via;
+}
+
 /// The forward chain to the meeting, then the backward chain from it; the cost summed as
 /// Dijkstra's search sums it.
 void BidirectionalSearch::tracePath(const Meeting& best, std::span<const double> edge_costs,
                                     std::span<const SearchLink> start,
                                     std::span<const SearchLink> goal, PathResult& result) const {
   result.found = true;
-  result.vertices.clear();
+  result.vertices.assign(1, best.forward);
   result.edges.clear();
-  std::uint32_t v = best.forward;
-  result.vertices.push_back(v);
-  while (forward_.nodes[v].parent != kNone) {
-    result.edges.push_back(forward_.nodes[v].via);
-    v = forward_.nodes[v].parent;
-    result.vertices.push_back(v);
-  }
-  result.start_link = forward_.nodes[v].via;
+  result.start_link = followParents(forward_, best.forward, result);
   std::reverse(result.vertices.begin(), result.vertices.end());
   std::reverse(result.edges.begin(), result.edges.end());
-  v = best.backward;
   if (best.edge != kNone) {
     result.edges.push_back(best.edge);
-    result.vertices.push_back(v);
+    result.vertices.push_back(best.backward);
   }
-  while (backward_.nodes[v].parent != kNone) {
-    result.edges.push_back(backward_.nodes[v].via);
-    v = backward_.nodes[v].parent;
-    result.vertices.push_back(v);
-  }
-  result.goal_link = backward_.nodes[v].via;
+  result.goal_link = followParents(backward_, best.backward, result);
 
   double cost = start[result.start_link].cost;
   for (const std::uint32_t e : result.edges) cost += edge_costs[e];

@@ -91,6 +91,7 @@ class BidirectionalSearch {
                   Meeting& best, std::size_t& settled);
   void offer(Meeting& best, double cost, std::uint32_t forward, std::uint32_t backward,
              std::uint32_t edge) const noexcept;
+  std::uint32_t followParents(const Side& side, std::uint32_t v, PathResult& result) const;
   void tracePath(const Meeting& best, std::span<const double> edge_costs,
                  std::span<const SearchLink> start, std::span<const SearchLink> goal,
                  PathResult& result) const;
