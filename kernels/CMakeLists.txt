@@ -14,8 +14,17 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64|i[3-6]86)$")
   list(APPEND PRIVMAP_VISIBILITY_SOURCES src/visibility/avx512.cpp)  # the AVX-512 loops
 endif()
 
+# The lane collision kernel (lane_collision.hpp): its loops once per instruction set.
+set(PRIVMAP_LANE_SOURCES src/lanes/portable.cpp)
+if(PRIVMAP_VISIBILITY_AVX512)
+  list(APPEND PRIVMAP_LANE_SOURCES src/lanes/avx512.cpp)
+endif()
+
 privmap_add_library(kernels
   src/kinematic_tree.cpp
+  src/lane_kinematics.cpp
+  src/lane_collision.cpp
+  ${PRIVMAP_LANE_SOURCES}
   src/collision_primitives.cpp
   src/collision_world.cpp
   src/robot_spheres.cpp
@@ -50,4 +59,14 @@ set_source_files_properties(${PRIVMAP_VISIBILITY_SOURCES} PROPERTIES
 if(PRIVMAP_VISIBILITY_AVX512)
   set_source_files_properties(src/visibility/avx512.cpp PROPERTIES
     COMPILE_OPTIONS "${PRIVMAP_VISIBILITY_FP_OPTIONS};-mavx512f;-mpopcnt")
+endif()
+
+# The lane loops reproduce forwardKinematics' poses bit for bit: no FMA contraction (the AVX-512
+# copy could otherwise contract where the portable one cannot), no errno from sqrt (so it
+# vectorises). ISA flags only on the AVX-512 copy, and only AVX-512F (what laneIsa() checks).
+set_source_files_properties(${PRIVMAP_LANE_SOURCES} PROPERTIES
+  COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-fno-trapping-math")
+if(PRIVMAP_VISIBILITY_AVX512)
+  set_source_files_properties(src/lanes/avx512.cpp PROPERTIES
+    COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-fno-trapping-math;-mavx512f")
 endif()

@@ -46,6 +46,7 @@ target_link_libraries(foundation_tests PRIVATE privmap::foundation)
 
 privmap_test_suite(kernels_tests
   kernels/kinematic_tree_test.cpp
+  kernels/lane_kinematics_test.cpp
   kernels/collision_primitives_test.cpp
   kernels/triangle_scene_test.cpp
   kernels/cone_test.cpp
@@ -62,6 +63,7 @@ privmap_test_suite(roadmap_tests
   roadmap/robot_model_test.cpp
   roadmap/fetch_reference_test.cpp
   roadmap/configuration_checker_test.cpp
+  roadmap/lane_checker_test.cpp
   roadmap/self_collision_sampling_test.cpp
   roadmap/roadmap_builder_test.cpp
   roadmap/roadmap_file_test.cpp
@@ -73,6 +75,7 @@ privmap_test_suite(scenes_tests
   scenes/scene_loader_test.cpp
   scenes/crowd_test.cpp
   scenes/shipped_scenes_test.cpp
+  scenes/lane_checker_shipped_test.cpp
   scenes/visibility_scene_test.cpp
   scenes/scene_hash_test.cpp
 )

@@ -1,5 +1,6 @@
 #include "privmap/kernels/triangle_scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -108,6 +109,20 @@ int TriangleScene::meshOverlappingSphere(const Eigen::Vector3d& center,
   SphereQuery state{impl_->meshes.data(), center, radius};
   rtcPointQuery(impl_->scene, &query, &context, sphereQueryCallback, &state);
   return state.hit;
+}
+
+std::array<double, 6> TriangleScene::meshBounds(std::size_t mesh) const noexcept {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  std::array<double, 6> box{kInf, kInf, kInf, -kInf, -kInf, -kInf};
+  const detail::MeshBuffers& m = impl_->meshes[mesh];
+  for (const std::uint32_t v : m.index) {
+    const Eigen::Vector3d p = m.vertex(v);
+    for (int k = 0; k < 3; ++k) {
+      box[k] = std::min(box[k], p[k]);
+      box[3 + k] = std::max(box[3 + k], p[k]);
+    }
+  }
+  return box;
 }
 
 void* TriangleScene::handle() const noexcept { return impl_->scene; }

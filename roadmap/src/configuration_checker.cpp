@@ -92,6 +92,7 @@ ConfigurationChecker::ConfigurationChecker(std::shared_ptr<const RobotModel> rob
   }
 
   // Self-collision: only link pairs the group moves relative to each other.
+  kernels::LaneCollisionLayout layout;
   for (std::uint32_t a = 0; a < ranges.size(); ++a) {
     for (std::uint32_t b = a + 1; b < ranges.size(); ++b) {
       const std::int32_t la = ranges[a].link, lb = ranges[b].link;
@@ -102,6 +103,27 @@ ConfigurationChecker::ConfigurationChecker(std::shared_ptr<const RobotModel> rob
           self_pairs_.push_back({i, j});
       link_pairs_.push_back({{a, b}, begin, static_cast<std::uint32_t>(self_pairs_.size())});
     }
+  }
+
+  // The lanes test what check() tests: the moving links against the world, the link pairs.
+  layout.spheres = spheres;
+  layout.bounds = link_bounds_;
+  for (const Range& r : ranges)
+    layout.ranges.push_back({r.begin, r.end, !robot_->touchesFloor(r.link)});
+  for (const MovingLink& l : moving_links_) layout.moving.push_back(l.bound);
+  for (const LinkPair& p : link_pairs_)
+    layout.range_pairs.push_back({p.bounds.a, p.bounds.b, p.pair_begin, p.pair_end});
+  layout.pairs = self_pairs_;
+  const std::span<const double> fixed_span(fixed_.data(), static_cast<std::size_t>(fixed_.size()));
+  lanes_ = std::make_shared<const kernels::LaneCollision>(
+      robot_->tree(), fixed_span, group_.variables, std::move(layout), world_);
+  if (group_.camera.link >= 0) {
+    camera_lanes_ = std::make_shared<const kernels::LaneKinematics>(
+        robot_->tree(), fixed_span, group_.variables,
+        std::span<const std::int32_t>(&group_.camera.link, 1));
+  } else {
+    camera_lanes_ = std::make_shared<const kernels::LaneKinematics>(robot_->tree(), fixed_span,
+                                                                    group_.variables);
   }
 }
 
@@ -122,6 +144,75 @@ ConfigurationChecker::Workspace ConfigurationChecker::makeWorkspace() const {
 
 void ConfigurationChecker::toFull(std::span<const double> q, Eigen::VectorXd& full) const noexcept {
   for (std::size_t i = 0; i < group_.dimension(); ++i) full[group_.variables[i]] = q[i];
+}
+
+bool ConfigurationChecker::withinBounds(std::span<const double> q) const noexcept {
+  for (std::size_t i = 0; i < group_.dimension(); ++i)
+    if (!std::isfinite(q[i]) || q[i] < group_.lower[i] || q[i] > group_.upper[i]) return false;
+  return true;
+}
+
+ConfigurationChecker::BatchWorkspace ConfigurationChecker::makeBatchWorkspace() const {
+  return {lanes_->makeWorkspace(), makeWorkspace(),
+          std::vector<double>(group_.dimension() * kernels::kLanes)};
+}
+
+bool ConfigurationChecker::gatherLanes(std::span<const double> states, std::size_t count,
+                                       BatchWorkspace& ws, std::uint8_t* in_bounds) const noexcept {
+  const std::size_t d = group_.dimension();
+  std::size_t filler = count;  // a state in bounds, copied into the unused lanes
+  for (std::size_t k = 0; k < count; ++k) {
+    in_bounds[k] = withinBounds(states.subspan(k * d, d));
+    if (in_bounds[k] && filler == count) filler = k;
+  }
+  if (filler == count) return false;
+  for (std::size_t k = 0; k < kernels::kLanes; ++k) {
+    const std::size_t from = k < count && in_bounds[k] ? k : filler;
+    for (std::size_t i = 0; i < d; ++i) ws.q[i * kernels::kLanes + k] = states[from * d + i];
+  }
+  return true;
+}
+
+void ConfigurationChecker::checkBatch(std::span<const double> states, std::size_t count,
+                                      BatchWorkspace& ws, std::uint8_t* valid) const noexcept {
+  const std::size_t d = group_.dimension();
+  if (kernels::laneIsa() == kernels::LaneIsa::Off) {
+    for (std::size_t k = 0; k < count; ++k) valid[k] = isValid(states.subspan(k * d, d), ws.scalar);
+    return;
+  }
+  std::uint8_t in_bounds[kernels::kLanes];
+  if (!static_contact_.valid() || !gatherLanes(states, count, ws, in_bounds)) {
+    for (std::size_t k = 0; k < count; ++k) valid[k] = 0;
+    return;
+  }
+  kernels::LaneVerdict verdict[kernels::kLanes];
+  lanes_->classify(ws.q.data(), ws.lanes, verdict, false);
+  for (std::size_t k = 0; k < count; ++k) {
+    valid[k] = in_bounds[k] && (verdict[k] == kernels::LaneVerdict::Unsure
+                                    ? isValid(states.subspan(k * d, d), ws.scalar)
+                                    : verdict[k] == kernels::LaneVerdict::Valid);
+  }
+}
+
+bool ConfigurationChecker::allValid(std::span<const double> states, std::size_t count,
+                                    BatchWorkspace& ws) const noexcept {
+  const std::size_t d = group_.dimension();
+  if (kernels::laneIsa() == kernels::LaneIsa::Off) {
+    for (std::size_t k = 0; k < count; ++k)
+      if (!isValid(states.subspan(k * d, d), ws.scalar)) return false;
+    return true;
+  }
+  if (count == 0) return true;
+  std::uint8_t in_bounds[kernels::kLanes];
+  if (!static_contact_.valid() || !gatherLanes(states, count, ws, in_bounds)) return false;
+  for (std::size_t k = 0; k < count; ++k)
+    if (!in_bounds[k]) return false;
+  kernels::LaneVerdict verdict[kernels::kLanes];
+  if (lanes_->classify(ws.q.data(), ws.lanes, verdict, true)) return false;
+  for (std::size_t k = 0; k < count; ++k)
+    if (verdict[k] == kernels::LaneVerdict::Unsure && !isValid(states.subspan(k * d, d), ws.scalar))
+      return false;
+  return true;
 }
 
 Contact ConfigurationChecker::check(std::span<const double> q, Workspace& ws) const noexcept {

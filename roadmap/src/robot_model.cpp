@@ -436,7 +436,10 @@ void RobotModel::setAllowedCollisions(std::vector<AllowedCollision> allowed) {
 }
 
 CameraPose cameraPose(const CameraMount& mount, const Eigen::Isometry3d* link_poses) noexcept {
-  const Eigen::Isometry3d& t = link_poses[mount.link];
+  return cameraPose(mount, link_poses[mount.link]);
+}
+
+CameraPose cameraPose(const CameraMount& mount, const Eigen::Isometry3d& t) noexcept {
   const Eigen::Matrix3d r = t.rotation();
   return {t.translation(), Eigen::Quaterniond(r), r * mount.axis, r * mount.camera_in_link};
 }

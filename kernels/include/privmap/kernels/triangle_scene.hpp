@@ -42,6 +42,11 @@ class TriangleScene {
   /// not be the lowest index. Thread-safe.
   int meshOverlappingSphere(const Eigen::Vector3d& center, double radius) const noexcept;
 
+  /// Axis-aligned bounds of mesh i's triangles (its vertices referenced by a triangle):
+  /// min x, y, z, max x, y, z, exactly the stored float values. Empty meshes get an empty box
+  /// (min +inf, max -inf).
+  std::array<double, 6> meshBounds(std::size_t mesh) const noexcept;
+
   /// The RTCScene, as an opaque pointer for kernels/ sources.
   void* handle() const noexcept;
 

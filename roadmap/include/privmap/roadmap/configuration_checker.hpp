@@ -6,6 +6,11 @@
 // (link poses, world spheres). Tests run link first: a link's bounding sphere is tested before
 // its spheres, so most links and link pairs cost one sphere test.
 //
+// Batches of up to kernels::kLanes configurations are checked at once in SIMD lanes
+// (kernels/lane_collision.hpp) with exactly the verdicts check() gives each: the lanes settle
+// every configuration clear of all contacts or deep in one by a margin, and check() decides
+// the few within it.
+//
 // Checks whose answer the group cannot change are settled at construction: links the group
 // does not move are tested against the world once (a hit makes every configuration invalid),
 // and pairs of links the group cannot move relative to each other are never tested, as if
@@ -21,6 +26,7 @@
 #include <vector>
 
 #include "privmap/kernels/collision_world.hpp"
+#include "privmap/kernels/lane_collision.hpp"
 #include "privmap/kernels/robot_spheres.hpp"
 #include "privmap/roadmap/robot_model.hpp"
 
@@ -66,8 +72,30 @@ class ConfigurationChecker {
     return check(q, ws).valid();
   }
 
+  /// Per-thread scratch of the batch checks: reuse one per thread, never share.
+  struct BatchWorkspace {
+    kernels::LaneCollision::Workspace lanes;
+    Workspace scalar;
+    std::vector<double> q;  ///< [group variable][lane]
+  };
+  BatchWorkspace makeBatchWorkspace() const;
+
+  /// Validity of `count` <= kernels::kLanes configurations, stored one after another in
+  /// `states` (count × dimension values): valid[i] is isValid(state i), bit for bit.
+  void checkBatch(std::span<const double> states, std::size_t count, BatchWorkspace& ws,
+                  std::uint8_t* valid) const noexcept;
+  /// Whether all `count` configurations are valid (stops at the first invalid one found);
+  /// the same answer as isValid on each.
+  bool allValid(std::span<const double> states, std::size_t count,
+                BatchWorkspace& ws) const noexcept;
+
   /// Writes the full configuration for group values q into `full`.
   void toFull(std::span<const double> q, Eigen::VectorXd& full) const noexcept;
+
+  /// Forward kinematics of the group's camera chain alone, kernels::kLanes configurations at
+  /// a time (lane variables: the group's, in group order): the camera link's pose bit for bit
+  /// as the full forwardKinematics gives it.
+  const kernels::LaneKinematics& cameraLanes() const noexcept { return *camera_lanes_; }
 
   const RobotModel& robot() const noexcept { return *robot_; }
   const PlanningGroup& group() const noexcept { return group_; }
@@ -101,6 +129,14 @@ class ConfigurationChecker {
   std::vector<LinkPair> link_pairs_;
   std::vector<kernels::SpherePair> self_pairs_;  ///< sphere pairs, grouped by link pair
   Contact static_contact_;                       ///< answer of the checks the group can't change
+  std::shared_ptr<const kernels::LaneCollision> lanes_;  ///< the same tests, kLanes at a time
+  std::shared_ptr<const kernels::LaneKinematics> camera_lanes_;
+
+  /// Fills ws.q from the states that pass the bounds (flagged in `in_bounds`); false when none.
+  bool gatherLanes(std::span<const double> states, std::size_t count, BatchWorkspace& ws,
+                   std::uint8_t* in_bounds) const noexcept;
+  /// The NotFinite and OutOfBounds checks of check().
+  bool withinBounds(std::span<const double> q) const noexcept;
 };
 
 /// A one-line description of a contact, with link, joint and obstacle names.

@@ -5,6 +5,10 @@
 // interior points are checked (the endpoints are known valid), so consecutive checked states
 // are at most `resolution` apart in the roadmap metric. Points are visited coarse to fine
 // (n/2, then the quarters, …) so a blocked segment is usually rejected after a few checks.
+// motionValid checks them kernels::kLanes at a time (ConfigurationChecker::allValid), in that
+// order: the first batch is spread over the whole motion ("raked", as VAMP does), and each
+// later one fills the gaps between those already checked. The verdict is the same as checking
+// every point alone, since a motion is valid exactly when all its points are.
 //
 // Default resolution 0.05 (radians for joints, metres for the base, mixed in the Euclidean
 // metric). That is 2.5 times finer than OMPL's default check spacing (1% of the space's
@@ -26,17 +30,23 @@ inline constexpr double kDefaultMotionResolution = 0.05;
 /// Per-thread scratch for motion checks.
 struct MotionWorkspace {
   ConfigurationChecker::Workspace checker;
+  ConfigurationChecker::BatchWorkspace batch;
   std::vector<double> q;
+  std::vector<double> states;        ///< one batch of interior states, one after another
   std::uint64_t states_checked = 0;  ///< interior states tested so far (for reports)
 
   explicit MotionWorkspace(const ConfigurationChecker& c)
-      : checker(c.makeWorkspace()), q(c.group().dimension()) {}
+      : checker(c.makeWorkspace()),
+        batch(c.makeBatchWorkspace()),
+        q(c.group().dimension()),
+        states(c.group().dimension() * kernels::kLanes) {}
 };
 
 /// Number of equal pieces a segment of this length is checked in (at least 1).
 std::size_t motionSegments(double length, double resolution) noexcept;
 
 /// True when every interior check point of a → b is valid. a and b are assumed valid.
+/// states_checked grows by the points of each batch checked (all of them for a valid motion).
 bool motionValid(const ConfigurationChecker& checker, MotionWorkspace& ws,
                  std::span<const double> a, std::span<const double> b, double resolution) noexcept;
 

@@ -127,5 +127,7 @@ struct CameraPose {
 };
 
 CameraPose cameraPose(const CameraMount& mount, const Eigen::Isometry3d* link_poses) noexcept;
+/// The same from the pose of the camera's link alone.
+CameraPose cameraPose(const CameraMount& mount, const Eigen::Isometry3d& link_pose) noexcept;
 
 }  // namespace privmap::roadmap
