@@ -38,6 +38,20 @@ void appendWorldToLocal(const Eigen::Isometry3d& t, std::vector<double>& out) {
   for (int r = 0; r < 3; ++r) out.push_back(t.translation()[r]);
 }
 
+/// The lanes' verdicts from their kHit and kUnsure bits; whether some lane is invalid.
+bool finish(const std::uint8_t* bits, LaneVerdict* verdicts) noexcept {
+  bool any_invalid = false;
+  for (std::size_t k = 0; k < kLanes; ++k) {
+    const bool hit = bits[k] & detail::kHit;
+    any_invalid |= hit;
+    if (verdicts)
+      verdicts[k] = hit                         ? LaneVerdict::Invalid
+                    : bits[k] & detail::kUnsure ? LaneVerdict::Unsure
+                                                : LaneVerdict::Valid;
+  }
+  return any_invalid;
+}
+
 bool anySet(const std::uint8_t* flags) noexcept {
   std::uint8_t any = 0;
   for (std::size_t k = 0; k < kLanes; ++k) any |= flags[k];
@@ -145,9 +159,19 @@ LaneCollision::LaneCollision(const KinematicTree& tree, std::span<const double> 
     if (p.a >= layout.ranges.size() || p.b >= layout.ranges.size() || p.pair_begin > p.pair_end ||
         p.pair_end > layout.pairs.size())
       throw std::invalid_argument("LaneCollision: a range pair is out of bounds");
-  for (const auto& p : layout.pairs)
-    if (p.a >= layout.spheres.size() || p.b >= layout.spheres.size())
-      throw std::invalid_argument("LaneCollision: a sphere pair is out of bounds");
+  for (const auto& p : layout.range_pairs) {
+    const auto &a = layout.ranges[p.a], &b = layout.ranges[p.b];
+    bool product = p.pair_end - p.pair_begin == std::size_t{a.end - a.begin} * (b.end - b.begin);
+    for (std::uint32_t k = p.pair_begin; product && k < p.pair_end; ++k) {
+      const std::uint32_t i = (k - p.pair_begin) / (b.end - b.begin);
+      const std::uint32_t j = (k - p.pair_begin) % (b.end - b.begin);
+      product = layout.pairs[k].a == a.begin + i && layout.pairs[k].b == b.begin + j;
+    }
+    if (!product)
+      throw std::invalid_argument(
+          "LaneCollision: a range pair's sphere pairs must be every sphere of a with every "
+          "sphere of b, a-major");
+  }
   impl_ = std::make_unique<Impl>(std::move(layout), std::move(world));
 }
 
@@ -166,6 +190,7 @@ LaneCollision::Workspace LaneCollision::makeWorkspace() const {
   ws.sphere_z.resize(l.spheres.size() * kLanes);
   ws.near_mesh.resize(l.spheres.size() * kLanes);
   ws.placed.assign(l.ranges.size(), 0);
+  ws.cull.resize(3 * 2 * kLanes);
   return ws;
 }
 
@@ -183,13 +208,16 @@ bool LaneCollision::classify(const double* q, Workspace& ws, LaneVerdict* verdic
                              ws.bound_y.data(), ws.bound_z.data()));
 
   std::uint8_t verdict[kLanes] = {};  // kHit and kUnsure bits per lane
+  // Merges a group's flags into the lanes where its bound was not clear; true when the caller
+  // may stop: some lane is invalid and stop_at_invalid, or every lane is invalid.
   auto merge = [&](const std::uint8_t* mask, const std::uint8_t* flags) {
-    std::uint8_t hit = 0;
+    std::uint8_t any = 0, all = detail::kHit;
     for (std::size_t k = 0; k < kLanes; ++k) {
       if (mask[k]) verdict[k] |= flags[k] & (detail::kHit | detail::kUnsure);
-      hit |= verdict[k] & detail::kHit;
+      any |= verdict[k] & detail::kHit;
+      all &= verdict[k];
     }
-    return hit != 0;
+    return stop_at_invalid ? any != 0 : all != 0;
   };
 
   // The world: a link's spheres only in the lanes where its bounding sphere is not clear.
@@ -211,7 +239,7 @@ bool LaneCollision::classify(const double* q, Workspace& ws, LaneVerdict* verdic
       for (std::size_t k = 0; k < kLanes; ++k)
         if (ws.near_mesh[s * kLanes + k] && bound[k]) flags[k] |= m.meshVerdict(ws, s, k);
     }
-    if (merge(bound, flags) && stop_at_invalid) return true;
+    if (merge(bound, flags)) return finish(verdict, verdicts);
   }
 
   // Self-collision: a pair's spheres only in the lanes where the bounding spheres meet.
@@ -223,23 +251,38 @@ bool LaneCollision::classify(const double* q, Workspace& ws, LaneVerdict* verdic
     if (!anySet(bound)) continue;
     m.place(p.a, ws, loops);
     m.place(p.b, ws, loops);
-    std::uint8_t flags[kLanes] = {};
-    loops.pairs({ws.sphere_x.data(), ws.sphere_y.data(), ws.sphere_z.data(), m.spheres.r.data(),
-                 m.pair_ends.data() + 2 * p.pair_begin, p.pair_end - p.pair_begin, kLaneMargin,
-                 flags});
-    if (merge(bound, flags) && stop_at_invalid) return true;
+    // Each sphere of a against b's bounding sphere first: most spheres of two nearby links
+    // are far from the other link, and their row of pairs is skipped.
+    const auto& ra = layout.ranges[p.a];
+    const std::uint32_t row = layout.ranges[p.b].end - layout.ranges[p.b].begin;
+    double* cx = ws.cull.data();
+    double* cy = cx + 2 * kLanes;
+    double* cz = cy + 2 * kLanes;
+    for (std::size_t k = 0; k < kLanes; ++k) {
+      cx[kLanes + k] = ws.bound_x[p.b * kLanes + k];
+      cy[kLanes + k] = ws.bound_y[p.b * kLanes + k];
+      cz[kLanes + k] = ws.bound_z[p.b * kLanes + k];
+    }
+    for (std::uint32_t i = ra.begin; i < ra.end; ++i) {
+      for (std::size_t k = 0; k < kLanes; ++k) {
+        cx[k] = ws.sphere_x[i * kLanes + k];
+        cy[k] = ws.sphere_y[i * kLanes + k];
+        cz[k] = ws.sphere_z[i * kLanes + k];
+      }
+      const double radii[2] = {m.spheres.r[i], m.bounds.r[p.b]};
+      static constexpr std::uint32_t kSphereAndBound[2] = {0, 1};
+      std::uint8_t near[kLanes] = {};
+      loops.pairs({cx, cy, cz, radii, kSphereAndBound, 1, kLaneMargin, near});
+      for (std::size_t k = 0; k < kLanes; ++k) near[k] &= bound[k] != 0;
+      if (!anySet(near)) continue;
+      std::uint8_t flags[kLanes] = {};
+      const std::size_t first = p.pair_begin + std::size_t{i - ra.begin} * row;
+      loops.pairs({ws.sphere_x.data(), ws.sphere_y.data(), ws.sphere_z.data(), m.spheres.r.data(),
+                   m.pair_ends.data() + 2 * first, row, kLaneMargin, flags});
+      if (merge(near, flags)) return finish(verdict, verdicts);
+    }
   }
-
-  bool any_invalid = false;
-  for (std::size_t k = 0; k < kLanes; ++k) {
-    const bool hit = verdict[k] & detail::kHit;
-    any_invalid |= hit;
-    if (verdicts)
-      verdicts[k] = hit                            ? LaneVerdict::Invalid
-                    : verdict[k] & detail::kUnsure ? LaneVerdict::Unsure
-                                                   : LaneVerdict::Valid;
-  }
-  return any_invalid;
+  return finish(verdict, verdicts);
 }
 
 }  // namespace privmap::kernels

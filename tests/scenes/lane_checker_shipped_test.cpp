@@ -3,6 +3,8 @@
 // builds, on every instruction set this CPU has.
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include "../roadmap/lane_cross_check.hpp"
 #include "../test_support.hpp"
 #include "privmap/roadmap/roadmap_builder.hpp"
@@ -64,6 +66,42 @@ INSTANTIATE_TEST_SUITE_P(Fetch, ShippedLanes,
                          ::testing::Values(ShippedCase{"manipulation_3.yaml", "arm_torso"},
                                            ShippedCase{"navigation_9.yaml", "base_head"}),
                          [](const auto& info) { return std::string(info.param.group); });
+
+}  // namespace
+}  // namespace privmap::scenes
+
+namespace privmap::scenes {
+namespace {
+
+// The camera chain's lanes give the camera pose the full forward kinematics gives, bit for bit,
+// so labels computed through them are the same bits.
+TEST_P(ShippedLanes, CameraLanesGiveTheFullFkCameraBitForBit) {
+  const test::LaneIsaGuard guard;
+  const auto checker = scene(GetParam().scene).checker(GetParam().group);
+  const std::size_t d = checker.group().dimension();
+  const auto states = test::randomStates(checker, 400, 21);
+  auto ws = checker.makeWorkspace();
+  for (const kernels::LaneIsa isa : test::laneIsas()) {
+    kernels::setLaneIsa(isa);
+    auto lanes = checker.cameraLanes().makeWorkspace();
+    std::vector<double> q(d * kernels::kLanes);
+    for (std::size_t s = 0; s + kernels::kLanes <= states.size() / d; s += kernels::kLanes) {
+      for (std::size_t k = 0; k < kernels::kLanes; ++k)
+        for (std::size_t i = 0; i < d; ++i) q[i * kernels::kLanes + k] = states[(s + k) * d + i];
+      checker.cameraLanes().compute(q.data(), lanes);
+      for (std::size_t k = 0; k < kernels::kLanes; ++k) {
+        checker.toFull({states.data() + (s + k) * d, d}, ws.full);
+        kernels::forwardKinematics(checker.robot().tree(), ws.full.data(), ws.link_poses.data());
+        const auto link = checker.group().camera.link;
+        const Eigen::Isometry3d lane = kernels::LaneKinematics::pose(lanes, link, k);
+        ASSERT_EQ(std::memcmp(lane.matrix().data(), ws.link_poses[link].matrix().data(),
+                              16 * sizeof(double)),
+                  0)
+            << kernels::laneIsaName(isa) << " state " << s + k;
+      }
+    }
+  }
+}
 
 }  // namespace
 }  // namespace privmap::scenes

@@ -32,10 +32,12 @@ std::uint64_t EdgeLabeller::bundleRays() const noexcept {
 }
 
 EdgeLabeller::Workspace EdgeLabeller::makeWorkspace() const {
+  const std::size_t d = checker_.group().dimension();
   return Workspace{checker_.makeWorkspace(),
+                   MidpointCameras(checker_),
                    kernel_.makeWorkspace(),
                    kernel_.makeResult(),
-                   std::vector<double>(checker_.group().dimension()),
+                   std::vector<double>(d),
                    std::vector<std::uint32_t>(kernel_.regions().size(), 0),
                    {}};
 }
@@ -46,6 +48,29 @@ roadmap::CameraPose EdgeLabeller::cameraAt(const roadmap::ConfigurationChecker& 
   checker.toFull(q, ws.full);
   kernels::forwardKinematics(checker.robot().tree(), ws.full.data(), ws.link_poses.data());
   return roadmap::cameraPose(checker.group().camera, ws.link_poses.data());
+}
+
+MidpointCameras::MidpointCameras(const roadmap::ConfigurationChecker& checker)
+    : checker_(&checker),
+      fk_(checker.cameraLanes().makeWorkspace()),
+      q_(checker.group().dimension()),
+      lane_q_(checker.group().dimension() * kernels::kLanes) {}
+
+void MidpointCameras::compute(std::span<const double> a, std::span<const double> b, std::uint32_t n,
+                              std::uint32_t first, std::uint32_t count) noexcept {
+  const double inv = 1.0 / static_cast<double>(n);
+  for (std::size_t k = 0; k < kernels::kLanes; ++k) {
+    // Unused lanes repeat the last midpoint.
+    const auto i = first + static_cast<std::uint32_t>(std::min<std::size_t>(k, count - 1));
+    roadmap::interpolate(a, b, (static_cast<double>(i) + 0.5) * inv, q_);
+    for (std::size_t j = 0; j < q_.size(); ++j) lane_q_[j * kernels::kLanes + k] = q_[j];
+  }
+  checker_->cameraLanes().compute(lane_q_.data(), fk_);
+}
+
+roadmap::CameraPose MidpointCameras::camera(std::size_t k) const noexcept {
+  const roadmap::CameraMount& mount = checker_->group().camera;
+  return roadmap::cameraPose(mount, kernels::LaneKinematics::pose(fk_, mount.link, k));
 }
 
 bool EdgeLabeller::seesAt(std::span<const double> q, Workspace& ws) const {
@@ -107,25 +132,23 @@ MidpointPoses midpointPoses(const roadmap::RoadmapGraph& graph,
     poses.offsets[e + 1] = poses.offsets[e] + roadmap::motionSegments(graph.length(e), resolution);
   poses.apex.resize(poses.offsets.back());
   poses.frame.resize(poses.offsets.back());
-  struct Scratch {
-    roadmap::ConfigurationChecker::Workspace fk;
-    std::vector<double> q;
-  };
-  tbb::enumerable_thread_specific<Scratch> scratch([&] {
-    return Scratch{checker.makeWorkspace(), std::vector<double>(graph.dimension())};
-  });
+  tbb::enumerable_thread_specific<MidpointCameras> scratch(
+      [&] { return MidpointCameras(checker); });
   runWithThreads(threads, [&] {
     tbb::parallel_for(std::size_t{0}, graph.edgeCount(), [&](std::size_t e) {
-      Scratch& s = scratch.local();
+      MidpointCameras& cameras = scratch.local();
       const auto a = graph.state(graph.source(e)), b = graph.state(graph.target(e));
-      const std::uint64_t first = poses.offsets[e], n = poses.offsets[e + 1] - first;
-      const double inv = 1.0 / static_cast<double>(n);
-      for (std::uint64_t i = 0; i < n; ++i) {
-        // The same midpoints, in the same arithmetic, as EdgeLabeller::visitMidpoints.
-        roadmap::interpolate(a, b, (static_cast<double>(i) + 0.5) * inv, s.q);
-        const roadmap::CameraPose c = EdgeLabeller::cameraAt(checker, s.q, s.fk);
-        poses.apex[first + i] = c.position;
-        poses.frame[first + i] = c.frame;
+      const std::uint64_t at = poses.offsets[e];
+      const auto n = static_cast<std::uint32_t>(poses.offsets[e + 1] - at);
+      // The same midpoints, in the same arithmetic, as EdgeLabeller::visitMidpoints.
+      for (std::uint32_t first = 0; first < n; first += kernels::kLanes) {
+        const std::uint32_t count = std::min<std::uint32_t>(kernels::kLanes, n - first);
+        cameras.compute(a, b, n, first, count);
+        for (std::uint32_t k = 0; k < count; ++k) {
+          const roadmap::CameraPose c = cameras.camera(k);
+          poses.apex[at + first + k] = c.position;
+          poses.frame[at + first + k] = c.frame;
+        }
       }
     });
   });

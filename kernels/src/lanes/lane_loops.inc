@@ -16,8 +16,29 @@ namespace {
 
 constexpr std::size_t L = kLaneCount;
 
-inline double laneMax(double a, double b) { return a > b ? a : b; }
-inline double laneAbs(double a) { return a < 0.0 ? -a : a; }
+// W lanes at a time as GCC's vector extensions, W by the instruction set (PRIVMAP_LANE_BYTES:
+// one AVX-512 register of 8 doubles in avx512.cpp, one SSE2 register of 2 in portable.cpp).
+// Loads need not be aligned. The obstacle and pair tests are written with them so that each
+// step is one vector operation whatever the compiler's loop vectoriser decides.
+constexpr std::size_t W = PRIVMAP_LANE_BYTES / 8;
+static_assert(L % W == 0, "a batch is whole vectors");
+typedef double Lanes __attribute__((vector_size(PRIVMAP_LANE_BYTES)));
+typedef double LanesUnaligned __attribute__((vector_size(PRIVMAP_LANE_BYTES), aligned(8)));
+typedef long long Mask __attribute__((vector_size(PRIVMAP_LANE_BYTES)));
+
+inline Lanes load(const double* p) { return *reinterpret_cast<const LanesUnaligned*>(p); }
+inline Lanes splat(double v) { return Lanes{} + v; }
+inline Lanes lanesMax(Lanes a, Lanes b) { return a > b ? a : b; }
+inline Lanes lanesAbs(Lanes a) { return a < 0.0 ? -a : a; }
+// kHit where d2 < in2, else kUnsure where d2 < out2, else kClear.
+inline Mask verdict(Lanes d2, Lanes in2, Lanes out2) {
+  return (d2 < in2 & static_cast<long long>(kHit)) |
+         ((d2 >= in2) & (d2 < out2) & static_cast<long long>(kUnsure));
+}
+inline void storeFlags(Mask m, std::uint8_t* out) {
+  for (std::size_t l = 0; l < W; ++l) out[l] |= static_cast<std::uint8_t>(m[l]);
+}
+
 
 // Row r of a 3×3 product, a·b over three terms, in the order Eigen's fixed-size products give
 // with SSE2 (the baseline): rows 0 and 1 as one packet accumulated left to right, row 2 alone
@@ -86,6 +107,90 @@ inline void localTransforms(const LaneJoint& j, const FkJob& job, double* __rest
   }
 }
 
+
+// Sphere i's lanes [c, c + W) against the world.
+inline void obstacleChunk(const WorldJob& w, const ObstacleJob& job, double m, std::size_t i,
+                          std::size_t c) {
+  {
+    const std::size_t at = i * L + c;
+    const Lanes x = load(job.x + at), y = load(job.y + at), z = load(job.z + at);
+    const double r = job.r[i];
+    const double in = r - m, out = r + m;
+    const Lanes in2 = splat(in > 0.0 ? in * in : -1.0);  // no hit is sure within the margin
+    const Lanes out2 = splat(out * out);
+    Mask flags = {};
+    if (w.has_floor && job.check_floor[i]) {
+      const Lanes above = z - w.floor_height;
+      flags |= (above < in & static_cast<long long>(kHit)) |
+               ((above >= in) & (above < out) & static_cast<long long>(kUnsure));
+    }
+    if (r > 0.0) {  // a point never overlaps a box, ball, cylinder or mesh
+      for (std::size_t b = 0; b < w.boxes; ++b) {
+        const double* t = w.box_pose + 12 * b;
+        const double* half = w.box_half + 3 * b;
+        const Lanes px = t[0] * x + t[1] * y + t[2] * z + t[9];
+        const Lanes py = t[3] * x + t[4] * y + t[5] * z + t[10];
+        const Lanes pz = t[6] * x + t[7] * y + t[8] * z + t[11];
+        const Lanes ox = lanesMax(lanesAbs(px) - half[0], splat(0.0));
+        const Lanes oy = lanesMax(lanesAbs(py) - half[1], splat(0.0));
+        const Lanes oz = lanesMax(lanesAbs(pz) - half[2], splat(0.0));
+        flags |= verdict(ox * ox + oy * oy + oz * oz, in2, out2);
+      }
+      for (std::size_t b = 0; b < w.balls; ++b) {
+        const double* s = w.ball + 4 * b;
+        const double reach_in = in + s[3], reach_out = out + s[3];
+        const Lanes dx = x - s[0], dy = y - s[1], dz = z - s[2];
+        flags |= verdict(dx * dx + dy * dy + dz * dz,
+                         splat(reach_in > 0.0 ? reach_in * reach_in : -1.0),
+                         splat(reach_out * reach_out));
+      }
+      for (std::size_t c = 0; c < w.cylinders; ++c) {
+        const double* t = w.cylinder_pose + 12 * c;
+        const double radius = w.cylinder[2 * c], half = w.cylinder[2 * c + 1];
+        const Lanes px = t[0] * x + t[1] * y + t[2] * z + t[9];
+        const Lanes py = t[3] * x + t[4] * y + t[5] * z + t[10];
+        const Lanes pz = t[6] * x + t[7] * y + t[8] * z + t[11];
+        const Lanes axial = lanesMax(lanesAbs(pz) - half, splat(0.0));
+        Lanes rho2 = px * px + py * py;
+        Lanes rho;
+        for (std::size_t l = 0; l < L; ++l) rho[l] = __builtin_sqrt(rho2[l]);
+        const Lanes radial = lanesMax(rho - radius, splat(0.0));
+        flags |= verdict(radial * radial + axial * axial, in2, out2);
+      }
+      Mask near = {};
+      for (std::size_t k = 0; k < w.meshes; ++k) {
+        const double* box = w.mesh_box + 6 * k;
+        const Lanes ox = lanesMax(lanesMax(box[0] - x, x - box[3]), splat(0.0));
+        const Lanes oy = lanesMax(lanesMax(box[1] - y, y - box[4]), splat(0.0));
+        const Lanes oz = lanesMax(lanesMax(box[2] - z, z - box[5]), splat(0.0));
+        near |= (ox * ox + oy * oy + oz * oz < out2) & static_cast<long long>(kNearMesh);
+      }
+      flags |= near;
+    }
+    storeFlags(flags, job.flags + c);
+    if (job.near_mesh)
+      for (std::size_t l = 0; l < W; ++l)
+        job.near_mesh[at + l] = static_cast<std::uint8_t>(flags[l] & kNearMesh);
+  }
+}
+
+// Lanes [c, c + W) of every pair.
+inline void pairChunk(const PairJob& job, std::size_t c) {
+  const double m = job.margin;
+  Mask flags = {};
+  for (std::size_t k = 0; k < job.count; ++k) {
+    const std::uint32_t a = job.ends[2 * k], b = job.ends[2 * k + 1];
+    const double reach = job.r[a] + job.r[b];
+    const double in = reach - m, out = reach + m;
+    const Lanes dx = load(job.x + a * L + c) - load(job.x + b * L + c);
+    const Lanes dy = load(job.y + a * L + c) - load(job.y + b * L + c);
+    const Lanes dz = load(job.z + a * L + c) - load(job.z + b * L + c);
+    flags |= verdict(dx * dx + dy * dy + dz * dz, splat(in > 0.0 ? in * in : -1.0),
+                     splat(out * out));
+  }
+  storeFlags(flags, job.flags + c);
+}
+
 }  // namespace
 
 namespace PRIVMAP_LANE_NAMESPACE {
@@ -135,103 +240,15 @@ void placeLanes(const PlaceJob& job) noexcept {
 void obstacleLanes(const WorldJob& w, const ObstacleJob& job) noexcept {
   const double m = w.margin;
   for (std::size_t i = 0; i < job.count; ++i) {
-    const double* __restrict x = job.x + i * L;
-    const double* __restrict y = job.y + i * L;
-    const double* __restrict z = job.z + i * L;
-    const double r = job.r[i];
-    const double in = r - m, out = r + m;
-    const double in2 = in > 0.0 ? in * in : -1.0;  // no hit can be sure within the margin
-    const double out2 = out * out;
-    const bool solid = r > 0.0;  // a point never overlaps a box, ball, cylinder or mesh
-    std::uint64_t flags[L] = {};
-    if (w.has_floor && job.check_floor[i]) {
-      const double h = w.floor_height;
-      PRIVMAP_LANE_LOOP for (std::size_t l = 0; l < L; ++l) {
-        const double above = z[l] - h;
-        flags[l] |= above < in ? kHit : (above < out ? kUnsure : kClear);
-      }
-    }
-    if (solid) {
-      for (std::size_t b = 0; b < w.boxes; ++b) {
-        const double* t = w.box_pose + 12 * b;
-        const double* half = w.box_half + 3 * b;
-        PRIVMAP_LANE_LOOP for (std::size_t l = 0; l < L; ++l) {
-          const double px = t[0] * x[l] + t[1] * y[l] + t[2] * z[l] + t[9];
-          const double py = t[3] * x[l] + t[4] * y[l] + t[5] * z[l] + t[10];
-          const double pz = t[6] * x[l] + t[7] * y[l] + t[8] * z[l] + t[11];
-          const double ox = laneMax(laneAbs(px) - half[0], 0.0);
-          const double oy = laneMax(laneAbs(py) - half[1], 0.0);
-          const double oz = laneMax(laneAbs(pz) - half[2], 0.0);
-          const double d2 = ox * ox + oy * oy + oz * oz;
-          flags[l] |= d2 < in2 ? kHit : (d2 < out2 ? kUnsure : kClear);
-        }
-      }
-      for (std::size_t b = 0; b < w.balls; ++b) {
-        const double* s = w.ball + 4 * b;
-        const double reach_in = in + s[3], reach_out = out + s[3];
-        const double hit2 = reach_in > 0.0 ? reach_in * reach_in : -1.0;
-        const double near2 = reach_out * reach_out;
-        PRIVMAP_LANE_LOOP for (std::size_t l = 0; l < L; ++l) {
-          const double dx = x[l] - s[0], dy = y[l] - s[1], dz = z[l] - s[2];
-          const double d2 = dx * dx + dy * dy + dz * dz;
-          flags[l] |= d2 < hit2 ? kHit : (d2 < near2 ? kUnsure : kClear);
-        }
-      }
-      for (std::size_t c = 0; c < w.cylinders; ++c) {
-        const double* t = w.cylinder_pose + 12 * c;
-        const double radius = w.cylinder[2 * c], half = w.cylinder[2 * c + 1];
-        PRIVMAP_LANE_LOOP for (std::size_t l = 0; l < L; ++l) {
-          const double px = t[0] * x[l] + t[1] * y[l] + t[2] * z[l] + t[9];
-          const double py = t[3] * x[l] + t[4] * y[l] + t[5] * z[l] + t[10];
-          const double pz = t[6] * x[l] + t[7] * y[l] + t[8] * z[l] + t[11];
-          const double axial = laneMax(laneAbs(pz) - half, 0.0);
-          const double radial = laneMax(__builtin_sqrt(px * px + py * py) - radius, 0.0);
-          const double d2 = radial * radial + axial * axial;
-          flags[l] |= d2 < in2 ? kHit : (d2 < out2 ? kUnsure : kClear);
-        }
-      }
-      for (std::size_t k = 0; k < w.meshes; ++k) {
-        const double* box = w.mesh_box + 6 * k;
-        PRIVMAP_LANE_LOOP for (std::size_t l = 0; l < L; ++l) {
-          const double ox = laneMax(laneMax(box[0] - x[l], x[l] - box[3]), 0.0);
-          const double oy = laneMax(laneMax(box[1] - y[l], y[l] - box[4]), 0.0);
-          const double oz = laneMax(laneMax(box[2] - z[l], z[l] - box[5]), 0.0);
-          const double d2 = ox * ox + oy * oy + oz * oz;
-          flags[l] |= d2 < out2 ? kNearMesh : kClear;
-        }
-      }
-    }
-    std::uint8_t* near = job.near_mesh ? job.near_mesh + i * L : nullptr;
-    for (std::size_t l = 0; l < L; ++l) {
-      job.flags[l] |= flags[l];
-      if (near) near[l] = flags[l] & kNearMesh;
-    }
+    for (std::size_t c = 0; c < L; c += W) obstacleChunk(w, job, m, i, c);
   }
 }
 
 void pairLanes(const PairJob& job) noexcept {
-  const double m = job.margin;
-  std::uint64_t flags[L] = {};
-  for (std::size_t k = 0; k < job.count; ++k) {
-    const std::uint32_t a = job.ends[2 * k], b = job.ends[2 * k + 1];
-    const double reach = job.r[a] + job.r[b];
-    const double in = reach - m, out = reach + m;
-    const double in2 = in > 0.0 ? in * in : -1.0, out2 = out * out;
-    const double* __restrict xa = job.x + a * L;
-    const double* __restrict ya = job.y + a * L;
-    const double* __restrict za = job.z + a * L;
-    const double* __restrict xb = job.x + b * L;
-    const double* __restrict yb = job.y + b * L;
-    const double* __restrict zb = job.z + b * L;
-    PRIVMAP_LANE_LOOP for (std::size_t l = 0; l < L; ++l) {
-      const double dx = xa[l] - xb[l], dy = ya[l] - yb[l], dz = za[l] - zb[l];
-      const double d2 = dx * dx + dy * dy + dz * dz;
-      flags[l] |= d2 < in2 ? kHit : (d2 < out2 ? kUnsure : kClear);
-    }
-  }
-  for (std::size_t l = 0; l < L; ++l) job.flags[l] |= flags[l];
+  for (std::size_t c = 0; c < L; c += W) pairChunk(job, c);
 }
 
 }  // namespace PRIVMAP_LANE_NAMESPACE
+
 
 #undef PRIVMAP_LANE_LOOP

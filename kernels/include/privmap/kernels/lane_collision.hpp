@@ -97,7 +97,8 @@ struct LaneCollisionLayout {
     std::uint32_t begin, end;  ///< its spheres in `spheres`
     bool check_floor;          ///< false for links that may rest on the floor
   };
-  /// Two ranges tested against each other: sphere pairs [pair_begin, pair_end) of `pairs`.
+  /// Two ranges tested against each other: sphere pairs [pair_begin, pair_end) of `pairs`,
+  /// every sphere of a with every sphere of b, a-major (the constructor checks it).
   struct RangePair {
     std::uint32_t a, b;
     std::uint32_t pair_begin, pair_end;
@@ -128,14 +129,15 @@ class LaneCollision {
     std::vector<double> sphere_x, sphere_y, sphere_z;  ///< [sphere][lane]
     std::vector<std::uint8_t> near_mesh;               ///< [sphere][lane]
     std::vector<std::uint32_t> placed;                 ///< per range: the call that placed it
+    std::vector<double> cull;  ///< x, y, z of a sphere and a bounding sphere: [3][2][lane]
     std::uint32_t call = 0;
   };
   Workspace makeWorkspace() const;
 
   /// Classifies the lane configurations q (as LaneKinematics::compute takes them; fill unused
-  /// lanes with a copy of a used one). With stop_at_invalid, returns as soon as some lane is
-  /// Invalid and leaves `verdicts` unset; otherwise fills verdicts[0, kLanes). Returns whether
-  /// some lane is Invalid. No allocation, no exceptions.
+  /// lanes with a copy of a used one) into verdicts[0, kLanes) (may be null). Returns whether
+  /// some lane is Invalid. With stop_at_invalid it returns as soon as one is, and the other
+  /// lanes' verdicts are then not settled. No allocation, no exceptions.
   bool classify(const double* q, Workspace& ws, LaneVerdict* verdicts,
                 bool stop_at_invalid) const noexcept;
 

@@ -7,11 +7,13 @@
 // bits for every thread count; the per-region parts of chunks of edges are concatenated in edge
 // order.
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <vector>
 
 #include "privmap/foundation/progress.hpp"
+#include "privmap/kernels/lane_collision.hpp"
 #include "privmap/kernels/visibility.hpp"
 #include "privmap/labels/edge_labels.hpp"
 #include "privmap/roadmap/configuration_checker.hpp"
@@ -30,6 +32,26 @@ struct MidpointPoses {
   std::vector<Eigen::Matrix3d> frame;
 };
 
+/// Camera poses at a motion's label midpoints, kernels::kLanes at a time through the camera
+/// chain's FK (ConfigurationChecker::cameraLanes): the same bits as EdgeLabeller::cameraAt at
+/// each midpoint. Per-thread scratch; the checker must outlive it.
+class MidpointCameras {
+ public:
+  explicit MidpointCameras(const roadmap::ConfigurationChecker& checker);
+
+  /// Midpoints [first, first + count) (count <= kernels::kLanes) of a → b cut into n equal
+  /// segments: midpoint i at fraction (i + 0.5) / n.
+  void compute(std::span<const double> a, std::span<const double> b, std::uint32_t n,
+               std::uint32_t first, std::uint32_t count) noexcept;
+  /// The camera at midpoint first + k of the last compute().
+  roadmap::CameraPose camera(std::size_t k) const noexcept;
+
+ private:
+  const roadmap::ConfigurationChecker* checker_;
+  kernels::LaneKinematics::Workspace fk_;
+  std::vector<double> q_, lane_q_;  ///< one midpoint; [group variable][lane]
+};
+
 class EdgeLabeller {
  public:
   /// `checker` supplies the group (its variables, its camera) and the fixed configuration;
@@ -40,6 +62,7 @@ class EdgeLabeller {
   /// One thread's scratch; reuse it for every motion, never share it.
   struct Workspace {
     roadmap::ConfigurationChecker::Workspace fk;
+    MidpointCameras cameras;
     kernels::VisibilityKernel::Workspace visibility;
     kernels::PoseVisibility pose;
     std::vector<double> q;
@@ -67,19 +90,22 @@ class EdgeLabeller {
   /// path of its query violate, whatever the weight).
   bool seesAt(std::span<const double> q, Workspace& ws) const;
 
-  /// The loop label() runs: for each of the motion's segments i (in order), FK to the camera
-  /// at its midpoint and the kernel's answer there, handed to visit(i, camera, ws.pose).
-  /// Returns the segment count. For benchmarks and references that need per-segment answers.
+  /// The loop label() runs: for each of the motion's segments i (in order), the camera at its
+  /// midpoint (the camera chain's FK, kernels::kLanes midpoints at a time: the same bits as
+  /// cameraAt) and the kernel's answer there, handed to visit(i, camera, ws.pose). Returns the
+  /// segment count. For benchmarks and references that need per-segment answers.
   template <class Visit>
   std::uint32_t visitMidpoints(std::span<const double> a, std::span<const double> b, double length,
                                Workspace& ws, Visit&& visit) const {
     const auto n = static_cast<std::uint32_t>(roadmap::motionSegments(length, resolution_));
-    const double inv = 1.0 / static_cast<double>(n);
-    for (std::uint32_t i = 0; i < n; ++i) {
-      roadmap::interpolate(a, b, (static_cast<double>(i) + 0.5) * inv, ws.q);
-      const roadmap::CameraPose camera = cameraAt(checker_, ws.q, ws.fk);
-      kernel_.evaluate(camera.position, camera.frame, ws.visibility, ws.pose);
-      visit(i, camera, ws.pose);
+    for (std::uint32_t first = 0; first < n; first += kernels::kLanes) {
+      const std::uint32_t count = std::min<std::uint32_t>(kernels::kLanes, n - first);
+      ws.cameras.compute(a, b, n, first, count);
+      for (std::uint32_t k = 0; k < count; ++k) {
+        const roadmap::CameraPose camera = ws.cameras.camera(k);
+        kernel_.evaluate(camera.position, camera.frame, ws.visibility, ws.pose);
+        visit(first + k, camera, ws.pose);
+      }
     }
     return n;
   }
