@@ -3,6 +3,8 @@
 privmap_add_library(bench PRIVATE_TARGET
   src/bench.cpp
   src/bench_roadmap.cpp
+  src/bench_checker.cpp
+  src/bench_scale.cpp
   src/bench_visibility.cpp
   src/bench_label.cpp
   src/bench_sweep.cpp

@@ -9,10 +9,12 @@
 #include <stdexcept>
 
 #include "bench_cases.hpp"
+#include "privmap/bench/bench_checker.hpp"
 #include "privmap/bench/bench_crowds.hpp"
 #include "privmap/bench/bench_front.hpp"
 #include "privmap/bench/bench_label.hpp"
 #include "privmap/bench/bench_roadmap.hpp"
+#include "privmap/bench/bench_scale.hpp"
 #include "privmap/bench/bench_sweep.hpp"
 #include "privmap/bench/bench_visibility.hpp"
 #include "privmap/foundation/stopwatch.hpp"
@@ -137,18 +139,24 @@ json benchSweepEntry(const BenchOptions& options) {
 json benchCrowdsEntry(const BenchOptions& options) {
   return benchCrowds(options.quick, options.threads);
 }
+json benchCheckerEntry(const BenchOptions& options) { return benchChecker(options.quick); }
+json benchScaleEntry(const BenchOptions& options) {
+  return benchScale(options.quick, options.large, options.threads);
+}
 json benchFrontEntry(const BenchOptions& options) {
   return benchFront(options.quick, options.threads);
 }
 
 constexpr Benchmark kBenchmarks[] = {{"fk", benchFk},
                                      {"collision", benchCollision},
+                                     {"checker", benchCheckerEntry},
                                      {"visibility", benchVisibilityEntry},
                                      {"roadmap", benchRoadmapEntry},
                                      {"label", benchLabelEntry},
                                      {"sweep", benchSweepEntry},
                                      {"crowds", benchCrowdsEntry},
-                                     {"front", benchFrontEntry}};
+                                     {"front", benchFrontEntry},
+                                     {"scale", benchScaleEntry}};
 
 }  // namespace
 

@@ -91,6 +91,7 @@ SampledSegments sampleSegments(const roadmap::RoadmapGraph& g, const scenes::Loa
 struct SampleTimes {
   double labeller_best = 1e300, bound_best = 1e300;
   std::size_t sink = 0;
+  std::uint64_t labeller_rays = 0;  ///< rays the labeller traced in one pass over the sample
 };
 
 // Raw Embree on the whole bundle of each midpoint (rays appended per block of poses, outside
@@ -121,11 +122,15 @@ SampleTimes timeSample(const roadmap::RoadmapGraph& g, const EdgeLabeller& label
   kernels::RayBatch block;  // reused, as it keeps its capacity
   for (int rep = 0; rep < repetitions; ++rep) {
     const double t0 = threadSeconds();
+    std::uint64_t rays = 0;
     for (const std::size_t e : sample) {
       seen.clear();
-      t.sink += labeller.label(g.state(g.source(e)), g.state(g.target(e)), g.length(e), ws, seen)
-                    .violating;
+      const MotionTally tally =
+          labeller.label(g.state(g.source(e)), g.state(g.target(e)), g.length(e), ws, seen);
+      t.sink += tally.violating;
+      rays += tally.rays_traced;
     }
+    t.labeller_rays = rays;
     t.labeller_best = std::min(t.labeller_best, threadSeconds() - t0);
     t.bound_best = std::min(t.bound_best, allRaysBound(labeller.kernel(), segments, block, t.sink));
   }
@@ -149,11 +154,20 @@ json sampleJson(const roadmap::RoadmapGraph& g, const scenes::LoadedScene& scene
   labeller.kernel().occluders()->device().throwIfError();
 
   const double segments = static_cast<double>(s.verdict.size());
+  // Raw Embree's rate on the bundle rays of every midpoint, applied to the rays the labeller
+  // traced: what tracing those rays alone costs on one core.
+  const double bundle_rays = segments * static_cast<double>(labeller.kernel().bundle().size());
+  const double raw_seconds_of_its_rays =
+      static_cast<double>(t.labeller_rays) * t.bound_best / bundle_rays;
   return {{"edges", sample.size()},
           {"segments", s.verdict.size()},
           {"labeller_seconds", t.labeller_best},
           {"all_rays_bound_seconds", t.bound_best},
           {"speedup_over_all_rays_bound", t.bound_best / t.labeller_best},
+          {"labeller_rays_traced", t.labeller_rays},
+          {"raw_embree_rays_per_second", bundle_rays / t.bound_best},
+          {"raw_embree_seconds_of_its_rays", raw_seconds_of_its_rays},
+          {"labeller_over_raw_embree_of_its_rays", t.labeller_best / raw_seconds_of_its_rays},
           {"reference_rays", kReferenceRays},
           {"segment_agreement_with_reference", static_cast<double>(equal) / segments},
           {"violating_segments_agreement",

@@ -13,6 +13,7 @@ void addBenchCommand(CLI::App& app) {
   bench->add_option("name", *name, "Benchmark to run (default: all)")
       ->check(CLI::IsMember(benchmarkNames()));
   bench->add_flag("--quick", options->quick, "Short runs (smoke test)");
+  bench->add_flag("--large", options->large, "bench scale: also 64,000 vertices");
   bench->add_option("--threads", options->threads, "Threads for the parallel measurements")
       ->capture_default_str()
       ->check(CLI::Range(1, 1024));

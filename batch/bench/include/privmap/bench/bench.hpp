@@ -13,6 +13,7 @@ namespace privmap::batch {
 struct BenchOptions {
   bool quick = false;       ///< shorter runs, for tests and smoke checks
   std::size_t threads = 2;  ///< the parallel measurement's thread count
+  bool large = false;       ///< `bench scale`: also 64,000 vertices
 };
 
 /// Names of the benchmarks, in the order `privmap bench` runs them.
