@@ -48,8 +48,8 @@ std::vector<double> sampleValidStates(const ConfigurationChecker& checker,
                                       std::uint64_t seed, const Phase& phase, BuildStats& stats) {
   const std::size_t d = space.dimension();
   const IndexedSampler sampler(space, seed);
-  tbb::enumerable_thread_specific<ConfigurationChecker::BatchWorkspace> workspaces(
-      [&] { return checker.makeBatchWorkspace(); });
+  tbb::enumerable_thread_specific<ConfigurationChecker::Workspace> workspaces(
+      [&] { return checker.makeWorkspace(); });
   std::vector<double> states;
   states.reserve(n * d);
   std::vector<std::uint8_t> valid;
@@ -67,12 +67,10 @@ std::vector<double> sampleValidStates(const ConfigurationChecker& checker,
     valid.assign(batch, 0);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, batch, 64), [&](const auto& r) {
       auto& ws = workspaces.local();
-      std::vector<double> s(d * kernels::kLanes);
-      for (std::size_t i = r.begin(); i < r.end(); i += kernels::kLanes) {
-        const std::size_t count = std::min(kernels::kLanes, r.end() - i);
-        for (std::size_t k = 0; k < count; ++k)
-          sampler.sample(next + i + k, std::span<double>(s.data() + k * d, d));
-        checker.checkBatch(s, count, ws, valid.data() + i);
+      std::vector<double> s(d);
+      for (std::size_t i = r.begin(); i != r.end(); ++i) {
+        sampler.sample(next + i, s);
+        valid[i] = checker.isValid(s, ws);
       }
     });
     std::size_t added = 0;
