@@ -10,7 +10,11 @@
 // instead: a lane is clear only when every distance clears its contact by the margin, hit only
 // when a contact is deeper than the margin, and unsure in between.
 
+#if defined(__clang__)
+#define PRIVMAP_LANE_LOOP _Pragma("clang loop unroll(disable)")
+#else
 #define PRIVMAP_LANE_LOOP _Pragma("GCC unroll 1") _Pragma("GCC ivdep")
+#endif
 
 namespace {
 
@@ -32,13 +36,12 @@ inline Lanes lanesMax(Lanes a, Lanes b) { return a > b ? a : b; }
 inline Lanes lanesAbs(Lanes a) { return a < 0.0 ? -a : a; }
 // kHit where d2 < in2, else kUnsure where d2 < out2, else kClear.
 inline Mask verdict(Lanes d2, Lanes in2, Lanes out2) {
-  return (d2 < in2 & static_cast<long long>(kHit)) |
+  return ((d2 < in2) & static_cast<long long>(kHit)) |
          ((d2 >= in2) & (d2 < out2) & static_cast<long long>(kUnsure));
 }
 inline void storeFlags(Mask m, std::uint8_t* out) {
   for (std::size_t l = 0; l < W; ++l) out[l] |= static_cast<std::uint8_t>(m[l]);
 }
-
 
 // Row r of a 3×3 product, a·b over three terms, in the order Eigen's fixed-size products give
 // with SSE2 (the baseline): rows 0 and 1 as one packet accumulated left to right, row 2 alone
@@ -107,7 +110,6 @@ inline void localTransforms(const LaneJoint& j, const FkJob& job, double* __rest
   }
 }
 
-
 // Sphere i's lanes [c, c + W) against the world.
 inline void obstacleChunk(const WorldJob& w, const ObstacleJob& job, double m, std::size_t i,
                           std::size_t c) {
@@ -121,7 +123,7 @@ inline void obstacleChunk(const WorldJob& w, const ObstacleJob& job, double m, s
     Mask flags = {};
     if (w.has_floor && job.check_floor[i]) {
       const Lanes above = z - w.floor_height;
-      flags |= (above < in & static_cast<long long>(kHit)) |
+      flags |= ((above < in) & static_cast<long long>(kHit)) |
                ((above >= in) & (above < out) & static_cast<long long>(kUnsure));
     }
     if (r > 0.0) {  // a point never overlaps a box, ball, cylinder or mesh
@@ -140,9 +142,9 @@ inline void obstacleChunk(const WorldJob& w, const ObstacleJob& job, double m, s
         const double* s = w.ball + 4 * b;
         const double reach_in = in + s[3], reach_out = out + s[3];
         const Lanes dx = x - s[0], dy = y - s[1], dz = z - s[2];
-        flags |= verdict(dx * dx + dy * dy + dz * dz,
-                         splat(reach_in > 0.0 ? reach_in * reach_in : -1.0),
-                         splat(reach_out * reach_out));
+        flags |=
+            verdict(dx * dx + dy * dy + dz * dz, splat(reach_in > 0.0 ? reach_in * reach_in : -1.0),
+                    splat(reach_out * reach_out));
       }
       for (std::size_t c = 0; c < w.cylinders; ++c) {
         const double* t = w.cylinder_pose + 12 * c;
@@ -153,7 +155,7 @@ inline void obstacleChunk(const WorldJob& w, const ObstacleJob& job, double m, s
         const Lanes axial = lanesMax(lanesAbs(pz) - half, splat(0.0));
         Lanes rho2 = px * px + py * py;
         Lanes rho;
-        for (std::size_t l = 0; l < L; ++l) rho[l] = __builtin_sqrt(rho2[l]);
+        for (std::size_t l = 0; l < W; ++l) rho[l] = __builtin_sqrt(rho2[l]);
         const Lanes radial = lanesMax(rho - radius, splat(0.0));
         flags |= verdict(radial * radial + axial * axial, in2, out2);
       }
@@ -185,8 +187,8 @@ inline void pairChunk(const PairJob& job, std::size_t c) {
     const Lanes dx = load(job.x + a * L + c) - load(job.x + b * L + c);
     const Lanes dy = load(job.y + a * L + c) - load(job.y + b * L + c);
     const Lanes dz = load(job.z + a * L + c) - load(job.z + b * L + c);
-    flags |= verdict(dx * dx + dy * dy + dz * dz, splat(in > 0.0 ? in * in : -1.0),
-                     splat(out * out));
+    flags |=
+        verdict(dx * dx + dy * dy + dz * dz, splat(in > 0.0 ? in * in : -1.0), splat(out * out));
   }
   storeFlags(flags, job.flags + c);
 }
@@ -209,8 +211,8 @@ void fkLanes(const FkJob& job) noexcept {
       for (int c = 0; c < 3; ++c) {
         double* __restrict out = x + (r * 3 + c) * L;
         PRIVMAP_LANE_LOOP for (std::size_t l = 0; l < L; ++l) {
-          out[l] = dot3(r, u0[l], u1[l], u2[l], lr[c * L + l], lr[(3 + c) * L + l],
-                        lr[(6 + c) * L + l]);
+          out[l] =
+              dot3(r, u0[l], u1[l], u2[l], lr[c * L + l], lr[(3 + c) * L + l], lr[(6 + c) * L + l]);
         }
       }
       double* __restrict out = x + (9 + r) * L;
@@ -249,6 +251,5 @@ void pairLanes(const PairJob& job) noexcept {
 }
 
 }  // namespace PRIVMAP_LANE_NAMESPACE
-
 
 #undef PRIVMAP_LANE_LOOP
