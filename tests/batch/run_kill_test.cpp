@@ -198,9 +198,11 @@ TEST(RunKill, PlotProcessesDieWithPrivmap) {
   ::setenv("PRIVMAP_SCRIPTS_DIR", (dir / "scripts").c_str(), 1);
   const pid_t run = start({"run", experiment.string(), "-o", (dir / "out").string()});
   ::unsetenv("PRIVMAP_SCRIPTS_DIR");
-  const auto deadline = Clock::now() + std::chrono::seconds(60);
+  // The figures come after the roadmap, labels and sweep, which take minutes on a loaded machine.
+  const auto deadline = Clock::now() + std::chrono::seconds(600);
   while (test::readAll(pid_file).empty() && Clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ASSERT_FALSE(test::readAll(pid_file).empty()) << "the run never started its figures";
   const pid_t plot = std::stoi(test::readAll(pid_file));
   ASSERT_TRUE(alive(plot));
   ::kill(run, SIGKILL);

@@ -36,11 +36,12 @@ double labelEverything(const roadmap::RoadmapGraph& g, const scenes::LoadedScene
   return secondsSince(t0);
 }
 
-// The crowds placed on the work floor (the count is set per size).
+// The crowds placed on the work floor (the count is set per size). At 0.55 m apart the region
+// (7.2 m x 5.2 m) takes 64 people drawn at random; at crowds.yaml's 0.9 m it fills at about 40.
 scenes::CrowdSpec workFloorCrowd() {
   scenes::CrowdSpec spec;
   spec.region = {-3.6, 3.6, -2.6, 2.6};
-  spec.min_spacing = 0.9;
+  spec.min_spacing = 0.55;
   spec.height_min = 1.6;
   spec.height_max = 1.9;
   spec.mesh = scenes::shippedHumanMesh();
