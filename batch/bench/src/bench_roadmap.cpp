@@ -5,6 +5,7 @@
 #include <functional>
 
 #include "bench_cases.hpp"
+#include "privmap/kernels/lane_collision.hpp"
 #include "privmap/roadmap/roadmap_builder.hpp"
 #include "privmap/roadmap/roadmap_file.hpp"
 #include "privmap/roadmap/roadmap_queries.hpp"
@@ -61,10 +62,19 @@ json benchRoadmap(bool quick, std::size_t threads) {
     roadmap::RoadmapSettings settings;
     settings.vertices = n;
     settings.seed = 1;
-    double ompl_cpu = 0.0, parallel_cpu = 0.0, serial_cpu = 0.0;
+    double ompl_cpu = 0.0, scalar_ompl_cpu = 0.0, parallel_cpu = 0.0, serial_cpu = 0.0;
     settings.builder = roadmap::BuilderKind::Ompl;
     const auto ompl =
         timedBuild([&] { return roadmap::buildRoadmap(checker, settings, hash); }, ompl_cpu);
+    // OMPL's PRMstar as it ran before the lanes: every motion checked by the scalar checker
+    // (the goal's baseline). Its samples differ from the first build's, OMPL seeding its random
+    // numbers once per process, so only the times compare; `privmap roadmap --builder ompl`
+    // writes the same bytes with PRIVMAP_LANES=off and on.
+    const kernels::LaneIsa lanes = kernels::laneIsa();
+    kernels::setLaneIsa(kernels::LaneIsa::Off);
+    const auto scalar_ompl = timedBuild(
+        [&] { return roadmap::buildRoadmap(checker, settings, hash); }, scalar_ompl_cpu);
+    kernels::setLaneIsa(lanes);
     settings.builder = roadmap::BuilderKind::Parallel;
     settings.threads = threads;
     const auto parallel =
@@ -86,12 +96,16 @@ json benchRoadmap(bool quick, std::size_t threads) {
     out[c.group] = {{"scene", c.scene},
                     {"vertices", n},
                     {"resolution", settings.resolution},
+                    {"lanes", kernels::laneIsaName(lanes)},
                     {"ompl_prmstar", buildJson(ompl, ompl_cpu)},
+                    {"ompl_prmstar_scalar_checker", buildJson(scalar_ompl, scalar_ompl_cpu)},
                     {"parallel", p},
                     {"parallel_1_thread_seconds", serial.stats.seconds},
                     {"speedup_parallel_over_ompl", ompl.stats.seconds / parallel.stats.seconds},
                     {"speedup_threads_over_1", serial.stats.seconds / parallel.stats.seconds},
                     {"cpu_ratio_ompl_over_parallel", ompl_cpu / parallel_cpu},
+                    {"speedup_parallel_over_scalar_ompl",
+                     scalar_ompl.stats.seconds / parallel.stats.seconds},
                     {"identical_bytes_threads_vs_1",
                      bytes == roadmap::serializeRoadmap(serial.info, serial.graph)},
                     {"file_bytes", bytes.size()},
