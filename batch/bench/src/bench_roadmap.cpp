@@ -72,8 +72,8 @@ json benchRoadmap(bool quick, std::size_t threads) {
     // writes the same bytes with PRIVMAP_LANES=off and on.
     const kernels::LaneIsa lanes = kernels::laneIsa();
     kernels::setLaneIsa(kernels::LaneIsa::Off);
-    const auto scalar_ompl = timedBuild(
-        [&] { return roadmap::buildRoadmap(checker, settings, hash); }, scalar_ompl_cpu);
+    const auto scalar_ompl =
+        timedBuild([&] { return roadmap::buildRoadmap(checker, settings, hash); }, scalar_ompl_cpu);
     kernels::setLaneIsa(lanes);
     settings.builder = roadmap::BuilderKind::Parallel;
     settings.threads = threads;
@@ -93,27 +93,27 @@ json benchRoadmap(bool quick, std::size_t threads) {
     p["edges_validated_per_second"] =
         static_cast<double>(parallel.stats.candidate_edges) / parallel.stats.validation_seconds;
     p["k"] = parallel.stats.k;
-    out[c.group] = {{"scene", c.scene},
-                    {"vertices", n},
-                    {"resolution", settings.resolution},
-                    {"lanes", kernels::laneIsaName(lanes)},
-                    {"ompl_prmstar", buildJson(ompl, ompl_cpu)},
-                    {"ompl_prmstar_scalar_checker", buildJson(scalar_ompl, scalar_ompl_cpu)},
-                    {"parallel", p},
-                    {"parallel_1_thread_seconds", serial.stats.seconds},
-                    {"speedup_parallel_over_ompl", ompl.stats.seconds / parallel.stats.seconds},
-                    {"speedup_threads_over_1", serial.stats.seconds / parallel.stats.seconds},
-                    {"cpu_ratio_ompl_over_parallel", ompl_cpu / parallel_cpu},
-                    {"speedup_parallel_over_scalar_ompl",
-                     scalar_ompl.stats.seconds / parallel.stats.seconds},
-                    {"identical_bytes_threads_vs_1",
-                     bytes == roadmap::serializeRoadmap(serial.info, serial.graph)},
-                    {"file_bytes", bytes.size()},
-                    {"file_bytes_per_edge",
-                     static_cast<double>(bytes.size()) /
-                         static_cast<double>(std::max<std::size_t>(1, parallel.graph.edgeCount()))},
-                    {"query_connectivity", queries.fraction()},
-                    {"queries", queries.queries}};
+    out[c.group] = {
+        {"scene", c.scene},
+        {"vertices", n},
+        {"resolution", settings.resolution},
+        {"lanes", kernels::laneIsaName(lanes)},
+        {"ompl_prmstar", buildJson(ompl, ompl_cpu)},
+        {"ompl_prmstar_scalar_checker", buildJson(scalar_ompl, scalar_ompl_cpu)},
+        {"parallel", p},
+        {"parallel_1_thread_seconds", serial.stats.seconds},
+        {"speedup_parallel_over_ompl", ompl.stats.seconds / parallel.stats.seconds},
+        {"speedup_threads_over_1", serial.stats.seconds / parallel.stats.seconds},
+        {"cpu_ratio_ompl_over_parallel", ompl_cpu / parallel_cpu},
+        {"speedup_parallel_over_scalar_ompl", scalar_ompl.stats.seconds / parallel.stats.seconds},
+        {"identical_bytes_threads_vs_1",
+         bytes == roadmap::serializeRoadmap(serial.info, serial.graph)},
+        {"file_bytes", bytes.size()},
+        {"file_bytes_per_edge",
+         static_cast<double>(bytes.size()) /
+             static_cast<double>(std::max<std::size_t>(1, parallel.graph.edgeCount()))},
+        {"query_connectivity", queries.fraction()},
+        {"queries", queries.queries}};
   }
   return out;
 }

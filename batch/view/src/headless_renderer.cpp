@@ -184,8 +184,18 @@ std::vector<StillResult> renderStills(const fs::path& chromium, std::span<const 
     fs::create_directories((site / f.name).parent_path());
     std::ofstream(site / f.name, std::ios::binary) << f.bytes;
   }
-  for (const StillRequest& request : requests)
-    results.push_back(renderStill(chromium, site / "index.html", scratch.path, request));
+  // Chromium spends most of a still waiting (start-up, page load), not computing, so the stills
+  // render side by side, each with its own profile folder and screenshot file.
+  results.resize(requests.size());
+  std::vector<std::thread> renders;
+  renders.reserve(requests.size());
+  for (std::size_t i = 0; i < requests.size(); ++i) {
+    const fs::path own = scratch.path / ("still-" + std::to_string(i));
+    fs::create_directories(own);
+    renders.emplace_back(
+        [&, i, own] { results[i] = renderStill(chromium, site / "index.html", own, requests[i]); });
+  }
+  for (std::thread& t : renders) t.join();
   return results;
 }
 

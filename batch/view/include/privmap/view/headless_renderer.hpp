@@ -44,8 +44,8 @@ struct StillResult {
 };
 
 /// Writes the page's files into a fresh temporary folder (removed afterwards) and renders each
-/// request of it, one Chromium process each. Never throws for a page or browser failure: each
-/// result says what failed.
+/// request of it, one Chromium process each, all at once. Never throws for a page or browser
+/// failure: each result says what failed.
 std::vector<StillResult> renderStills(const std::filesystem::path& chromium,
                                       std::span<const PageFile> page,
                                       std::span<const StillRequest> requests);
