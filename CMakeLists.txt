@@ -28,7 +28,7 @@ add_subdirectory(scenes)              # privmap::scenes: scene files, meshes, cr
 add_subdirectory(batch)               # labels … planners, experiment; bench, cli
 
 include(cmake/privmap_layers.cmake)
-privmap_check_layers(foundation kernels roadmap scenes labels sweep fronts audit crowds planners
+privmap_check_layers(foundation stats kernels roadmap scenes labels sweep fronts audit crowds planners
                      view experiment bench cli python)
 
 include(cmake/privmap_install.cmake)

@@ -1,6 +1,7 @@
 # The batch layer: the privacy model and its evaluations as library calls (labels, sweep,
 # fronts, crowds, planners), the experiment runner above them, and the benchmarks and command
 # line on top.
+add_subdirectory(stats)       # privmap::stats: bootstrap intervals, paired tests, variance split
 add_subdirectory(labels)      # privmap::labels: edge labels, the labeller, label files, costs
 add_subdirectory(sweep)       # privmap::sweep: queries, weight sweeps, their tables
 add_subdirectory(fronts)      # privmap::fronts: every weight at once, hulls, Pareto fronts

@@ -46,6 +46,12 @@ privmap_test_suite(foundation_tests
 )
 target_link_libraries(foundation_tests PRIVATE privmap::foundation)
 
+privmap_test_suite(stats_tests
+  stats/bootstrap_test.cpp
+  stats/paired_test.cpp
+)
+target_link_libraries(stats_tests PRIVATE privmap::stats TBB::tbb)
+
 privmap_test_suite(kernels_tests
   kernels/kinematic_tree_test.cpp
   kernels/collision_primitives_test.cpp
