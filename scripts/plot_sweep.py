@@ -22,7 +22,11 @@ Input: each SWEEP_DIR is the output of `privmap sweep ... -o DIR`:
                  `solved` (0/1), `violation_fraction` and `length` (empty when unsolved) and,
                  for --table, `length_ratio` (length / agnostic length of the same query, empty
                  when either path is missing). Other columns (violation, exposure,
-                 path_vertices, search_seconds, seen:<region>, ...) are ignored.
+                 path_vertices, search_seconds, seen:<region>, ...) are ignored. A study with
+                 replicates (`privmap run`'s pooled runs.csv) also has `roadmap_seed` and
+                 `query_seed`; with more than one roadmap, each roadmap's mean is drawn as a
+                 small diamond beside the violin, so the spread between roadmaps shows beside
+                 the spread between queries.
   manifest.json  optional; `scene` (a name, or a scene file shown by its stem), `group` and
                  `inputs.labels.{model, occlusion}` name the column (e.g. "manipulation_3 ·
                  arm_torso · rays, occlusion on"); --labels overrides it, and without it the

@@ -21,6 +21,9 @@ RUNS_FILE = "runs.csv"
 REQUIRED_COLUMNS = ("query", "weight", "solved", "violation_fraction", "length")
 TABLE_COLUMNS = ("length_ratio",)
 NUMERIC_COLUMNS = ("weight", "solved", "violation_fraction", "length", "length_ratio")
+# A study with replicates (`privmap run` with `replicates:`) pools them: these columns say which
+# roadmap and query seed each row comes from.
+REPLICATE_COLUMNS = ("roadmap_seed", "query_seed")
 
 
 @dataclass
@@ -39,6 +42,8 @@ def read_runs(folder: Path, need_table: bool) -> pd.DataFrame:
     runs = open_csv(path)
     require_rows(runs, REQUIRED_COLUMNS + (TABLE_COLUMNS if need_table else ()), path)
     numeric_columns(runs, NUMERIC_COLUMNS, path)
+    if all(c in runs.columns for c in REPLICATE_COLUMNS):
+        numeric_columns(runs, REPLICATE_COLUMNS, path)
     if runs["weight"].isna().any():
         raise PlotError(f"{path}: empty weight in {int(runs['weight'].isna().sum())} row(s)")
     small = runs.loc[too_small(runs["weight"]), "weight"]
@@ -62,6 +67,23 @@ def solved_values(runs: pd.DataFrame, weight: float, column: str) -> np.ndarray:
     """The finite values of a column over the solved rows of one weight."""
     rows = runs[(runs["weight"] == weight) & runs["solved"]]
     return finite_values(rows[column])
+
+
+def roadmap_count(runs: pd.DataFrame) -> int:
+    """How many roadmaps the runs come from (1 without replicate columns)."""
+    if "roadmap_seed" not in runs.columns:
+        return 1
+    return int(runs["roadmap_seed"].nunique())
+
+
+def roadmap_means(runs: pd.DataFrame, weight: float, column: str) -> np.ndarray:
+    """Each roadmap's mean of a column over its solved rows of one weight (roadmap seed
+    order); empty without replicate columns or with a single roadmap."""
+    if roadmap_count(runs) < 2:
+        return np.array([])
+    rows = runs[(runs["weight"] == weight) & runs["solved"]]
+    means = rows.groupby("roadmap_seed", sort=True)[column].mean()
+    return means.to_numpy(dtype=float)
 
 
 def solved_counts(runs: pd.DataFrame, weight: float) -> tuple[int, int]:

@@ -18,7 +18,7 @@ from matplotlib.transforms import blended_transform_factory
 
 from .layout import (TICK_FONT_SIZE, add_legend, add_title, fit_panels_below, header_pad,
                      style_axes)
-from .sweep_data import Study, solved_counts, solved_values
+from .sweep_data import Study, roadmap_count, roadmap_means, solved_counts, solved_values
 from .weights import (AGNOSTIC, KIND_COLOURS, KIND_TEXT_COLOURS, KINDS, PRESERVING, VIOLATING,
                       format_weight, weight_kind)
 
@@ -42,6 +42,8 @@ DATA_TOP_FRACTION = 0.86  # data occupies the lower part of a panel; the means s
 MEAN_TEXT_Y = 0.95        # axes fraction of the printed means
 MEAN_FONT_SIZE = 8
 NO_DATA_COLOUR = "#555555"
+ROADMAP_DOT_SPREAD = 0.28  # per-roadmap means spread over x ± this, beside the violin
+ROADMAP_DOT_SIZE = 9
 
 
 def format_mean_label(value: float) -> str:
@@ -89,6 +91,18 @@ def draw_distribution(ax, x: float, values: np.ndarray, colour: str) -> None:
             markeredgecolor="black", markeredgewidth=1.0, linestyle="none", zorder=4)
 
 
+def draw_roadmap_means(ax, x: float, means: np.ndarray, colour: str) -> None:
+    """Each roadmap's mean as a small dot, spread evenly across the slot (seed order), so the
+    spread between roadmaps shows beside the spread between queries."""
+    means = means[np.isfinite(means)]
+    if means.size == 0:
+        return
+    offsets = np.linspace(-ROADMAP_DOT_SPREAD, ROADMAP_DOT_SPREAD, means.size) \
+        if means.size > 1 else np.zeros(1)
+    ax.scatter(x + offsets, means, s=ROADMAP_DOT_SIZE, marker="D", facecolor=colour,
+               edgecolor="black", linewidth=0.5, zorder=5)
+
+
 def set_value_limits(ax, column: str, low: float, high: float) -> None:
     """Y limits leaving a band above the data for the printed means.
 
@@ -133,6 +147,9 @@ def draw_panel(ax, study: Study, column: str, ylabel: str | None, bottom_row: bo
     """One panel: all weights of a study for one metric, with the means printed on top."""
     draw_slots(ax, column, [(solved_values(study.runs, weight, column), weight_kind(weight))
                             for weight in study.weights])
+    for x, weight in enumerate(study.weights):
+        draw_roadmap_means(ax, x, roadmap_means(study.runs, weight, column),
+                           KIND_COLOURS[weight_kind(weight)])
 
     ax.set_xlim(-0.6, len(study.weights) - 0.4)
     ax.set_xticks(range(len(study.weights)))
@@ -153,15 +170,19 @@ def draw_panel(ax, study: Study, column: str, ylabel: str | None, bottom_row: bo
         ax.set_ylabel(ylabel, fontsize=9.5)
 
 
-def legend_handles(kind_legend: dict | None = None) -> list:
+def legend_handles(kind_legend: dict | None = None, roadmaps: int = 1) -> list:
     """The weight kinds' colours (named by kind_legend, KIND_LEGEND by default), then what the
-    marker and the line mean."""
+    marker and the line mean, and with several roadmaps what their dots mean."""
     names = kind_legend or KIND_LEGEND
     handles = [Patch(facecolor=KIND_COLOURS[k], edgecolor=KIND_COLOURS[k], alpha=0.55,
                      label=names[k]) for k in KINDS]
     handles.append(Line2D([], [], marker="o", markersize=5, markerfacecolor="white",
                           markeredgecolor="black", linestyle="none", label="mean (printed above)"))
     handles.append(Line2D([], [], color="black", linewidth=1.2, label="median"))
+    if roadmaps > 1:
+        handles.append(Line2D([], [], marker="D", markersize=4, markerfacecolor="#bbbbbb",
+                              markeredgecolor="black", markeredgewidth=0.5, linestyle="none",
+                              label=f"mean of one roadmap ({roadmaps} seeds)"))
     return handles
 
 
@@ -176,7 +197,7 @@ def build_figure(studies: list[Study], title: str | None):
             draw_panel(ax, study, column, ylabel if col == 0 else None, row == len(METRICS) - 1)
         axes[0][col].set_title(study.title, fontsize=10)
 
-    handles = legend_handles()
+    handles = legend_handles(roadmaps=max(roadmap_count(s.runs) for s in studies))
     pad = header_pad(fig)
     top = add_title(fig, title, 12, 1.0, pad)  # the title and legend sit above the panels
     # As few legend rows as fit the figure's width.
