@@ -5,5 +5,6 @@ privmap_add_library(sweep
   src/sweep.cpp
   src/sweep_outputs.cpp
   src/sweep_stage.cpp
+  src/run_table.cpp
 )
-target_link_libraries(privmap_sweep PUBLIC privmap::labels PRIVATE TBB::tbb)
+target_link_libraries(privmap_sweep PUBLIC privmap::labels privmap::stats PRIVATE TBB::tbb)

@@ -60,7 +60,7 @@ const json& field(const json& manifest, const fs::path& file,
 ContentHash frontInputsHash(const ContentHash& scene_file, const ContentHash& roadmap_checksum,
                             const ContentHash& labels_checksum, const FrontOptions& o) {
   Hasher h;
-  h.string("privmap fronts v1");  // bump when a file of the folder changes
+  h.string("privmap fronts v2");  // bump when a file of the folder changes
   h.hash(scene_file).hash(roadmap_checksum).hash(labels_checksum);
   h.u64(o.queries).u64(o.seed).u64(o.query_vertices).u64(o.full).u64(o.save_paths);
   h.f64s(o.full ? o.budgets : std::vector<double>{}).f64s(o.weights);

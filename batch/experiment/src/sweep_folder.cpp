@@ -18,7 +18,12 @@ json manifestJson(const SweepRun& run, const SweepOptions& o, const StageFolderI
                         {"seed", o.seed},
                         {"query_vertices", o.query_vertices},
                         {"save_paths", o.save_paths},
-                        {"threads", o.threads}},
+                        {"threads", o.threads},
+                        {"intervals",
+                         {{"method", stats::bootstrapMethod(1)},
+                          {"confidence", o.intervals.confidence},
+                          {"resamples", o.intervals.resamples},
+                          {"seed", o.intervals.seed}}}},
                        {{"solved", run.solved},
                         {"unattached_queries", run.unattached},
                         {"query_seconds", run.query_seconds},
@@ -30,14 +35,16 @@ json manifestJson(const SweepRun& run, const SweepOptions& o, const StageFolderI
 ContentHash sweepInputsHash(const ContentHash& scene_file, const ContentHash& roadmap_checksum,
                             const ContentHash& labels_checksum, const SweepOptions& o) {
   Hasher h;
-  h.string("privmap sweep v2");  // bump when runs.csv or summary.json change
+  h.string("privmap sweep v3");  // bump when runs.csv or summary.json change
   h.hash(scene_file).hash(roadmap_checksum).hash(labels_checksum);
   h.f64s(o.weights).u64(o.queries).u64(o.seed).u64(o.query_vertices).u64(o.save_paths);
+  h.u64(o.intervals.resamples).f64(o.intervals.confidence).u64(o.intervals.seed);
   return h.digest();
 }
 
-json sweepFolderSummary(const SweepRun& run, const LabelFile& labels) {
-  return sweepSummary(run.result, labels.info.regions, labels.info.bundleRays() > 0);
+json sweepFolderSummary(const SweepRun& run, const LabelFile& labels,
+                        const stats::BootstrapSettings& intervals) {
+  return sweepSummary(run.result, labels.info.regions, labels.info.bundleRays() > 0, intervals);
 }
 
 json writeSweepFolder(OutputFolder& folder, const SweepRun& run, const SweepOptions& options,
@@ -46,7 +53,7 @@ json writeSweepFolder(OutputFolder& folder, const SweepRun& run, const SweepOpti
   const bool has_exposure = info.bundleRays() > 0;
   folder.write("runs.csv", runsCsv(run.result, info.regions, has_exposure));
   folder.write("timings.csv", timingsCsv(run.result));
-  json summary = sweepFolderSummary(run, in.labels);
+  json summary = sweepFolderSummary(run, in.labels, options.intervals);
   folder.write("summary.json", summary.dump(2) + "\n");
   if (options.save_paths)
     folder.write("paths.jsonl", pathsJsonl(run.result, in.roadmap.graph, run.queries));

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <limits>
 
-#include "privmap/foundation/statistics.hpp"
 #include "privmap/foundation/text_format.hpp"
+#include "privmap/sweep/run_table.hpp"
 
 namespace privmap::batch {
 
@@ -72,45 +72,8 @@ std::string timingsCsv(const SweepResult& result) {
 }
 
 json sweepSummary(const SweepResult& result, const std::vector<std::string>& regions,
-                  bool has_exposure) {
-  json weights = json::array();
-  for (std::size_t w = 0; w < result.weights.size(); ++w) {
-    std::vector<double> fraction, length, ratio, exposure, fraction_clear;
-    std::vector<std::vector<double>> seen(regions.size());
-    std::size_t solved = 0;
-    for (std::size_t q = 0; q < result.queries; ++q) {
-      const PathRecord& r = result.at(q, w);
-      if (!r.solved) continue;
-      ++solved;
-      fraction.push_back(r.violationFraction());
-      if (result.ends_in_view[q] == 0) fraction_clear.push_back(r.violationFraction());
-      length.push_back(r.length);
-      ratio.push_back(result.lengthRatio(q, w));
-      exposure.push_back(r.exposure);
-      for (std::size_t i = 0; i < regions.size(); ++i) seen[i].push_back(r.seen[i]);
-    }
-    json seen_mean = json::object();
-    for (std::size_t i = 0; i < regions.size(); ++i) {
-      const Distribution d = describe(seen[i]);
-      seen_mean[regions[i]] = d.count ? json(d.mean) : json(nullptr);
-    }
-    const Distribution ratio_d = describe(ratio);
-    const Distribution exposure_d = describe(exposure);
-    weights.push_back({{"weight", result.weights[w]},
-                       {"kind", result.weights[w] > 1    ? "preserving"
-                                : result.weights[w] < -1 ? "violating"
-                                                         : "agnostic"},
-                       {"queries", result.queries},
-                       {"solved", solved},
-                       {"violation_fraction", toJson(describe(fraction))},
-                       {"violation_fraction_ends_out_of_view", toJson(describe(fraction_clear))},
-                       {"length", toJson(describe(length))},
-                       {"length_ratio_mean", ratio_d.count ? json(ratio_d.mean) : json(nullptr)},
-                       {"exposure_mean",
-                        has_exposure && exposure_d.count ? json(exposure_d.mean) : json(nullptr)},
-                       {"seen_length_mean", std::move(seen_mean)}});
-  }
-  return {{"format", "privmap-sweep-summary"}, {"version", 1}, {"weights", std::move(weights)}};
+                  bool has_exposure, const stats::BootstrapSettings& intervals) {
+  return runTableSummary(runTable(result, regions.size()), regions, has_exposure, intervals);
 }
 
 json pathConfigurations(const PathRecord& path, const roadmap::RoadmapGraph& graph,

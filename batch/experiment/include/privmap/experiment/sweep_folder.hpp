@@ -25,7 +25,8 @@ ContentHash sweepInputsHash(const ContentHash& scene_file, const ContentHash& ro
                             const ContentHash& labels_checksum, const SweepOptions& options);
 
 /// The summary.json of the run (also what the report reads).
-nlohmann::json sweepFolderSummary(const SweepRun& run, const LabelFile& labels);
+nlohmann::json sweepFolderSummary(const SweepRun& run, const LabelFile& labels,
+                                  const stats::BootstrapSettings& intervals = {});
 
 /// Writes every file of the folder into `folder` (commit() is the caller's) from the run, its
 /// options and its inputs (in.inputs: sweepInputsHash); returns the summary.json it wrote.

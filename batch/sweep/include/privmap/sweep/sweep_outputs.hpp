@@ -5,13 +5,15 @@
 //    every run and thread count);
 //  - summary.json: per weight, distributions of violation fraction (of all solved queries, and
 //    of those whose start and goal are out of view) and length, the mean paired length ratio,
-//    exposure, solved counts;
+//    exposure, solved counts, each mean with its bootstrap interval, and paired comparisons
+//    with the agnostic weight (run_table.hpp);
 //  - paths.jsonl (optional): each solved path's roadmap vertices and configurations.
 
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "privmap/stats/bootstrap.hpp"
 #include "privmap/sweep/sweep.hpp"
 
 namespace privmap::batch {
@@ -23,8 +25,9 @@ std::string runsCsv(const SweepResult& result, const std::vector<std::string>& r
 
 std::string timingsCsv(const SweepResult& result);
 
+/// runTableSummary of the sweep's table (one roadmap: intervals over queries).
 nlohmann::json sweepSummary(const SweepResult& result, const std::vector<std::string>& regions,
-                            bool has_exposure);
+                            bool has_exposure, const stats::BootstrapSettings& intervals = {});
 
 /// A solved path's configurations as JSON: [start, roadmap vertices..., goal].
 nlohmann::json pathConfigurations(const PathRecord& path, const roadmap::RoadmapGraph& graph,

@@ -14,6 +14,7 @@
 #include "privmap/labels/label_file.hpp"
 #include "privmap/labels/privacy_cost.hpp"
 #include "privmap/scenes/loaded_scene.hpp"
+#include "privmap/stats/bootstrap.hpp"
 #include "privmap/sweep/sweep.hpp"
 #include "privmap/sweep/sweep_queries.hpp"
 
@@ -22,10 +23,11 @@ namespace privmap::batch {
 struct SweepSettings {
   std::vector<double> weights = paperWeights();  ///< each |w| >= 1, distinct
   std::size_t queries = 100;
-  std::uint64_t seed = 1;       ///< the queries' seed
-  bool query_vertices = false;  ///< query ends are roadmap vertices (no connections)
-  std::size_t threads = 0;      ///< 0: all cores
-  bool allow_large = false;     ///< lift the default work-size limits (checkQueryCount)
+  std::uint64_t seed = 1;              ///< the queries' seed
+  bool query_vertices = false;         ///< query ends are roadmap vertices (no connections)
+  std::size_t threads = 0;             ///< 0: all cores
+  bool allow_large = false;            ///< lift the default work-size limits (checkQueryCount)
+  stats::BootstrapSettings intervals;  ///< how summary.json's intervals are computed
 };
 
 /// Queries: 1 to 100000 by default (1000 times the paper's), at most 100 million with
