@@ -85,15 +85,18 @@ TEST(Experiment, PaperFileHasTheSixCaseStudies) {
     EXPECT_TRUE(s.labels.visibility.occlusion);
     EXPECT_EQ(s.labels.visibility.rays, 1024u);
     EXPECT_FALSE(s.labels.resolution.has_value());
+    EXPECT_EQ(s.replicates.roadmaps, 5u);
+    EXPECT_EQ(s.replicates.queries, 3u);
     EXPECT_GT(s.line, previous_line);
     previous_line = s.line;
   }
   EXPECT_EQ(
       describeStudy(e.studies[0]),
-      "manipulation_1_cone: manipulation_1.yaml arm_torso, analytic, 7 weights x 100 queries");
+      "manipulation_1_cone: manipulation_1.yaml arm_torso, analytic, 7 weights x 100 queries x 5 "
+      "roadmaps x 3 query seeds");
   EXPECT_EQ(describeStudy(e.studies[5]),
             "navigation_9_rays: navigation_9.yaml base_head, rays 1024, occlusion on, 7 weights x "
-            "100 queries");
+            "100 queries x 5 roadmaps x 3 query seeds");
 }
 
 TEST(Experiment, WithoutDefaultsAStudyGetsThePapersSettings) {
@@ -218,7 +221,7 @@ TEST(Experiment, BadStructureNamesFileLineAndField) {
   expectError(dir, "name: t\nstudies: [\n", 3, {"malformed YAML"});
   expectError(dir, "- a\n- b\n", 1, {"(top level): expected a map"});
   expectError(dir, oneStudy() + "study: []\n", 6,
-              {"study: unknown field", "expected one of: name, allow_large, defaults, studies"});
+              {"study: unknown field", "expected one of: name, allow_large, intervals, defaults, studies"});
   expectError(dir, "name: t\ndefaults:\n  querries: 5\n" + oneStudy().substr(8), 3,
               {"defaults.querries: unknown field", "weights, queries, seed, roadmap, labels"});
   expectError(dir, oneStudy("    sceen: x.yaml\n"), 6,
@@ -616,6 +619,59 @@ studies:
 studies:
   - {name: a, scene: scenes/busy.yaml, group: base_head}
 )")));
+}
+
+}  // namespace
+}  // namespace privmap::batch
+
+namespace privmap::batch {
+namespace {
+
+TEST(Experiment, ReplicatesMergeOverDefaultsAndNameTheirSeeds) {
+  TempDir dir;
+  const auto file = dir.write("r.yaml",
+                              "name: t\nintervals: {resamples: 500, confidence: 0.9, seed: 7}\n"
+                              "defaults:\n  replicates: {roadmaps: 5, queries: 3}\nstudies:\n"
+                              "  - name: a\n    scene: " +
+                                  scene1() +
+                                  "\n    group: arm_torso\n"
+                                  "  - name: b\n    scene: " +
+                                  scene1() +
+                                  "\n    group: arm_torso\n"
+                                  "    replicates: {queries: 1}\n");
+  const Experiment e = loadExperiment(file);
+  EXPECT_EQ(e.intervals.resamples, 500u);
+  EXPECT_DOUBLE_EQ(e.intervals.confidence, 0.9);
+  EXPECT_EQ(e.intervals.seed, 7u);
+  EXPECT_EQ(e.studies[0].replicates.roadmaps, 5u);
+  EXPECT_EQ(e.studies[0].replicates.queries, 3u);
+  EXPECT_EQ(e.studies[1].replicates.roadmaps, 5u);  // merged field by field
+  EXPECT_EQ(e.studies[1].replicates.queries, 1u);
+  EXPECT_EQ(describeStudy(e.studies[0]),
+            "a: manipulation_1.yaml arm_torso, rays 1024, occlusion on, 7 weights x 100 queries "
+            "x 5 roadmaps x 3 query seeds");
+  // Without replicates: one of each, and the description is as before.
+  const Experiment plain = loadExperiment(dir.write("p.yaml", oneStudy()));
+  EXPECT_EQ(plain.studies[0].replicates.count(), 1u);
+  EXPECT_EQ(plain.intervals.resamples, 2000u);
+  EXPECT_EQ(describeStudy(plain.studies[0]).find("roadmaps"), std::string::npos);
+}
+
+TEST(Experiment, BadReplicatesAndIntervalsNameFileLineAndField) {
+  TempDir dir;
+  expectError(dir, oneStudy("    replicates: {roadmaps: 0}\n"), 6,
+              {"studies[0].replicates.roadmaps: must be at least 1, found 0"});
+  expectError(dir, oneStudy("    replicates: {queries: 101}\n"), 6,
+              {"studies[0].replicates.queries: must be at most 100, found 101"});
+  expectError(dir, oneStudy("    replicates: {seeds: 2}\n"), 6, {"studies[0].replicates", "seeds"});
+  expectError(dir, "name: t\ndefaults:\n  replicates: {roadmaps: -1}\nstudies:\n  - name: a\n", 3,
+              {"defaults.replicates.roadmaps: must be at least 1"});
+  expectError(dir, "name: t\nintervals: {confidence: 1.5}\n" + oneStudy().substr(8), 2,
+              {"intervals.confidence: must be in [0.5, 1), found 1.5"});
+  expectError(dir, "name: t\nintervals: {resamples: 10}\n" + oneStudy().substr(8), 2,
+              {"intervals.resamples: must be at least 100, found 10"});
+  expectError(dir, crowdStudy("      sizes: [1]\n" + kRegion, "    replicates: {roadmaps: 2}\n"), 9,
+              {"studies[0].replicates: a crowd study's replicates are its crowd seeds"});
 }
 
 }  // namespace

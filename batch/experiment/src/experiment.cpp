@@ -118,6 +118,35 @@ void readRoadmap(const YamlNode& node, StudyRoadmap& roadmap, bool allow_large) 
   if (const auto seed = node.optional("seed")) roadmap.seed = readSeed(*seed);
 }
 
+void readReplicates(const YamlNode& node, StudyReplicates& replicates) {
+  node.allowOnly({"roadmaps", "queries"});
+  const auto count = [](const YamlNode& n) {
+    const std::size_t v = readCount(n, 1);
+    if (v > 100) n.fail("must be at most 100, found " + std::to_string(v));
+    return v;
+  };
+  if (const auto roadmaps = node.optional("roadmaps")) replicates.roadmaps = count(*roadmaps);
+  if (const auto queries = node.optional("queries")) replicates.queries = count(*queries);
+}
+
+/// The top-level `intervals`: the bootstrap of every interval.
+stats::BootstrapSettings readIntervals(const YamlNode& node) {
+  node.allowOnly({"resamples", "confidence", "seed"});
+  stats::BootstrapSettings settings;
+  if (const auto resamples = node.optional("resamples")) {
+    settings.resamples = readCount(*resamples, 100);
+    if (settings.resamples > 100000)
+      resamples->fail("must be at most 100000, found " + std::to_string(settings.resamples));
+  }
+  if (const auto confidence = node.optional("confidence")) {
+    settings.confidence = confidence->asDouble();
+    if (!(settings.confidence >= 0.5 && settings.confidence < 1.0))
+      confidence->fail("must be in [0.5, 1), found " + numberText(settings.confidence));
+  }
+  if (const auto seed = node.optional("seed")) settings.seed = readSeed(*seed);
+  return settings;
+}
+
 void readLabels(const YamlNode& node, StudyLabels& labels, bool allow_large) {
   node.allowOnly({"model", "occlusion", "rays", "resolution"});
   if (const auto model = node.optional("model")) {
@@ -148,6 +177,8 @@ void readSettings(const YamlNode& node, Study& study, bool allow_large) {
   if (const auto roadmap = node.optional("roadmap"))
     readRoadmap(*roadmap, study.roadmap, allow_large);
   if (const auto labels = node.optional("labels")) readLabels(*labels, study.labels, allow_large);
+  if (const auto replicates = node.optional("replicates"))
+    readReplicates(*replicates, study.replicates);
   if (const auto fronts = node.optional("fronts")) study.fronts = readStudyFronts(*fronts);
 }
 
@@ -249,6 +280,14 @@ void checkCrowdLabels(const YamlNode& node, Study& study) {
   study.labels.visibility.occlusion = true;
 }
 
+/// A crowd study's replicates are its crowd seeds: replicates of its own are an error, the
+/// defaults' do not apply.
+void checkCrowdReplicates(const YamlNode& node, Study& study) {
+  if (const auto replicates = node.optional("replicates"))
+    replicates->fail("a crowd study's replicates are its crowd seeds (crowd.seeds); leave it out");
+  study.replicates = {};
+}
+
 /// A crowd study has no fronts: one of its own is an error, the defaults' does not apply.
 void checkCrowdFronts(const YamlNode& node, Study& study) {
   if (const auto fronts = node.optional("fronts"); fronts && study.fronts)
@@ -258,7 +297,7 @@ void checkCrowdFronts(const YamlNode& node, Study& study) {
 
 Study readStudy(const YamlNode& node, const Study& defaults, std::size_t line, bool allow_large) {
   node.allowOnly({"name", "title", "scene", "group", "weights", "queries", "seed", "roadmap",
-                  "labels", "crowd", "fronts", "planners"});
+                  "labels", "replicates", "crowd", "fronts", "planners"});
   Study study = defaults;
   study.line = line;
   study.name = readName(node["name"]);
@@ -288,6 +327,7 @@ Study readStudy(const YamlNode& node, const Study& defaults, std::size_t line, b
     study.crowd = readStudyCrowd(*crowd);
     checkCrowdLabels(node, study);
     checkCrowdFronts(node, study);
+    checkCrowdReplicates(node, study);
   }
   return study;
 }
@@ -311,16 +351,18 @@ std::vector<std::size_t> studyLines(const std::filesystem::path& file, std::size
 
 Experiment loadExperiment(const std::filesystem::path& file) {
   const YamlNode root = YamlNode::loadFile(file);
-  root.allowOnly({"name", "allow_large", "defaults", "studies"});
+  root.allowOnly({"name", "allow_large", "intervals", "defaults", "studies"});
   Experiment experiment;
   experiment.file = file;
   experiment.name = readName(root["name"]);
   if (const auto allow_large = root.optional("allow_large"))
     experiment.allow_large = readSwitch(*allow_large);
+  if (const auto intervals = root.optional("intervals"))
+    experiment.intervals = readIntervals(*intervals);
 
   Study defaults;
   if (const auto node = root.optional("defaults")) {
-    node->allowOnly({"weights", "queries", "seed", "roadmap", "labels", "fronts"});
+    node->allowOnly({"weights", "queries", "seed", "roadmap", "labels", "replicates", "fronts"});
     readSettings(*node, defaults, experiment.allow_large);
   }
 
@@ -358,9 +400,15 @@ std::string describeStudy(const Study& study) {
     crowd = "crowd of " + crowd + " x " + std::to_string(s) + (s == 1 ? " seed, " : " seeds, ");
     labels = "rays " + std::to_string(study.labels.visibility.rays) + ", occlusion on and off";
   }
+  std::string replicates;
+  if (study.replicates.count() > 1) {
+    const std::size_t r = study.replicates.roadmaps, s = study.replicates.queries;
+    replicates = " x " + std::to_string(r) + (r == 1 ? " roadmap" : " roadmaps") + " x " +
+                 std::to_string(s) + (s == 1 ? " query seed" : " query seeds");
+  }
   return study.name + ": " + study.scene.filename().string() + " " + study.group + ", " + crowd +
          labels + ", " + std::to_string(w) + (w == 1 ? " weight" : " weights") + " x " +
-         std::to_string(q) + (q == 1 ? " query" : " queries");
+         std::to_string(q) + (q == 1 ? " query" : " queries") + replicates;
 }
 
 }  // namespace privmap::batch

@@ -7,12 +7,20 @@
 //   name: paper                        # required, [A-Za-z0-9_-]+; the default output folder
 //   allow_large: false                 # optional: lift the default work-size limits on
 //                                      # vertices, queries, rays and segments (docs/limits.md)
+//   intervals: {resamples: 2000, confidence: 0.95, seed: 1}
+//                                      # optional: the bootstrap behind every interval of the
+//                                      # summaries and the report (docs/statistics.md);
+//                                      # resamples 100 to 100000, confidence in [0.5, 1)
 //   defaults:                          # optional; every study starts from these
 //     weights: [1, 2, 5, 10, -2, -5, -10]   # |w| >= 1, no repeats (default: these seven)
 //     queries: 100                     # 1 to 100000 (default 100)
 //     seed: 1                          # the queries' seed (default 1)
 //     roadmap: {vertices: 4000, seed: 1}    # vertices 2 to 200000 (default: the group's),
 //                                      # seed 1
+//     replicates: {roadmaps: 5, queries: 3}  # optional: every roadmap seed x query seed, each
+//                                      # 1 to 100 (default 1 x 1): replicate (i, j) builds its
+//                                      # roadmap with seed roadmap.seed + i and draws its
+//                                      # queries with seed + j, an ordinary cached sweep
 //     labels: {model: rays, occlusion: true, rays: 1024, resolution: 0.05}
 //                                      # model rays|analytic (rays), occlusion true/false or
 //                                      # on/off (true), rays 1 to 16384 (1024), resolution > 0
@@ -27,6 +35,9 @@
 //       seed: 2                        # optional
 //       roadmap: {vertices: 1000}      # optional: merges field by field over defaults.roadmap
 //       labels: {model: analytic}      # optional: merges field by field over defaults.labels
+//       replicates: {roadmaps: 3}      # optional: merges field by field over
+//                                      # defaults.replicates (not for crowd studies, whose
+//                                      # crowd seeds are their replicates)
 //       fronts: {full: true}           # optional (also in defaults): every weight at once, the
 //                                      # study's trade-off fronts (docs/fronts.md). true: the
 //                                      # hull per query; {full: true, budgets: [1.05, 1.1,
@@ -80,6 +91,7 @@
 #include "privmap/labels/privacy_cost.hpp"
 #include "privmap/planners/planner_study_settings.hpp"
 #include "privmap/scenes/scene.hpp"
+#include "privmap/stats/bootstrap.hpp"
 
 namespace privmap::batch {
 
@@ -93,6 +105,14 @@ struct StudyRoadmap {
 struct StudyLabels {
   kernels::VisibilitySettings visibility;  ///< model, occlusion, rays (tracing: the default)
   std::optional<double> resolution;        ///< unset: the roadmap's motion-check resolution
+};
+
+/// A study's replicates: roadmaps x queries sweeps, replicate (i, j) on the roadmap of seed
+/// roadmap.seed + i with the queries of seed seed + j. (0, 0) is the study's own sweep.
+struct StudyReplicates {
+  std::size_t roadmaps = 1;  ///< 1 to 100
+  std::size_t queries = 1;   ///< 1 to 100
+  std::size_t count() const { return roadmaps * queries; }
 };
 
 /// A crowd study's crowds: one for every size and seed, scenes::generateCrowd(spec with count
@@ -122,7 +142,8 @@ struct Study {
   StudyLabels labels;
   std::vector<double> weights = paperWeights();  ///< in file order, valid, distinct
   std::size_t queries = 100;
-  std::uint64_t seed = 1;  ///< the queries' seed
+  std::uint64_t seed = 1;      ///< the queries' seed
+  StudyReplicates replicates;  ///< 1 x 1 for crowd studies
   /// Set for a crowd study. Its labels' model is then rays and labels.visibility.occlusion is
   /// held true: every crowd is labelled with occlusion on and off.
   std::optional<StudyCrowd> crowd;
@@ -133,10 +154,11 @@ struct Study {
 };
 
 struct Experiment {
-  std::filesystem::path file;  ///< as passed to loadExperiment
-  std::string name;            ///< [A-Za-z0-9_-]+
-  bool allow_large = false;    ///< work sizes over the default limits were asked for
-  std::vector<Study> studies;  ///< in file order, at least one
+  std::filesystem::path file;          ///< as passed to loadExperiment
+  std::string name;                    ///< [A-Za-z0-9_-]+
+  bool allow_large = false;            ///< work sizes over the default limits were asked for
+  stats::BootstrapSettings intervals;  ///< every interval's resamples, confidence and seed
+  std::vector<Study> studies;          ///< in file order, at least one
 };
 
 /// How an experiment file lifts a size limit, for messages.
@@ -151,7 +173,8 @@ inline constexpr std::string_view kExperimentLiftHint =
 Experiment loadExperiment(const std::filesystem::path& file);
 
 /// One line for logs and the report, e.g.
-/// "manipulation_1_cone: manipulation_1.yaml arm_torso, analytic, 7 weights x 100 queries",
+/// "manipulation_1_cone: manipulation_1.yaml arm_torso, analytic, 7 weights x 100 queries"
+/// (with replicates: "..., 7 weights x 100 queries x 5 roadmaps x 3 query seeds"),
 /// "navigation_9_rays: navigation_9.yaml base_head, rays 1024, occlusion on, 7 weights x 100
 /// queries" or "workfloor_crowds: workfloor.yaml base_head, crowd of 1-32 people (6 sizes) x
 /// 3 seeds, rays 1024, occlusion on and off, 3 weights x 30 queries".
