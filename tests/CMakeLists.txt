@@ -19,6 +19,7 @@ set(PRIVMAP_RELEASE_ONLY_TESTS
   RunCommand.MiniatureExperimentEndToEndWithItsCache
   RunCommand.CrowdStudyEndToEndWithItsCacheAndFigure
   RunCommand.AnInterruptedRunResumesIntoItsFolderWithTheSameResults
+  RunReplicates.EveryReplicateIsACachedSweepPooledWithItsSeeds
   RunPictures.DrawnOnceThenCachedAndNothingElseChanges)
 
 function(privmap_test_suite name)
@@ -102,6 +103,7 @@ privmap_test_suite(batch_tests
   batch/stage_api_test.cpp
   batch/experiment_test.cpp
   batch/run_command_test.cpp
+  batch/run_replicates_test.cpp
   batch/run_kill_test.cpp
   batch/crowd_test.cpp
   batch/front_test.cpp
@@ -181,4 +183,10 @@ if(EXISTS /usr/bin/python3 AND NOT PRIVMAP_SANITIZE)
   add_test(NAME scripts.plot_batch
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_batch_test.py)
   set_tests_properties(scripts.plot_batch PROPERTIES LABELS scripts TIMEOUT 300)
+  add_test(NAME scripts.plot_sweep_replicates
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_sweep_replicates_test.py)
+  set_tests_properties(scripts.plot_sweep_replicates PROPERTIES LABELS scripts TIMEOUT 120)
+  add_test(NAME scripts.readme_claims
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/readme_claims_test.py)
+  set_tests_properties(scripts.readme_claims PROPERTIES LABELS scripts TIMEOUT 60)
 endif()

@@ -11,10 +11,16 @@ privmap_add_library(experiment
   src/front_folder.cpp
   src/crowd_study_folder.cpp
   src/run_report.cpp
+  src/report_numbers.cpp
+  src/paper_claims.cpp
+  src/study_comparison.cpp
+  src/run_comparisons.cpp
   src/front_report.cpp
   src/planner_report.cpp
   src/run_jobs.cpp
   src/run_stages.cpp
+  src/run_replicates.cpp
+  src/replicate_runs.cpp
   src/run_fronts.cpp
   src/run_planners.cpp
   src/run_pictures.cpp

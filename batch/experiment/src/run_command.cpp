@@ -105,8 +105,8 @@ RunSummary runExperiment(const RunOptions& options, std::ostream& out, std::ostr
   fs::path root = options.output.empty() ? fs::path("out") / experiment.name : options.output;
   requireSafeOutput("-o", root, {{"experiment", options.experiment}});
   const FolderLock claim = claimOutputFolder(root, experiment.name);
-  for (const char* sub :
-       {"cache/roadmaps", "cache/labels", "cache/sweeps", "cache/crowds", "studies", "figures"})
+  for (const char* sub : {"cache/roadmaps", "cache/labels", "cache/sweeps", "cache/crowds",
+                          "cache/replicates", "studies", "figures"})
     fs::create_directories(root / sub);
   RunState st(options, std::move(experiment), std::move(root), log);
   runWithThreads(options.threads, [&] {
@@ -114,6 +114,7 @@ RunSummary runExperiment(const RunOptions& options, std::ostream& out, std::ostr
     timed(st, "roadmaps", runRoadmapStage);
     timed(st, "labels", runLabelStage);
     timed(st, hasCrowdStudies(st) ? "sweeps and crowds" : "sweeps", runStudyStage);
+    if (!st.replicates.empty()) timed(st, "replicates", runReplicateStage);
     if (hasFrontStudies(st)) timed(st, "fronts", runTradeOffStage);
     if (hasPlannerStudies(st)) timed(st, "planners", runPlannerStage);
     timed(st, "figures", runFigureStage);

@@ -79,6 +79,7 @@ struct LabelJob {
 struct SweepJob {
   const Study* study = nullptr;
   const LabelJob* labels = nullptr;
+  std::uint64_t roadmap_seed = 0, query_seed = 0;  ///< the replicate's (the study's own: its)
   SweepOptions options;
   ContentHash key;
   bool cached = false;

@@ -7,6 +7,7 @@
 #include "privmap/experiment/run_report.hpp"
 #include "privmap/foundation/atomic_file.hpp"
 #include "privmap/labels/label_settings.hpp"
+#include "run_comparisons.hpp"
 #include "run_state.hpp"
 
 namespace privmap::batch::run {
@@ -49,7 +50,8 @@ json stageJson(const fs::path& root, const fs::path& file, const ContentHash& id
 RunSummary writeRunRecord(const RunState& st, Clock::time_point start) {
   std::vector<StudyOutcome> outcomes;
   for (const SweepJob& job : st.sweeps) {
-    StudyOutcome& o = outcomes.emplace_back(outcome(st, *job.study, job.options.output));
+    StudyOutcome& o =
+        outcomes.emplace_back(outcome(st, *job.study, studyResultFolder(st, *job.study)));
     o.model = describeVisibility(job.study->labels.visibility);
   }
   for (const CrowdJob& job : st.crowds) {
@@ -73,6 +75,8 @@ RunSummary writeRunRecord(const RunState& st, Clock::time_point start) {
   facts.overview_figure = figureOf(st, "overview");
   addFrontOutcomes(st, outcomes, facts);
   addPlannerOutcomes(st, outcomes);
+  facts.comparisons = compareRunStudies(st);
+  writeFileAtomically(st.root / "comparisons.json", facts.comparisons.dump(2) + "\n");
   writeFileAtomically(st.root / "report.md", runReport(facts, outcomes) + picturesReport(st));
 
   RunSummary summary;
@@ -91,6 +95,8 @@ RunSummary writeRunRecord(const RunState& st, Clock::time_point start) {
       studies.back()["fronts"] = fronts;
     if (const json planners = plannerStageJson(st, *job.study); !planners.is_null())
       studies.back()["planners"] = planners;
+    if (const json replicates = replicateStageJson(st, *job.study); !replicates.is_null())
+      studies.back()["replicates"] = replicates;
   }
   for (const CrowdJob& job : st.crowds) {
     const RoadmapJob& r = *job.roadmap;
@@ -108,6 +114,7 @@ RunSummary writeRunRecord(const RunState& st, Clock::time_point start) {
   for (const CrowdJob& job : st.crowds) count(job.cached);
   countFrontStages(st, summary);
   countPlannerStages(st, summary);
+  countReplicateStages(st, summary);
 
   json stages = json::object();
   for (const auto& [name, seconds] : st.stage_seconds) stages[name] = seconds;

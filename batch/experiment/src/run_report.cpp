@@ -5,6 +5,8 @@
 
 #include "privmap/experiment/front_report.hpp"
 #include "privmap/experiment/planner_report.hpp"
+#include "privmap/experiment/report_numbers.hpp"
+#include "privmap/experiment/study_comparison.hpp"
 #include "privmap/foundation/text_format.hpp"
 
 namespace privmap::batch {
@@ -13,127 +15,86 @@ namespace {
 
 using nlohmann::json;
 
-/// The summary entry of weight w, or null.
-const json* weightEntry(const json& summary, double w) {
-  if (!summary.contains("weights")) return nullptr;
-  for (const json& entry : summary["weights"])
-    if (entry["weight"].get<double>() == w) return &entry;
-  return nullptr;
-}
-
-double mean(const json& entry, const char* metric) {
-  const json& m = entry[metric]["mean"];
-  return m.is_null() ? std::nan("") : m.get<double>();
-}
-
 double ratioMean(const json& entry) {
   const json& m = entry["length_ratio_mean"];
   return m.is_null() ? std::nan("") : m.get<double>();
 }
 
-/// 3 significant digits, fixed or scientific as suits the magnitude.
-std::string num(double v) {
-  if (!std::isfinite(v)) return "–";
-  char text[32];
-  std::snprintf(text, sizeof text, std::abs(v) >= 1e-3 || v == 0.0 ? "%.3g" : "%.2e", v);
-  return text;
+/// "0.537 [0.512, 0.561]": a mean and its interval.
+std::string withInterval(double mean, const stats::Interval& i) {
+  return num(mean) + intervalText(i);
 }
 
-std::string percent(double v) { return std::isfinite(v) ? fixed(100.0 * v, 2) + "%" : "–"; }
+/// "−0.012 [−0.02, −0.004], p = 0.003": a paired difference, its interval and Wilcoxon p.
+std::string pairedText(const json& paired) {
+  const json& m = paired["mean_difference"];
+  const double d = m.is_null() ? std::nan("") : m.get<double>();
+  return num(d) + intervalText(intervalJson(paired.value("ci95", json()))) + ", " +
+         pText(paired["wilcoxon"]["p_value"].get<double>());
+}
 
-ClaimCheck preservingBelowQuarterPercent(const StudyOutcome& s) {
-  ClaimCheck c;
-  double worst = -1.0;
-  for (const json& entry : s.summary["weights"]) {
-    if (entry["weight"].get<double>() <= 1.0) continue;
-    c.applies = true;
-    worst = std::max(worst, mean(entry, "violation_fraction"));
+/// Where the spread comes from, for the studies with several roadmaps: at w = −2 (the claim
+/// nearest its threshold) each roadmap's mean and the variance split.
+void spreadSection(std::ostream& md, const std::vector<const StudyOutcome*>& sweeps) {
+  std::vector<const StudyOutcome*> replicated;
+  for (const StudyOutcome* s : sweeps)
+    if (s->summary.contains("roadmap_seeds") && weightEntry(s->summary, -2.0))
+      replicated.push_back(s);
+  if (replicated.empty()) return;
+  md << "\n### Roadmap or queries: where the spread comes from (w = −2, violation fraction)\n\n"
+        "| study | roadmaps | per-roadmap means | σ² roadmap | σ² queries | roadmap share of "
+        "the spread | of the mean's variance |\n| --- | ---: | --- | ---: | ---: | ---: | ---: |\n";
+  for (const StudyOutcome* s : replicated) {
+    const json& e = *weightEntry(s->summary, -2.0);
+    const json& split = e["variance_split"]["violation_fraction"];
+    std::string means;
+    for (const json& m : e["per_roadmap_mean"]["violation_fraction"])
+      means +=
+          (means.empty() ? "" : ", ") + (m.is_null() ? std::string("–") : num(m.get<double>()));
+    md << "| " << s->name << " | " << s->summary["roadmap_seeds"].size() << " | " << means << " | "
+       << num(split["roadmap"].get<double>()) << " | " << num(split["queries"].get<double>())
+       << " | " << percent(split["roadmap_share"].get<double>()) << " | "
+       << percent(split["roadmap_share_of_mean"].get<double>()) << " |\n";
   }
-  c.holds = c.applies && worst < 0.0025;
-  c.value = "max mean " + percent(worst);
-  return c;
+  md << "\n(one-way random-effects split of the per-query violation fraction: σ² roadmap is the "
+        "variance of the roadmaps' true means, σ² queries that of queries around their roadmap's "
+        "mean; the last column is the roadmap's part of the variance of the study's mean, what "
+        "more roadmaps rather than more queries would shrink)\n";
 }
 
-/// The same, on the queries whose start and goal are both out of view (a query end in view
-/// makes every path violate, whatever the weight).
-ClaimCheck preservingBelowQuarterPercentEndsOutOfView(const StudyOutcome& s) {
-  ClaimCheck c;
-  double worst = -1.0;
-  std::size_t count = 0;
-  for (const json& entry : s.summary["weights"]) {
-    if (entry["weight"].get<double>() <= 1.0 ||
-        !entry.contains("violation_fraction_ends_out_of_view"))
-      continue;
-    c.applies = true;
-    worst = std::max(worst, mean(entry, "violation_fraction_ends_out_of_view"));
-    count = entry["violation_fraction_ends_out_of_view"]["count"].get<std::size_t>();
+/// The study's table: per weight every mean with its interval, the paired difference from the
+/// agnostic weight on the same queries, and with replicates the roadmap's share of the spread.
+void weightTable(std::ostream& md, const StudyOutcome& s) {
+  const bool replicated = s.summary.contains("roadmap_seeds");
+  md << "| weight | mean violation fraction | mean length | mean length ratio | violation "
+        "fraction − agnostic (paired) |"
+     << (replicated ? " roadmap share of the spread |" : "") << " solved |\n"
+     << "| ---: | ---: | ---: | ---: | ---: |" << (replicated ? " ---: |" : "") << " ---: |\n";
+  for (const json& e : s.summary["weights"]) {
+    md << "| " << num(e["weight"].get<double>()) << " | "
+       << withInterval(meanOf(e, "violation_fraction"), intervalOf(e, "violation_fraction"))
+       << " | " << withInterval(meanOf(e, "length"), intervalOf(e, "length")) << " | "
+       << withInterval(ratioMean(e), intervalJson(e.value("length_ratio_ci95", json()))) << " | "
+       << (e.contains("vs_agnostic") ? pairedText(e["vs_agnostic"]["violation_fraction"])
+                                     : std::string("–"))
+       << " |";
+    if (replicated)
+      md << " " << percent(e["variance_split"]["violation_fraction"]["roadmap_share"].get<double>())
+         << " |";
+    md << " " << e["solved"].get<std::size_t>() << "/" << e["queries"].get<std::size_t>() << " |\n";
   }
-  c.holds = c.applies && worst < 0.0025;
-  c.value = "max mean " + percent(worst) + " over " + std::to_string(count) + " queries";
-  return c;
-}
-
-ClaimCheck violatingAtMinusTwo(const StudyOutcome& s) {
-  ClaimCheck c;
-  if (const json* e = weightEntry(s.summary, -2.0)) {
-    c.applies = true;
-    const double v = mean(*e, "violation_fraction");
-    c.holds = v > 0.58;
-    c.value = "mean " + num(v);
-  }
-  return c;
-}
-
-ClaimCheck shortAtMinusTwo(const StudyOutcome& s) {
-  ClaimCheck c;
-  if (const json* e = weightEntry(s.summary, -2.0)) {
-    c.applies = true;
-    const double r = ratioMean(*e);
-    c.holds = r < 1.4;
-    c.value = "ratio " + num(r);
-  }
-  return c;
-}
-
-ClaimCheck growsWithMagnitude(const StudyOutcome& s) {
-  ClaimCheck c;
-  std::vector<std::pair<double, const json*>> violating;
-  for (const json& entry : s.summary["weights"])
-    if (entry["weight"].get<double>() < -1.0)
-      violating.push_back({-entry["weight"].get<double>(), &entry});
-  std::sort(violating.begin(), violating.end(),
-            [](const auto& a, const auto& b) { return a.first < b.first; });
-  if (violating.size() < 2) return c;
-  c.applies = true;
-  c.holds = true;
-  std::string fractions, lengths;
-  for (std::size_t i = 0; i < violating.size(); ++i) {
-    const double f = mean(*violating[i].second, "violation_fraction");
-    const double l = mean(*violating[i].second, "length");
-    if (i) {
-      c.holds = c.holds && f >= mean(*violating[i - 1].second, "violation_fraction") &&
-                l >= mean(*violating[i - 1].second, "length");
-      fractions += " ≤ ";
-      lengths += " ≤ ";
-    }
-    fractions += num(f);
-    lengths += num(l);
-  }
-  c.value = fractions + "; " + lengths;
-  return c;
-}
-
-ClaimCheck agnosticQuarter(const StudyOutcome& s) {
-  ClaimCheck c;
-  if (s.regions != 3) return c;
-  const json* e = weightEntry(s.summary, 1.0);
-  if (!e) e = weightEntry(s.summary, -1.0);
-  if (!e) return c;
-  c.applies = true;
-  const double v = mean(*e, "violation_fraction");
-  c.holds = v >= 0.20 && v <= 0.30;
-  c.value = "mean " + num(v);
-  return c;
+  const json& iv = s.summary.value("intervals", json::object());
+  if (iv.contains("method"))
+    md << "\n(means with their " << num(100.0 * iv["confidence"].get<double>())
+       << "% intervals: " << iv["method"].get<std::string>() << ", "
+       << iv["resamples"].get<std::size_t>() << " resamples, seed "
+       << iv["seed"].get<std::uint64_t>()
+       << (replicated ? "; " + std::to_string(iv["roadmaps"].get<std::size_t>()) + " roadmaps, " +
+                            std::to_string(iv["rows"].get<std::size_t>()) +
+                            " queries in all; roadmap share: of the violation fraction's "
+                            "variance across queries, the part between roadmaps"
+                      : std::string())
+       << "; docs/statistics.md)\n";
 }
 
 }  // namespace
@@ -223,38 +184,6 @@ void crowdSection(std::ostream& md, const StudyOutcome& s) {
         "one)\n";
 }
 
-std::vector<Claim> checkPaperClaims(const std::vector<StudyOutcome>& all) {
-  std::vector<StudyOutcome> studies;
-  for (const StudyOutcome& s : all)
-    if (!s.crowd) studies.push_back(s);
-  struct Rule {
-    const char* text;
-    ClaimCheck (*check)(const StudyOutcome&);
-  };
-  const Rule rules[] = {
-      {"Privacy-preserving weights (w > 1) keep violations below 0.25% (mean violation fraction)",
-       preservingBelowQuarterPercent},
-      {"… the same on the queries whose start and goal are out of view (privmap's check: an end "
-       "in view violates whatever the weight)",
-       preservingBelowQuarterPercentEndsOutOfView},
-      {"At w = −2 violations exceed 0.58 on average", violatingAtMinusTwo},
-      {"… while the paths stay under 1.4× the agnostic length (mean paired ratio)",
-       shortAtMinusTwo},
-      {"Violation and length grow with the weight's magnitude on the violating side (means at −2, "
-       "−5, −10)",
-       growsWithMagnitude},
-      {"With 3 privacy regions the agnostic paths violate about a quarter of the time "
-       "(mean violation fraction in 0.20–0.30)",
-       agnosticQuarter}};
-  std::vector<Claim> claims;
-  for (const Rule& rule : rules) {
-    Claim claim{rule.text, {}};
-    for (const StudyOutcome& s : studies) claim.checks.push_back(rule.check(s));
-    claims.push_back(std::move(claim));
-  }
-  return claims;
-}
-
 std::string runReport(const RunFacts& facts, const std::vector<StudyOutcome>& studies) {
   std::ostringstream md;
   md << "# privmap run: " << facts.experiment << "\n\n";
@@ -284,12 +213,16 @@ std::string runReport(const RunFacts& facts, const std::vector<StudyOutcome>& st
       md << "| " << claim.text << " |";
       for (const ClaimCheck& c : claim.checks)
         md << " "
-           << (!c.applies ? std::string("n/a")
-                          : (c.holds ? "✅ holds" : "❌ does not hold") + (" (" + c.value + ")"))
+           << (!c.applies ? std::string("n/a") : verdictText(c.verdict) + " (" + c.value + ")")
            << " |";
       md << "\n";
     }
+    md << "\n(each verdict on the 95% interval of the measure: holds when the whole interval is on "
+          "the claim's side of the paper's threshold, does not hold when it is on the other "
+          "side, inconclusive when it straddles the threshold)\n";
+    spreadSection(md, sweeps);
   }
+  comparisonSection(md, facts.comparisons);
   frontsOverviewSection(md, facts, studies);
 
   for (const StudyOutcome& s : studies) {
@@ -302,12 +235,7 @@ std::string runReport(const RunFacts& facts, const std::vector<StudyOutcome>& st
        << (s.regions == 1 ? " privacy region" : " privacy regions") << ", visibility " << s.model
        << ". Runs: [`" << s.sweep_folder << "/runs.csv`](" << s.sweep_folder << "/runs.csv).\n\n";
     if (!s.figure.empty()) md << "![" << s.name << "](" << s.figure << ")\n\n";
-    md << "| weight | mean violation fraction | mean length | mean length ratio | solved |\n"
-          "| ---: | ---: | ---: | ---: | ---: |\n";
-    for (const json& e : s.summary["weights"])
-      md << "| " << num(e["weight"].get<double>()) << " | " << num(mean(e, "violation_fraction"))
-         << " | " << num(mean(e, "length")) << " | " << num(ratioMean(e)) << " | "
-         << e["solved"].get<std::size_t>() << "/" << e["queries"].get<std::size_t>() << " |\n";
+    weightTable(md, s);
     frontSection(md, s);
     plannerSection(md, s);
   }

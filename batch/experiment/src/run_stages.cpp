@@ -49,6 +49,7 @@ SweepSettings studySweepSettings(const RunState& st, const Study& s) {
   settings.seed = s.seed;
   settings.threads = st.options.threads;
   settings.allow_large = st.experiment.allow_large;
+  settings.intervals = st.experiment.intervals;
   return settings;
 }
 
@@ -69,65 +70,79 @@ bool hasCrowdStudies(const RunState& st) {
   return false;
 }
 
-/// One roadmap per distinct (scene validity, group, settings).
+/// The roadmap job of the study with this PRM* seed, shared with any study asking the same.
+RoadmapJob* planRoadmap(RunState& st, const Study& s, std::uint64_t seed) {
+  const SceneEntry& scene = st.scenes.at(s.scene);
+  roadmap::RoadmapSettings settings;
+  settings.vertices = s.roadmap.vertices.value_or(roadmap::defaultVertexCount(s.group));
+  settings.seed = seed;
+  settings.threads = st.options.threads;
+  settings.allow_large = st.experiment.allow_large;
+  Hasher h;
+  h.string("privmap run roadmap v1").hash(scenes::validityHash(scene.loaded.scene, s.group));
+  h.string(s.group).u64(settings.vertices).u64(settings.seed);
+  h.u64(static_cast<std::uint64_t>(settings.builder)).f64(settings.resolution);
+  const ContentHash key = h.digest();
+  auto [it, fresh] = st.roadmaps.try_emplace(key.hex());
+  if (fresh) {
+    RoadmapJob& job = it->second;
+    job.scene = &scene;
+    job.group = s.group;
+    job.settings = settings;
+    job.key = key;
+    job.file =
+        st.root / "cache/roadmaps" / (scene.stem + "_" + s.group + "_" + key16(key) + ".roadmap");
+  }
+  return &it->second;
+}
+
+/// One roadmap per distinct (scene validity, group, settings), a study's replicates included.
 void runRoadmapStage(RunState& st) {
   for (const Study& s : st.experiment.studies) {
-    const SceneEntry& scene = st.scenes.at(s.scene);
-    roadmap::RoadmapSettings settings;
-    settings.vertices = s.roadmap.vertices.value_or(roadmap::defaultVertexCount(s.group));
-    settings.seed = s.roadmap.seed;
-    settings.threads = st.options.threads;
-    settings.allow_large = st.experiment.allow_large;
-    Hasher h;
-    h.string("privmap run roadmap v1").hash(scenes::validityHash(scene.loaded.scene, s.group));
-    h.string(s.group).u64(settings.vertices).u64(settings.seed);
-    h.u64(static_cast<std::uint64_t>(settings.builder)).f64(settings.resolution);
-    const ContentHash key = h.digest();
-    auto [it, fresh] = st.roadmaps.try_emplace(key.hex());
-    if (fresh) {
-      RoadmapJob& job = it->second;
-      job.scene = &scene;
-      job.group = s.group;
-      job.settings = settings;
-      job.key = key;
-      job.file =
-          st.root / "cache/roadmaps" / (scene.stem + "_" + s.group + "_" + key16(key) + ".roadmap");
-    }
-    st.study_roadmap.push_back(&it->second);
+    std::vector<RoadmapJob*>& replicas = st.replicate_roadmaps.emplace_back();
+    for (const std::uint64_t seed : replicateRoadmapSeeds(s))
+      replicas.push_back(planRoadmap(st, s, seed));
+    st.study_roadmap.push_back(replicas.front());
   }
   runAll(st.roadmaps, [&](auto& entry) { runJob(entry.second, st.log); });
 }
 
-/// One label file per distinct (roadmap, visibility, resolution); crowd studies label per
-/// crowd instead. Either way the resolution is checked against the roadmap before any labelling.
+/// The label job of the study's labels on roadmap `r`, shared with any study asking the same.
+LabelJob* planLabels(RunState& st, const Study& s, const RoadmapJob& r) {
+  const double resolution = s.labels.resolution.value_or(r.settings.resolution);
+  Hasher h;
+  h.string("privmap run labels v1").hash(r.checksum);
+  h.hash(scenes::visibilityHash(r.scene->loaded.scene, s.labels.visibility)).f64(resolution);
+  const ContentHash key = h.digest();
+  auto [it, fresh] = st.labels.try_emplace(key.hex());
+  if (fresh) {
+    LabelJob& job = it->second;
+    job.roadmap = &r;
+    job.visibility = s.labels.visibility;
+    job.resolution = s.labels.resolution;
+    job.allow_large = st.experiment.allow_large;
+    job.key = key;
+    job.file = st.root / "cache/labels" /
+               (r.scene->stem + "_" + r.group + "_" +
+                visibilityModelName(s.labels.visibility.model) + "_" + key16(key) + ".labels");
+  }
+  return &it->second;
+}
+
+/// One label file per distinct (roadmap, visibility, resolution), a study's replicates
+/// included; crowd studies label per crowd instead. Either way the resolution is checked
+/// against every roadmap before any labelling.
 void runLabelStage(RunState& st) {
   for (std::size_t i = 0; i < st.experiment.studies.size(); ++i) {
     const Study& s = st.experiment.studies[i];
-    const RoadmapJob& r = *st.study_roadmap[i];
-    const double resolution = s.labels.resolution.value_or(r.settings.resolution);
-    require(checkSegmentCount(r.roadmap->graph, resolution, st.experiment.allow_large),
-            studyField(st, s, "labels.resolution"), kExperimentLiftHint);
-    if (s.crowd) {
-      st.study_labels.push_back(nullptr);
-      continue;
+    std::vector<LabelJob*>& replicas = st.replicate_labels.emplace_back();
+    for (const RoadmapJob* r : st.replicate_roadmaps[i]) {
+      const double resolution = s.labels.resolution.value_or(r->settings.resolution);
+      require(checkSegmentCount(r->roadmap->graph, resolution, st.experiment.allow_large),
+              studyField(st, s, "labels.resolution"), kExperimentLiftHint);
+      if (!s.crowd) replicas.push_back(planLabels(st, s, *r));
     }
-    Hasher h;
-    h.string("privmap run labels v1").hash(r.checksum);
-    h.hash(scenes::visibilityHash(r.scene->loaded.scene, s.labels.visibility)).f64(resolution);
-    const ContentHash key = h.digest();
-    auto [it, fresh] = st.labels.try_emplace(key.hex());
-    if (fresh) {
-      LabelJob& job = it->second;
-      job.roadmap = &r;
-      job.visibility = s.labels.visibility;
-      job.resolution = s.labels.resolution;
-      job.allow_large = st.experiment.allow_large;
-      job.key = key;
-      job.file = st.root / "cache/labels" /
-                 (r.scene->stem + "_" + r.group + "_" +
-                  visibilityModelName(s.labels.visibility.model) + "_" + key16(key) + ".labels");
-    }
-    st.study_labels.push_back(&it->second);
+    st.study_labels.push_back(s.crowd ? nullptr : replicas.front());
   }
   runAll(st.labels, [&](auto& entry) { runJob(entry.second, st.log); });
 }
@@ -160,6 +175,8 @@ void runStudyStage(RunState& st) {
     SweepJob& job = st.sweeps.emplace_back();
     job.study = &s;
     job.labels = st.study_labels[i];
+    job.roadmap_seed = s.roadmap.seed;
+    job.query_seed = s.seed;
     SweepOptions& o = job.options;
     o.scene = s.scene;
     o.roadmap = job.labels->roadmap->file;
@@ -170,12 +187,17 @@ void runStudyStage(RunState& st) {
                               job.labels->checksum, o);
     o.output = st.root / "cache/sweeps" / (s.name + "_" + key16(job.key));
   }
+  // Replicates last: st.sweeps is complete, so their base sweeps keep their addresses.
+  for (std::size_t i = 0, k = 0; i < st.experiment.studies.size(); ++i)
+    if (!st.experiment.studies[i].crowd) planReplicates(st, i, st.sweeps[k++]);
   tbb::task_group tasks;
-  for (SweepJob& job : st.sweeps)
+  forEachSweep(st, [&](SweepJob& job) {
     tasks.run([&] { runJob(job, st.scenes.at(job.study->scene), st.log); });
+  });
   for (CrowdJob& job : st.crowds) tasks.run([&] { runJob(job, st.log); });
   tasks.wait();
-  for (const SweepJob& job : st.sweeps) linkStudy(st.root, job.study->name, job.options.output);
+  for (const SweepJob& job : st.sweeps)
+    if (job.study->replicates.count() <= 1) linkStudy(st.root, job.study->name, job.options.output);
   for (const CrowdJob& job : st.crowds) linkStudy(st.root, job.study->name, job.folder);
 }
 
@@ -191,19 +213,20 @@ void runFigureStage(RunState& st) {
   }
   const auto folderOf = [&](const Study& s) { return (st.root / "studies" / s.name).string(); };
   Hasher overview;
-  overview.string("privmap run overview v1");
+  overview.string("privmap run overview v2");
   FigureJob all{"overview", "plot_sweep.py", {}, {}};
   std::vector<std::string> names;
   for (const SweepJob& job : st.sweeps) {
     Hasher h;
-    h.string("privmap run figure v1").hash(job.key).string(titleOf(*job.study));
+    h.string("privmap run figure v2").hash(studyResultKey(st, *job.study));
+    h.string(titleOf(*job.study));
     st.figures.push_back({job.study->name,
                           "plot_sweep.py",
                           {folderOf(*job.study), "--labels", titleOf(*job.study)},
                           h.digest()});
     all.args.push_back(folderOf(*job.study));
     names.push_back(job.study->name);
-    overview.hash(job.key).string(job.study->name);
+    overview.hash(studyResultKey(st, *job.study)).string(job.study->name);
   }
   all.args.push_back("--labels");
   all.args.insert(all.args.end(), names.begin(), names.end());

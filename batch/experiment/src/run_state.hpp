@@ -3,6 +3,7 @@
 // stage, shared between studies (by key) and filled in as the stages run. The stages
 // (run_stages.cpp) plan and run jobs into it; the record (run_record.cpp) describes it.
 
+#include <deque>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -16,6 +17,7 @@
 #include "run_jobs.hpp"
 #include "run_pictures.hpp"
 #include "run_planners.hpp"
+#include "run_replicates.hpp"
 
 namespace privmap::batch::run {
 
@@ -36,7 +38,12 @@ struct RunState {
   std::map<std::string, LabelJob> labels;      ///< by key
   std::vector<RoadmapJob*> study_roadmap;      ///< per study
   std::vector<LabelJob*> study_labels;         ///< per study; null for crowd studies
-  std::vector<SweepJob> sweeps;
+  /// Per study, per roadmap replicate i (seed roadmap.seed + i); [0] is study_roadmap's.
+  std::vector<std::vector<RoadmapJob*>> replicate_roadmaps;
+  std::vector<std::vector<LabelJob*>> replicate_labels;  ///< the same; empty for crowd studies
+  std::vector<SweepJob> sweeps;                          ///< per weight study: replicate (0, 0)
+  std::deque<SweepJob> replicate_sweeps;  ///< every other replicate's (stable addresses)
+  std::vector<ReplicateJob> replicates;   ///< per study with more than one replicate
   std::vector<CrowdJob> crowds;
   std::vector<FrontJob> fronts;
   std::vector<PlannerJob> planners;
@@ -46,6 +53,13 @@ struct RunState {
   std::string picture_note;          ///< why the run draws no pictures (no Chromium)
   std::vector<std::pair<std::string, double>> stage_seconds;  ///< stage name, seconds
 };
+
+/// Every sweep of the run: the studies' own, then their other replicates'.
+template <class Visit>
+void forEachSweep(RunState& st, Visit&& visit) {
+  for (SweepJob& job : st.sweeps) visit(job);
+  for (SweepJob& job : st.replicate_sweeps) visit(job);
+}
 
 /// A study's title for figures and the report (its name when it has none).
 inline std::string titleOf(const Study& s) { return s.title.empty() ? s.name : s.title; }

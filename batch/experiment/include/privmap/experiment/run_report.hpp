@@ -27,11 +27,21 @@ struct StudyOutcome {
   std::string planners_figure;  ///< relative to the report; empty when none was drawn
 };
 
+/// A claim's verdict on one study, judged on the 95% interval of the measure, not its mean
+/// alone: the whole interval on the claim's side of the paper's threshold holds, the whole
+/// interval on the other side does not hold, an interval straddling the threshold is
+/// inconclusive (more replicates may decide it).
+enum class Verdict { Holds, DoesNotHold, Inconclusive };
+
+/// "✅ holds", "❌ does not hold", "❔ inconclusive".
+std::string verdictText(Verdict v);
+
 /// One claim of the paper checked on one study.
 struct ClaimCheck {
   bool applies = false;  ///< the study has the weights (and regions) the claim is about
-  bool holds = false;
-  std::string value;  ///< the numbers behind the verdict, e.g. "max 0.0012"
+  Verdict verdict = Verdict::Inconclusive;
+  std::string value;  ///< the numbers behind the verdict with their intervals,
+                      ///< e.g. "mean 0.537 [0.512, 0.561]"
 };
 
 struct Claim {
@@ -39,12 +49,16 @@ struct Claim {
   std::vector<ClaimCheck> checks;  ///< per study, in study order
 };
 
-/// The paper's claims, checked on each study (crowd studies are left out):
+/// The paper's claims, checked on each study (crowd studies are left out), each on the
+/// intervals of summary.json (privmap/sweep/run_table.hpp):
 ///  1. privacy-preserving weights (w > 1) keep the mean violation fraction below 0.25%, over all
-///     queries and over those whose start and goal are out of view;
+///     queries and over those whose start and goal are out of view (every preserving weight's
+///     interval below 0.25% holds; one entirely above does not);
 ///  2. at w = −2 the mean violation fraction exceeds 0.58;
 ///  3. at w = −2 paths stay under 1.4 × the agnostic length (mean paired ratio);
-///  4. on the violating side, mean violation fraction and mean length grow with |w|;
+///  4. on the violating side, mean violation fraction and mean length grow with |w| (the paired
+///     difference of each step −2 → −5 → −10 on the same queries: every interval above 0
+///     holds, one below 0 does not);
 ///  5. with 3 privacy regions, agnostic paths violate about a quarter of the time (mean
 ///     violation fraction at |w| = 1 within 0.20–0.30).
 std::vector<Claim> checkPaperClaims(const std::vector<StudyOutcome>& studies);
@@ -55,6 +69,8 @@ struct RunFacts {
   std::vector<std::pair<std::string, double>> stage_seconds;  ///< stage name, seconds
   std::string overview_figure;                                ///< relative path, empty when none
   std::string fronts_overview_figure;                         ///< relative path, empty when none
+  /// Paired comparisons between studies on the same queries (run_comparisons.hpp); may be empty.
+  nlohmann::json comparisons = nlohmann::json::array();
 };
 
 std::string runReport(const RunFacts& facts, const std::vector<StudyOutcome>& studies);
