@@ -155,7 +155,7 @@ TEST(Bootstrap, QuantilesInterpolateLikeNumpy) {
   const std::vector<double> v = {1.0, 2.0, 4.0, 8.0};
   EXPECT_DOUBLE_EQ(sortedQuantile(v, 0.0), 1.0);
   EXPECT_DOUBLE_EQ(sortedQuantile(v, 1.0), 8.0);
-  EXPECT_DOUBLE_EQ(sortedQuantile(v, 0.5), 3.0);     // numpy.quantile([1,2,4,8], 0.5)
+  EXPECT_DOUBLE_EQ(sortedQuantile(v, 0.5), 3.0);      // numpy.quantile([1,2,4,8], 0.5)
   EXPECT_DOUBLE_EQ(sortedQuantile(v, 0.025), 1.075);  // numpy.quantile(..., 0.025)
 }
 

@@ -26,8 +26,8 @@ TEST(Wilcoxon, ExactForSmallUntiedSamples) {
 }
 
 TEST(Wilcoxon, NormalApproximationWithTiesAndZeros) {
-  const std::vector<double> d = {1,  2, 2, 3, -1, -2, 3, 3, 4, 5, -1, 2, 2, 6, 7,
-                                 1,  1, -3, 2, 2, 3,  4, 4, 1, 1, 2,  0, 0, -2, 5};
+  const std::vector<double> d = {1, 2, 2,  3, -1, -2, 3, 3, 4, 5, -1, 2, 2, 6,  7,
+                                 1, 1, -3, 2, 2,  3,  4, 4, 1, 1, 2,  0, 0, -2, 5};
   const SignedRankTest t = wilcoxonSignedRank(d);
   EXPECT_FALSE(t.exact);
   EXPECT_EQ(t.n, 28u);  // the two zeros dropped
@@ -70,8 +70,7 @@ TEST(PairedDifference, PairsOnlyRowsWithBothValues) {
   EXPECT_LE(p.interval.high, 1.0);
   EXPECT_EQ(p.test.n, 4u);
   EXPECT_DOUBLE_EQ(p.test.statistic, 0.0);
-  EXPECT_THROW(pairedDifference(a, std::vector<double>(5, 0.0), one, {}, 1),
-               std::invalid_argument);
+  EXPECT_THROW(pairedDifference(a, std::vector<double>(5, 0.0), one, {}, 1), std::invalid_argument);
 }
 
 TEST(PairedDifference, ASmallShiftOnTheSameQueriesIsDetected) {

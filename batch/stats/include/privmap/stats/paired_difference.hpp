@@ -14,10 +14,10 @@
 namespace privmap::stats {
 
 struct PairedDifference {
-  std::size_t pairs = 0;     ///< items with both values finite
+  std::size_t pairs = 0;                                   ///< items with both values finite
   double mean = std::numeric_limits<double>::quiet_NaN();  ///< mean of b − a over the pairs
-  Interval interval;         ///< of that mean
-  SignedRankTest test;       ///< of b − a
+  Interval interval;                                       ///< of that mean
+  SignedRankTest test;                                     ///< of b − a
 };
 
 /// `a` and `b`: one value per row (rows ordered by cluster, cluster_sizes as in

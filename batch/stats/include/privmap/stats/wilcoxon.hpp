@@ -16,11 +16,11 @@
 namespace privmap::stats {
 
 struct SignedRankTest {
-  std::size_t n = 0;        ///< non-zero differences
-  double w_plus = 0.0;      ///< sum of the ranks of the positive differences
-  double statistic = 0.0;   ///< min(W+, W−), the statistic scipy reports
-  double z = 0.0;           ///< (W+ − n(n+1)/4) / sd; 0 with the exact test or n = 0
-  double p_value = 1.0;     ///< two-sided; 1 when n = 0
+  std::size_t n = 0;       ///< non-zero differences
+  double w_plus = 0.0;     ///< sum of the ranks of the positive differences
+  double statistic = 0.0;  ///< min(W+, W−), the statistic scipy reports
+  double z = 0.0;          ///< (W+ − n(n+1)/4) / sd; 0 with the exact test or n = 0
+  double p_value = 1.0;    ///< two-sided; 1 when n = 0
   bool exact = false;
 };
 
