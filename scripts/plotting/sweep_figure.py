@@ -99,8 +99,9 @@ def draw_roadmap_means(ax, x: float, means: np.ndarray, colour: str) -> None:
         return
     offsets = np.linspace(-ROADMAP_DOT_SPREAD, ROADMAP_DOT_SPREAD, means.size) \
         if means.size > 1 else np.zeros(1)
+    # Under the mean's marker (zorder 4), over the violin and the median.
     ax.scatter(x + offsets, means, s=ROADMAP_DOT_SIZE, marker="D", facecolor=colour,
-               edgecolor="black", linewidth=0.5, zorder=5)
+               edgecolor="black", linewidth=0.5, zorder=3.5)
 
 
 def set_value_limits(ax, column: str, low: float, high: float) -> None:
@@ -158,7 +159,7 @@ def draw_panel(ax, study: Study, column: str, ylabel: str | None, bottom_row: bo
         label = format_weight(weight)
         solved, total = solved_counts(study.runs, weight)
         if bottom_row and solved < total:
-            label += f"\n{solved}/{total}"
+            label += "\n" + solved_text(solved, total)
         tick_labels.append(label)
     ax.set_xticklabels(tick_labels, fontsize=TICK_FONT_SIZE)
     for tick, weight in zip(ax.get_xticklabels(), study.weights):
@@ -168,6 +169,15 @@ def draw_panel(ax, study: Study, column: str, ylabel: str | None, bottom_row: bo
         ax.set_xlabel("privacy weight w", fontsize=9)
     if ylabel:
         ax.set_ylabel(ylabel, fontsize=9.5)
+
+
+def solved_text(solved: int, total: int) -> str:
+    """How many queries of a weight were solved, short enough for its tick: "97/100", or a
+    share for pooled replicates ("99.9%" of 1500), whose counts would run into each other."""
+    if total < 1000:
+        return f"{solved}/{total}"
+    share = 100.0 * solved / total
+    return f"{min(share, 99.9):.1f}%"
 
 
 def legend_handles(kind_legend: dict | None = None, roadmaps: int = 1) -> list:

@@ -20,7 +20,7 @@ import matplotlib  # noqa: E402
 matplotlib.use("Agg")
 
 from plotting.sweep_data import load_study, roadmap_count, roadmap_means  # noqa: E402
-from plotting.sweep_figure import build_figure  # noqa: E402
+from plotting.sweep_figure import build_figure, solved_text  # noqa: E402
 
 WEIGHTS = (1, 5, -2)
 
@@ -82,6 +82,11 @@ class PlotSweepReplicates(unittest.TestCase):
         study = load_study(str(self.root / "plain"), "plain", False)
         self.assertEqual(roadmap_count(study.runs), 1)
         self.assertEqual(diamonds(build_figure([study], None)), 0)
+
+    def test_solved_counts_of_pooled_replicates_fit_their_tick(self) -> None:
+        self.assertEqual(solved_text(97, 100), "97/100")
+        self.assertEqual(solved_text(1499, 1500), "99.9%")  # never rounds up to 100%
+        self.assertEqual(solved_text(1200, 1500), "80.0%")
 
     def test_the_command_line_writes_the_figure(self) -> None:
         write_pooled(self.root / "pool", 2)
