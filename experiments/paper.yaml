@@ -17,15 +17,19 @@ defaults:
   # agent"), w = 1 ignores it (plain path length).
   weights: [1, 2, 5, 10, -2, -5, -10]
   queries: 100                # random valid start/goal pairs, the same for every weight
-  seed: 1                     # the queries' seed
+  seed: 1                     # the queries' seed (replicate j: seed + j)
   roadmap:
-    seed: 1                   # PRM* sampling seed
+    seed: 1                   # PRM* sampling seed (replicate i: seed + i)
     # vertices: 4000          # unset: the group's default (arm_torso 4000, base_head 2000)
   labels:
     model: rays               # rays (occlusion-aware bundle) or analytic (exact cone)
     occlusion: on             # rays only: humans and obstacles hide what is behind them
     rays: 1024                # rays only: bundle size
     # resolution: 0.05        # edge discretisation; unset: the roadmap's motion resolution
+  # Uncertainty (docs/statistics.md): 5 PRM* roadmaps x 3 query sets, each an ordinary cached
+  # sweep, pooled per study; every mean then comes with a two-level bootstrap 95% interval
+  # (roadmaps, then queries) and each claim is judged on it. Fronts stay on roadmap 1, queries 1.
+  replicates: {roadmaps: 5, queries: 3}
   # Every weight at once (docs/fronts.md): per query, the paths optimal for some weight (the
   # hull, with each path's interval of w) and, with full, every Pareto-optimal path and what a
   # careful planner and a double agent reach within ×1.05, ×1.1, ×1.2 and ×1.4 the shortest
