@@ -220,8 +220,9 @@ TEST(Experiment, BadStructureNamesFileLineAndField) {
   test::expectInputError([&] { loadExperiment(dir / "none.yaml"); }, {"none.yaml", "cannot read"});
   expectError(dir, "name: t\nstudies: [\n", 3, {"malformed YAML"});
   expectError(dir, "- a\n- b\n", 1, {"(top level): expected a map"});
-  expectError(dir, oneStudy() + "study: []\n", 6,
-              {"study: unknown field", "expected one of: name, allow_large, intervals, defaults, studies"});
+  expectError(
+      dir, oneStudy() + "study: []\n", 6,
+      {"study: unknown field", "expected one of: name, allow_large, intervals, defaults, studies"});
   expectError(dir, "name: t\ndefaults:\n  querries: 5\n" + oneStudy().substr(8), 3,
               {"defaults.querries: unknown field", "weights, queries, seed, roadmap, labels"});
   expectError(dir, oneStudy("    sceen: x.yaml\n"), 6,
