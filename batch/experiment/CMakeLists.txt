@@ -20,6 +20,7 @@ privmap_add_library(experiment
   src/run_pictures.cpp
   src/run_record.cpp
   src/run_command.cpp
+  src/run_stage.cpp
 )
 # The git revision, for the manifests outputs carry: regenerated on every build (the file only
 # changes, and recompiles, when the revision does).

@@ -63,13 +63,30 @@ json crowdManifest(const json& manifest, const ContentHash& inputs,
   return m;
 }
 
-/// labels/<people>_<seed>_<model>.labels: a crowd's labels, its blocked edges with them.
-std::string labelFileName(const CrowdInstanceResult& i, const CrowdLabelFile& f) {
+}  // namespace
+
+std::string crowdLabelFileName(const CrowdInstanceResult& i, const CrowdLabelFile& f) {
   return "labels/" + std::to_string(i.size) + "_" + std::to_string(i.seed) +
          (f.info.visibility.occlusion ? "_occlusion" : "_no_occlusion") + ".labels";
 }
 
-}  // namespace
+void writeCrowdStudyFolder(OutputFolder& out, const CrowdStudyResult& study,
+                           const scenes::LoadedScene& environment,
+                           const ContentHash& environment_file, const std::string& group,
+                           const roadmap::Roadmap& roadmap, const CrowdStudySettings& settings,
+                           const json& manifest) {
+  const ContentHash inputs = crowdStudyInputsHash(environment_file, roadmap.checksum, settings);
+  for (const CrowdInstanceResult& i : study.instances)
+    for (const CrowdLabelFile& f : i.labels)
+      out.write(crowdLabelFileName(i, f), serializeLabels(f.info, f.labels));
+  out.write("runs.csv", crowdRunsCsv(study.instances));
+  out.write("instances.csv", crowdInstancesCsv(study.instances));
+  out.write("summary.json", crowdSummaryJson(study.instances, settings).dump(2) + "\n");
+  out.write("manifest.json", crowdManifest(manifest, inputs, environment, environment_file, group,
+                                           roadmap, settings, study)
+                                     .dump(2) +
+                                 "\n");
+}
 
 CrowdStudySummary writeCrowdStudy(const scenes::LoadedScene& environment,
                                   const ContentHash& environment_file, const std::string& group,
@@ -78,20 +95,11 @@ CrowdStudySummary writeCrowdStudy(const scenes::LoadedScene& environment,
                                   const std::filesystem::path& folder, const json& manifest,
                                   const std::function<void(const std::string&)>& log,
                                   const Progress& progress) {
-  const ContentHash inputs = crowdStudyInputsHash(environment_file, roadmap.checksum, settings);
-  OutputFolder out(folder, inputs);
+  OutputFolder out(folder, crowdStudyInputsHash(environment_file, roadmap.checksum, settings));
   const CrowdStudyResult study =
       runCrowdStudy(environment, group, roadmap, settings, log, progress);
-  for (const CrowdInstanceResult& i : study.instances)
-    for (const CrowdLabelFile& f : i.labels)
-      out.write(labelFileName(i, f), serializeLabels(f.info, f.labels));
-  out.write("runs.csv", crowdRunsCsv(study.instances));
-  out.write("instances.csv", crowdInstancesCsv(study.instances));
-  out.write("summary.json", crowdSummaryJson(study.instances, settings).dump(2) + "\n");
-  out.write("manifest.json", crowdManifest(manifest, inputs, environment, environment_file, group,
-                                           roadmap, settings, study)
-                                     .dump(2) +
-                                 "\n");
+  writeCrowdStudyFolder(out, study, environment, environment_file, group, roadmap, settings,
+                        manifest);
   out.commit();
   return study.summary;
 }

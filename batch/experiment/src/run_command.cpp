@@ -9,6 +9,7 @@
 #include "privmap/experiment/python_scripts.hpp"
 #include "privmap/experiment/run_manifest.hpp"
 #include "privmap/experiment/run_report.hpp"
+#include "privmap/experiment/run_stage.hpp"
 #include "privmap/foundation/atomic_file.hpp"
 #include "privmap/foundation/folder_lock.hpp"
 #include "privmap/foundation/input_error.hpp"
@@ -42,6 +43,10 @@ std::string recordedExperiment(const fs::path& file) {
   return record["experiment_name"].get<std::string>();
 }
 
+/// The folders of a run folder, made when it is claimed.
+constexpr const char* kRunFolders[] = {"cache/roadmaps", "cache/labels", "cache/sweeps",
+                                       "cache/crowds",   "studies",      "figures"};
+
 /// Removes what a killed run left half-written in its own folder: the hidden temporary files
 /// of atomic writes (".<name>.XXXXXX") and of study links. (Temporary sweep folders are
 /// OutputFolder's to clean.) Only called while holding the run folder's lock.
@@ -54,7 +59,9 @@ void removeAbandonedTemporaries(const fs::path& root) {
                                   (name[name.size() - 7] == '.' || name.ends_with(".link")) &&
                                   !it->is_directory(ec);
     if (hidden_temporary) stale.push_back(it->path());
-    if (it->is_directory(ec) && name.find(".partial-") != std::string::npos)
+    // Temporary folders are OutputFolder's; a workflow engine's own state is the engine's.
+    if (it->is_directory(ec) &&
+        (name.find(".partial-") != std::string::npos || name == ".snakemake"))
       it.disable_recursion_pending();
   }
   for (const fs::path& p : stale) fs::remove(p, ec);
@@ -99,15 +106,27 @@ void timed(RunState& st, const char* name, Stage&& stage) {
 
 }  // namespace
 
+std::string runFolderExperiment(const fs::path& folder) {
+  const std::string owner = recordedExperiment(folder / "run.json");
+  return owner.empty() ? recordedExperiment(folder / kRunMarker) : owner;
+}
+
+fs::path prepareRunFolder(const RunOptions& options) {
+  const Experiment experiment = loadExperiment(options.experiment);
+  fs::path root = options.output.empty() ? fs::path("out") / experiment.name : options.output;
+  requireSafeOutput("-o", root, {{"experiment", options.experiment}});
+  const FolderLock claim = claimOutputFolder(root, experiment.name);
+  for (const char* sub : kRunFolders) fs::create_directories(root / sub);
+  return root;
+}
+
 RunSummary runExperiment(const RunOptions& options, std::ostream& out, std::ostream& log) {
   const auto start = Clock::now();
   Experiment experiment = loadExperiment(options.experiment);
   fs::path root = options.output.empty() ? fs::path("out") / experiment.name : options.output;
   requireSafeOutput("-o", root, {{"experiment", options.experiment}});
   const FolderLock claim = claimOutputFolder(root, experiment.name);
-  for (const char* sub :
-       {"cache/roadmaps", "cache/labels", "cache/sweeps", "cache/crowds", "studies", "figures"})
-    fs::create_directories(root / sub);
+  for (const char* sub : kRunFolders) fs::create_directories(root / sub);
   RunState st(options, std::move(experiment), std::move(root), log);
   runWithThreads(options.threads, [&] {
     loadScenes(st);

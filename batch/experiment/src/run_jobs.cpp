@@ -123,6 +123,13 @@ void runJob(SweepJob& job, const SceneEntry& scene, StageContext& log) {
            job.options.output.string());
 }
 
+json crowdManifestFields(const CrowdJob& job) {
+  return {{"study", job.study->name},
+          {"title", job.study->title},
+          {"scene", job.scene->stem},
+          {"command", job.command}};
+}
+
 void runJob(CrowdJob& job, StageContext& log) {
   const auto t0 = Clock::now();
   const std::string name = job.study->name;
@@ -131,13 +138,9 @@ void runJob(CrowdJob& job, StageContext& log) {
     log.line("[crowd] " + name + ": cached");
     return;
   }
-  const json manifest = {{"study", name},
-                         {"title", job.study->title},
-                         {"scene", job.scene->stem},
-                         {"command", job.command}};
   const CrowdStudySummary summary = writeCrowdStudy(
       job.scene->loaded, job.scene->file_hash, job.study->group, *job.roadmap->roadmap,
-      job.settings, job.folder, manifest,
+      job.settings, job.folder, crowdManifestFields(job),
       [&](const std::string& line) { log.line("[crowd] " + name + ": " + line); }, log.progress);
   job.seconds = secondsSince(t0);
   log.line("[crowd] " + name + ": " + std::to_string(summary.instances) + " crowds, " +

@@ -8,6 +8,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -113,6 +114,9 @@ void runJob(RoadmapJob& job, StageContext& log);
 void runJob(LabelJob& job, StageContext& log);
 void runJob(SweepJob& job, const SceneEntry& scene, StageContext& log);
 void runJob(CrowdJob& job, StageContext& log);
+/// What a crowd study's manifest.json says of the study beside its inputs (name, title, scene,
+/// command).
+nlohmann::json crowdManifestFields(const CrowdJob& job);
 /// `figures`: the run's figures folder (the key is stamped beside the files).
 /// Draws the figures not cached in `figures` (checked by their stamps) from one Python start-up
 /// (scripts/plot_batch.py, `workers` processes drawing at once), stamping each one drawn; a

@@ -69,8 +69,7 @@ bool hasCrowdStudies(const RunState& st) {
   return false;
 }
 
-/// One roadmap per distinct (scene validity, group, settings).
-void runRoadmapStage(RunState& st) {
+void planRoadmapStage(RunState& st) {
   for (const Study& s : st.experiment.studies) {
     const SceneEntry& scene = st.scenes.at(s.scene);
     roadmap::RoadmapSettings settings;
@@ -95,12 +94,14 @@ void runRoadmapStage(RunState& st) {
     }
     st.study_roadmap.push_back(&it->second);
   }
+}
+
+void runRoadmapStage(RunState& st) {
+  planRoadmapStage(st);
   runAll(st.roadmaps, [&](auto& entry) { runJob(entry.second, st.log); });
 }
 
-/// One label file per distinct (roadmap, visibility, resolution); crowd studies label per
-/// crowd instead. Either way the resolution is checked against the roadmap before any labelling.
-void runLabelStage(RunState& st) {
+void planLabelStage(RunState& st) {
   for (std::size_t i = 0; i < st.experiment.studies.size(); ++i) {
     const Study& s = st.experiment.studies[i];
     const RoadmapJob& r = *st.study_roadmap[i];
@@ -129,11 +130,14 @@ void runLabelStage(RunState& st) {
     }
     st.study_labels.push_back(&it->second);
   }
+}
+
+void runLabelStage(RunState& st) {
+  planLabelStage(st);
   runAll(st.labels, [&](auto& entry) { runJob(entry.second, st.log); });
 }
 
-/// A sweep per weight study, a crowd study per crowd study, all concurrently.
-void runStudyStage(RunState& st) {
+void planStudyStage(RunState& st) {
   for (std::size_t i = 0; i < st.experiment.studies.size(); ++i) {
     const Study& s = st.experiment.studies[i];
     const std::string command = st.options.command + "  # study " + s.name;
@@ -170,6 +174,10 @@ void runStudyStage(RunState& st) {
                               job.labels->checksum, o);
     o.output = st.root / "cache/sweeps" / (s.name + "_" + key16(job.key));
   }
+}
+
+void runStudyStage(RunState& st) {
+  planStudyStage(st);
   tbb::task_group tasks;
   for (SweepJob& job : st.sweeps)
     tasks.run([&] { runJob(job, st.scenes.at(job.study->scene), st.log); });

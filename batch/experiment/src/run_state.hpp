@@ -56,11 +56,18 @@ SweepSettings studySweepSettings(const RunState& st, const Study& s);
 /// Every scene the experiment names, loaded once, with the hash of its file.
 void loadScenes(RunState& st);
 bool hasCrowdStudies(const RunState& st);
-/// One roadmap per distinct (scene validity, group, settings).
+/// One roadmap per distinct (scene validity, group, settings): planned (jobs keyed, nothing
+/// read), then run.
+void planRoadmapStage(RunState& st);
 void runRoadmapStage(RunState& st);
 /// One label file per distinct (roadmap, visibility, resolution); crowd studies label per crowd.
+/// Planning needs the roadmaps (their checksums name the labels), and checks the resolution
+/// against each before any labelling.
+void planLabelStage(RunState& st);
 void runLabelStage(RunState& st);
-/// A sweep per weight study, a crowd study per crowd study, all concurrently.
+/// A sweep per weight study, a crowd study per crowd study, all concurrently; then each
+/// studies/<name> links to its folder. Planning needs the labels.
+void planStudyStage(RunState& st);
 void runStudyStage(RunState& st);
 /// A figure per study and an overview of the weight studies, when Python can draw them.
 void runFigureStage(RunState& st);

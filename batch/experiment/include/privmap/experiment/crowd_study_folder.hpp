@@ -12,6 +12,7 @@
 
 #include "privmap/crowds/crowd_study.hpp"
 #include "privmap/foundation/content_hash.hpp"
+#include "privmap/foundation/output_folder.hpp"
 
 namespace privmap::batch {
 
@@ -28,5 +29,17 @@ CrowdStudySummary writeCrowdStudy(
     const std::string& group, const roadmap::Roadmap& roadmap, const CrowdStudySettings& settings,
     const std::filesystem::path& folder, const nlohmann::json& manifest,
     const std::function<void(const std::string&)>& log, const Progress& progress = {});
+
+/// Writes every file of the folder of a study already run (runCrowdStudy, or its instances
+/// computed elsewhere and gathered in sizes × seeds order) into `out` (commit() is the
+/// caller's): the same bytes writeCrowdStudy writes for the same inputs.
+void writeCrowdStudyFolder(OutputFolder& out, const CrowdStudyResult& study,
+                           const scenes::LoadedScene& environment,
+                           const ContentHash& environment_file, const std::string& group,
+                           const roadmap::Roadmap& roadmap, const CrowdStudySettings& settings,
+                           const nlohmann::json& manifest);
+
+/// labels/<people>_<seed>_<model>.labels: where a study folder keeps one label file of a crowd.
+std::string crowdLabelFileName(const CrowdInstanceResult& instance, const CrowdLabelFile& file);
 
 }  // namespace privmap::batch
