@@ -29,7 +29,7 @@ add_subdirectory(batch)               # labels … planners, experiment; bench, 
 
 include(cmake/privmap_layers.cmake)
 privmap_check_layers(foundation kernels roadmap scenes labels sweep fronts audit crowds planners
-                     view experiment bench cli python)
+                     view experiment workflow bench cli python)
 
 include(cmake/privmap_install.cmake)
 

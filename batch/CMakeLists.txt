@@ -9,6 +9,7 @@ add_subdirectory(crowds)      # privmap::crowds: crowd instances and studies on 
 add_subdirectory(planners)    # privmap::planners: OMPL planners measured, via OMPL's Benchmark
 add_subdirectory(view)        # privmap::view: glTF scenes, the viewer page, headless stills
 add_subdirectory(experiment)  # privmap::experiment: experiment files, cache, runner, report
+add_subdirectory(workflow)    # privmap::workflow: the experiment as Snakemake jobs, shards
 add_subdirectory(bench)       # privmap_bench (private): `privmap bench`
 add_subdirectory(cli)         # privmap_cli (private) and the privmap executable
 

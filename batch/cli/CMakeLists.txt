@@ -23,9 +23,11 @@ privmap_add_library(cli PRIVATE_TARGET
   src/allowed_collisions_io.cpp
   src/inspect_command.cpp
   src/run_command.cpp
+  src/plan_command.cpp
+  src/stage_command.cpp
   src/bench_command.cpp
 )
-target_link_libraries(privmap_cli PUBLIC privmap::experiment privmap::audit privmap::bench
+target_link_libraries(privmap_cli PUBLIC privmap::experiment privmap::workflow privmap::audit privmap::bench
                                   PRIVATE CLI11::CLI11)
 
 add_executable(privmap src/main.cpp)

@@ -46,6 +46,8 @@ int main(int argc, char** argv) {
   batch::addFrontCommand(app, command_line);
   batch::addAuditCommand(app, command_line);
   batch::addRunCommand(app, command_line);
+  batch::addPlanCommand(app);
+  batch::addStageCommand(app, command_line);
   batch::addRobotCommand(app);
   batch::addBenchCommand(app);
   batch::stopOnInterrupt();

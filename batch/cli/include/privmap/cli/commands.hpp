@@ -20,6 +20,8 @@ void addSweepCommand(CLI::App& app, const std::string& command_line);  ///< swee
 void addFrontCommand(CLI::App& app, const std::string& command_line);  ///< front
 void addAuditCommand(CLI::App& app, const std::string& command_line);  ///< audit
 void addRunCommand(CLI::App& app, const std::string& command_line);    ///< run
+void addPlanCommand(CLI::App& app);                                    ///< plan
+void addStageCommand(CLI::App& app, const std::string& command_line);  ///< stage
 void addRobotCommand(CLI::App& app);                                   ///< robot allowed-collisions
 void addBenchCommand(CLI::App& app);                                   ///< bench
 
