@@ -19,7 +19,8 @@ set(PRIVMAP_RELEASE_ONLY_TESTS
   RunCommand.MiniatureExperimentEndToEndWithItsCache
   RunCommand.CrowdStudyEndToEndWithItsCacheAndFigure
   RunCommand.AnInterruptedRunResumesIntoItsFolderWithTheSameResults
-  RunPictures.DrawnOnceThenCachedAndNothingElseChanges)
+  RunPictures.DrawnOnceThenCachedAndNothingElseChanges
+  WorkflowStages.*)
 
 function(privmap_test_suite name)
   add_executable(${name} ${ARGN})
@@ -130,6 +131,15 @@ privmap_test_suite(planners_tests
 )
 target_link_libraries(planners_tests PRIVATE privmap::planners privmap_cli TBB::tbb)
 
+# The workflow library (batch/workflow): plans, stages one at a time, crowd shards and their
+# merge, and the refusals; the command line's as a user meets them.
+privmap_test_suite(workflow_tests
+  workflow/workflow_test.cpp
+)
+target_link_libraries(workflow_tests PRIVATE privmap::workflow)
+target_compile_definitions(workflow_tests PRIVATE PRIVMAP_EXE="$<TARGET_FILE:privmap>")
+add_dependencies(workflow_tests privmap)
+
 # Tests of the build rather than of the code run only in a plain build: an instrumented one
 # (PRIVMAP_SANITIZE, PRIVMAP_FUZZ) installs libraries that need the sanitizer runtime, which the
 # consumer does not link, and formatting does not depend on the build at all.
@@ -176,3 +186,16 @@ if(EXISTS /usr/bin/python3 AND NOT PRIVMAP_SANITIZE)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_batch_test.py)
   set_tests_properties(scripts.plot_batch PROPERTIES LABELS scripts TIMEOUT 300)
 endif()
+
+# The experiment through Snakemake (tests/workflow/snakemake_test.sh, on Debian's snakemake):
+# here on 2 cores, killed midway and run again, and on a single-node Slurm started on localhost
+# for the test (munged, slurmctld, slurmd; stopped when it ends). Each compares its results with
+# privmap run's, byte for byte. About 20-60 s each; plain build only: they run whole experiments.
+foreach(mode local kill slurm)
+  add_test(NAME workflow.snakemake_${mode}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/workflow/snakemake_test.sh ${mode}
+                   $<TARGET_FILE:privmap>)
+  set_tests_properties(workflow.snakemake_${mode} PROPERTIES LABELS workflow TIMEOUT 300
+                                                              PROCESSORS 2 RUN_SERIAL TRUE)
+endforeach()
+
