@@ -2,6 +2,9 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
+#include <iterator>
+
 #include "privmap/foundation/input_error.hpp"
 #include "privmap/foundation/thread_arena.hpp"
 #include "privmap/kernels/embree_device.hpp"
@@ -58,6 +61,13 @@ std::vector<SweepQuery> vertexQueries(const roadmap::RoadmapGraph& graph,
   return queries;
 }
 
+/// The range [first, first + only) of `count` items that `options` asks for.
+std::pair<std::size_t, std::size_t> queryRange(const QueryOptions& options) {
+  const std::size_t first = std::min(options.first, options.count);
+  const std::size_t rest = options.count - first;
+  return {first, first + (options.only ? std::min(options.only, rest) : rest)};
+}
+
 /// Every state joined to the roadmap by the PRM* rule, with labelled connections (parallel).
 std::vector<QueryEnd> connectEnds(const roadmap::RoadmapGraph& graph, const EdgeLabeller& labeller,
                                   double resolution, const std::vector<std::vector<double>>& states,
@@ -96,7 +106,12 @@ std::vector<SweepQuery> pairUp(std::vector<QueryEnd> ends) {
 std::vector<SweepQuery> makeQueries(const roadmap::RoadmapGraph& graph,
                                     const EdgeLabeller& labeller, double resolution,
                                     const QueryOptions& options) {
-  if (options.vertices) return vertexQueries(graph, labeller, options);
+  const auto [first, end] = queryRange(options);
+  if (options.vertices) {
+    std::vector<SweepQuery> all = vertexQueries(graph, labeller, options);
+    return {std::make_move_iterator(all.begin() + static_cast<std::ptrdiff_t>(first)),
+            std::make_move_iterator(all.begin() + static_cast<std::ptrdiff_t>(end))};
+  }
 
   const roadmap::ConfigurationChecker& checker = labeller.checker();
   const auto space = roadmap::GroupStateSpace::fromGroup(checker.robot(), checker.group());
@@ -110,7 +125,12 @@ std::vector<SweepQuery> makeQueries(const roadmap::RoadmapGraph& graph,
                      std::to_string(1'000'000 + 1000 * wanted) + " random draws; " +
                      std::to_string(wanted) + " are needed");
 
-  return pairUp(connectEnds(graph, labeller, resolution, states, options));
+  // Every query's ends are drawn (they fix which draws the later queries get); only the range
+  // is connected.
+  const std::vector<std::vector<double>> range(
+      states.begin() + static_cast<std::ptrdiff_t>(2 * first),
+      states.begin() + static_cast<std::ptrdiff_t>(2 * end));
+  return pairUp(connectEnds(graph, labeller, resolution, range, options));
 }
 
 std::vector<SweepQuery> connectQueries(

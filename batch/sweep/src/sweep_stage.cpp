@@ -50,6 +50,8 @@ StageQueries drawStageQueries(const scenes::LoadedScene& scene, const roadmap::R
   options.seed = settings.seed;
   options.vertices = settings.query_vertices;
   options.threads = settings.threads;
+  options.first = settings.first_query;
+  options.only = settings.query_count;
   StageQueries drawn;
   drawn.queries = makeQueries(roadmap.graph, labeller, roadmap.info.resolution, options);
   drawn.query_seconds = secondsSince(start);

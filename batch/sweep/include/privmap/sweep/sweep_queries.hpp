@@ -42,6 +42,9 @@ struct QueryOptions {
   std::size_t threads = 0;  ///< 0: all cores
   /// Vertices no query may connect to (invalid among a crowd); empty: none.
   std::span<const std::uint8_t> blocked_vertices;
+  /// Only queries [first, first + only) of the `count` drawn are connected and returned (only
+  /// = 0: to the last): a range of the queries, each the same as among all `count`.
+  std::size_t first = 0, only = 0;
 };
 
 /// Draws and connects the queries. `resolution` is the roadmap's motion-check resolution.

@@ -26,6 +26,10 @@ struct SweepSettings {
   bool query_vertices = false;  ///< query ends are roadmap vertices (no connections)
   std::size_t threads = 0;      ///< 0: all cores
   bool allow_large = false;     ///< lift the default work-size limits (checkQueryCount)
+  /// Answer only queries [first_query, first_query + query_count) of the `queries` drawn
+  /// (query_count = 0: to the last): a shard of a sweep, whose records are those of the same
+  /// queries in the whole sweep.
+  std::size_t first_query = 0, query_count = 0;
 };
 
 /// Queries: 1 to 100000 by default (1000 times the paper's), at most 100 million with
