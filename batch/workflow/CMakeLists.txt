@@ -5,6 +5,8 @@
 privmap_add_library(workflow
   src/workflow_plan.cpp
   src/crowd_shard.cpp
+  src/sweep_shard.cpp
+  src/shard_files.cpp
   src/workflow_stage.cpp
 )
 target_link_libraries(privmap_workflow PUBLIC privmap::experiment)

@@ -30,6 +30,10 @@ void addPlanCommand(CLI::App& app) {
                   "Shards per crowd study, split by seed (at most one per seed)")
       ->check(CLI::Range(std::size_t{1}, std::size_t{100000}))
       ->capture_default_str();
+  cmd->add_option("--sweep-shards", options->workflow.sweep_shards,
+                  "Shards per weight study, split by query (at most one per query)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{100000}))
+      ->capture_default_str();
   cmd->callback([options] {
     const RunPlan run = planRun(options->run.experiment);
     const std::filesystem::path root = prepareRunFolder(options->run);

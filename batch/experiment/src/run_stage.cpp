@@ -121,13 +121,13 @@ RunPlan planRun(const fs::path& experiment) {
       continue;
     }
     add({id.labels, RunStageKind::labels, {id.roadmap}, {}, {}, 0});
-    add({id.study, RunStageKind::sweep, {id.labels}, s.name, {}, 0});
+    add({id.study, RunStageKind::sweep, {id.labels}, s.name, {}, 0, s.queries});
   }
   return plan;
 }
 
 RunStageOutput runStage(const RunOptions& options, const std::string& id, std::ostream& log,
-                        const CrowdStageRunner& crowd) {
+                        const RunStageRunners& runners) {
   fs::path root = options.output;
   RunOptions planning_options = options;
   Planning p(planning_options, {});
@@ -184,13 +184,24 @@ RunStageOutput runStage(const RunOptions& options, const std::string& id, std::o
       runJob(l, st.log);
       planStudyStage(st);
       SweepJob& job = st.sweeps.front();
-      runJob(job, st.scenes.at(job.study->scene), st.log);
-      output = {job.options.output, job.key, job.cached};
+      const SceneEntry& scene = st.scenes.at(job.study->scene);
+      if (!runners.sweep) {
+        runJob(job, scene, st.log);
+        output = {job.options.output, job.key, job.cached};
+        return;
+      }
+      const StageFolderInputs inputs{scene.loaded, *r.roadmap, *l.labels, scene.file_hash, job.key};
+      const SweepInputNames names{job.options.scene.string(), r.file.string(), l.file.string()};
+      const std::string& name = job.study->name;
+      const std::function<void(const std::string&)> line = [&](const std::string& text) {
+        st.log.line("[sweep] " + name + ": " + text);
+      };
+      output = runners.sweep({inputs, job.options, names, st.root, name, line, st.log.progress});
       return;
     }
     planStudyStage(st);
     CrowdJob& job = st.crowds.front();
-    if (!crowd) {
+    if (!runners.crowd) {
       runJob(job, st.log);
       output = {job.folder, job.key, job.cached};
       return;
@@ -200,9 +211,9 @@ RunStageOutput runStage(const RunOptions& options, const std::string& id, std::o
     const std::function<void(const std::string&)> line = [&](const std::string& text) {
       st.log.line("[crowd] " + name + ": " + text);
     };
-    output =
-        crowd({job.scene->loaded, job.scene->file_hash, job.study->group, *job.roadmap->roadmap,
-               job.settings, job.key, st.root, job.folder, manifest, line, st.log.progress});
+    output = runners.crowd({job.scene->loaded, job.scene->file_hash, job.study->group,
+                            *job.roadmap->roadmap, job.settings, job.key, st.root, job.folder,
+                            manifest, line, st.log.progress});
   });
   return output;
 }

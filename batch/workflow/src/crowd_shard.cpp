@@ -1,6 +1,5 @@
 #include "privmap/workflow/crowd_shard.hpp"
 
-#include <bit>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -11,6 +10,7 @@
 #include "privmap/foundation/output_folder.hpp"
 #include "privmap/labels/label_file.hpp"
 #include "privmap/workflow/workflow_plan.hpp"
+#include "shard_files.hpp"
 
 namespace privmap::workflow {
 
@@ -22,10 +22,6 @@ using nlohmann::json;
 namespace {
 
 constexpr const char* kShardFormat = "privmap-crowd-shard";
-
-/// Doubles travel by their bits, so the merged tables are the bytes of the whole study's.
-std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
-double fromBits(const json& v) { return std::bit_cast<double>(v.get<std::uint64_t>()); }
 
 std::string studyName(const batch::CrowdStageInputs& in) {
   return in.manifest.at("study").get<std::string>();
@@ -103,40 +99,10 @@ CrowdRun runFrom(const json& j) {
   return r;
 }
 
-json readJson(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in)
-    throw InputError(file.string() + ": missing (the crowd shard has not run, or was removed)");
-  const json j = json::parse(in, nullptr, /*allow_exceptions=*/false);
-  if (j.is_discarded()) throw InputError(file.string() + ": not JSON");
-  return j;
-}
-
 std::string readBytes(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(file.string() + ": missing from its crowd shard");
   return {std::istreambuf_iterator<char>(in), {}};
-}
-
-/// Checks that the shard folder holds shard `shard` of `shards` of this study's inputs.
-void requireShardOf(const json& m, const fs::path& file, const batch::CrowdStageInputs& in,
-                    std::size_t shard, std::size_t shards,
-                    const std::vector<std::uint64_t>& seeds) {
-  const auto field = [&](const std::string& name) { return file.string() + ": " + name + ": "; };
-  if (!m.is_object() || m.value("format", "") != kShardFormat)
-    throw InputError(field("format") + "not a privmap crowd shard");
-  const std::string recorded = m.value("study_inputs_hash", "");
-  if (recorded != in.key.hex())
-    throw InputError(field("study_inputs_hash") + "a shard of crowd study '" +
-                     m.value("study", "?") + "' of other inputs (" + recorded.substr(0, 16) +
-                     "), not of study '" + studyName(in) + "' of this experiment (" +
-                     in.key.hex().substr(0, 16) + ")");
-  if (m.value("shard", std::size_t{0}) != shard + 1 || m.value("shards", std::size_t{0}) != shards)
-    throw InputError(field("shard") + "shard " + std::to_string(m.value("shard", 0)) + " of " +
-                     std::to_string(m.value("shards", 0)) + ", expected " +
-                     std::to_string(shard + 1) + " of " + std::to_string(shards));
-  if (m.value("seeds", std::vector<std::uint64_t>{}) != seeds)
-    throw InputError(field("seeds") + "not the seeds of shard " + std::to_string(shard + 1));
 }
 
 std::vector<std::uint64_t> seedsOf(const batch::CrowdStageInputs& in, std::size_t shard,
@@ -148,8 +114,7 @@ std::vector<std::uint64_t> seedsOf(const batch::CrowdStageInputs& in, std::size_
 
 fs::path crowdShardFolder(const batch::CrowdStageInputs& in, std::size_t shard,
                           std::size_t shards) {
-  return in.root / "cache/crowd-shards" / (studyName(in) + "_" + in.key.hex().substr(0, 16)) /
-         ("shard-" + std::to_string(shard + 1) + "-of-" + std::to_string(shards));
+  return shardFolder(in.root, "crowd", studyName(in), in.key, shard, shards);
 }
 
 batch::RunStageOutput runCrowdShard(const batch::CrowdStageInputs& in, std::size_t shard,
@@ -216,11 +181,13 @@ batch::RunStageOutput mergeCrowdShards(const batch::CrowdStageInputs& in, std::s
   for (std::size_t j = 0; j < shards; ++j) {
     const fs::path folder = crowdShardFolder(in, j, shards);
     const fs::path manifest_file = folder / "manifest.json";
-    const json manifest = readJson(manifest_file);
-    requireShardOf(manifest, manifest_file, in, j, shards, seedsOf(in, j, shards));
+    const json manifest = readShardJson(manifest_file);
+    requireExpectedShard(manifest, manifest_file,
+                         {kShardFormat, studyName(in), "study_inputs_hash", in.key,
+                          shardInputsHash(in, j, shards, seedsOf(in, j, shards)), j, shards});
     const fs::path instances_file = folder / "instances.json";
     try {
-      for (const json& i : readJson(instances_file)) {
+      for (const json& i : readShardJson(instances_file)) {
         CrowdInstanceResult r;
         r.size = i.at("size").get<std::size_t>();
         r.seed = i.at("seed").get<std::uint64_t>();

@@ -37,13 +37,16 @@ const WorkflowStage* WorkflowPlan::find(const std::string& id) const {
   return nullptr;
 }
 
+ShardRange shardRange(std::size_t count, std::size_t shard, std::size_t shards) {
+  const std::size_t base = count / shards, longer = count % shards;
+  return {shard * base + std::min(shard, longer), base + (shard < longer ? 1 : 0)};
+}
+
 std::vector<std::uint64_t> shardSeeds(const std::vector<std::uint64_t>& seeds, std::size_t shard,
                                       std::size_t shards) {
-  const std::size_t base = seeds.size() / shards, longer = seeds.size() % shards;
-  const std::size_t begin = shard * base + std::min(shard, longer);
-  const std::size_t count = base + (shard < longer ? 1 : 0);
-  return {seeds.begin() + static_cast<std::ptrdiff_t>(begin),
-          seeds.begin() + static_cast<std::ptrdiff_t>(begin + count)};
+  const ShardRange r = shardRange(seeds.size(), shard, shards);
+  return {seeds.begin() + static_cast<std::ptrdiff_t>(r.first),
+          seeds.begin() + static_cast<std::ptrdiff_t>(r.first + r.size)};
 }
 
 WorkflowPlan makeWorkflowPlan(const batch::RunPlan& run, const fs::path& experiment,
@@ -52,26 +55,37 @@ WorkflowPlan makeWorkflowPlan(const batch::RunPlan& run, const fs::path& experim
   plan.experiment = fs::absolute(experiment).lexically_normal();
   plan.output = fs::absolute(output).lexically_normal();
   plan.experiment_name = run.experiment_name;
-  WorkflowStage report{kReportStage, "report", {}, {}, 0, 0, {}};
+  WorkflowStage report{kReportStage, "report", {}, {}};
+  const auto shardId = [](const std::string& id, std::size_t j, std::size_t shards) {
+    return id + "-shard-" + std::to_string(j + 1) + "-of-" + std::to_string(shards);
+  };
   for (const batch::RunStage& s : run.stages) {
-    WorkflowStage stage{s.id, ruleOf(s.kind), s.needs, s.id, 0, 0, {}};
-    if (s.kind == batch::RunStageKind::crowd) {
-      const std::size_t shards =
-          std::max<std::size_t>(1, std::min(settings.crowd_shards, s.crowd_seeds.size()));
+    WorkflowStage stage{s.id, ruleOf(s.kind), s.needs, s.id};
+    std::size_t shards = 1;
+    if (s.kind == batch::RunStageKind::crowd)
+      shards = std::max<std::size_t>(1, std::min(settings.crowd_shards, s.crowd_seeds.size()));
+    if (s.kind == batch::RunStageKind::sweep)
+      shards = std::max<std::size_t>(1, std::min(settings.sweep_shards, s.queries));
+    if (s.kind == batch::RunStageKind::crowd || shards > 1) {
+      const bool crowd = s.kind == batch::RunStageKind::crowd;
+      stage.rule = crowd ? "crowd_merge" : "sweep_merge";
       stage.needs.clear();
+      stage.shards = shards;
       for (std::size_t j = 0; j < shards; ++j) {
-        WorkflowStage shard{
-            s.id + "-shard-" + std::to_string(j + 1) + "-of-" + std::to_string(shards),
-            "crowd_shard",
-            s.needs,
-            s.id,
-            j,
-            shards,
-            shardSeeds(s.crowd_seeds, j, shards)};
+        WorkflowStage shard{shardId(s.id, j, shards), crowd ? "crowd_shard" : "sweep_shard",
+                            s.needs, s.id};
+        shard.shard = j;
+        shard.shards = shards;
+        if (crowd) {
+          shard.seeds = shardSeeds(s.crowd_seeds, j, shards);
+        } else {
+          const ShardRange range = shardRange(s.queries, j, shards);
+          shard.first_query = range.first;
+          shard.queries = range.size;
+        }
         stage.needs.push_back(shard.id);
         plan.stages.push_back(std::move(shard));
       }
-      stage.shards = shards;
     }
     report.needs.push_back(stage.id);
     plan.stages.push_back(std::move(stage));
@@ -89,7 +103,9 @@ json planJson(const WorkflowPlan& plan) {
                       {"run_stage", s.run_stage},
                       {"shard", s.shard},
                       {"shards", s.shards},
-                      {"seeds", s.seeds}});
+                      {"seeds", s.seeds},
+                      {"first_query", s.first_query},
+                      {"queries", s.queries}});
   return {{"format", kPlanFormat},
           {"version", 1},
           {"experiment", plan.experiment.string()},
@@ -110,11 +126,12 @@ WorkflowPlan readPlan(const fs::path& file) {
     plan.output = j.at("output").get<std::string>();
     plan.experiment_name = j.at("experiment_name").get<std::string>();
     for (const json& s : j.at("stages"))
-      plan.stages.push_back({s.at("id").get<std::string>(), s.at("rule").get<std::string>(),
-                             s.at("needs").get<std::vector<std::string>>(),
-                             s.at("run_stage").get<std::string>(), s.at("shard").get<std::size_t>(),
-                             s.at("shards").get<std::size_t>(),
-                             s.at("seeds").get<std::vector<std::uint64_t>>()});
+      plan.stages.push_back(
+          {s.at("id").get<std::string>(), s.at("rule").get<std::string>(),
+           s.at("needs").get<std::vector<std::string>>(), s.at("run_stage").get<std::string>(),
+           s.at("shard").get<std::size_t>(), s.at("shards").get<std::size_t>(),
+           s.at("seeds").get<std::vector<std::uint64_t>>(), s.at("first_query").get<std::size_t>(),
+           s.at("queries").get<std::size_t>()});
     return plan;
   } catch (const json::exception& e) {
     throw InputError(file.string() + ": stages: malformed plan (" + e.what() + ")");

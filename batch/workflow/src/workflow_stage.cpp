@@ -6,6 +6,7 @@
 #include "privmap/foundation/atomic_file.hpp"
 #include "privmap/foundation/input_error.hpp"
 #include "privmap/workflow/crowd_shard.hpp"
+#include "privmap/workflow/sweep_shard.hpp"
 
 namespace privmap::workflow {
 
@@ -25,16 +26,24 @@ void runWorkflowStage(const WorkflowPlan& plan, const std::string& id, batch::Ru
     const batch::RunSummary summary = batch::runExperiment(options, out, log);
     output = {summary.report, {}, summary.stages_run == 0};
   } else {
-    batch::CrowdStageRunner crowd;
+    batch::RunStageRunners runners;
     if (stage->rule == "crowd_shard")
-      crowd = [&](const batch::CrowdStageInputs& in) {
+      runners.crowd = [&](const batch::CrowdStageInputs& in) {
         return runCrowdShard(in, stage->shard, stage->shards);
       };
     if (stage->rule == "crowd_merge")
-      crowd = [&](const batch::CrowdStageInputs& in) {
+      runners.crowd = [&](const batch::CrowdStageInputs& in) {
         return mergeCrowdShards(in, stage->shards);
       };
-    output = batch::runStage(options, stage->run_stage, log, crowd);
+    if (stage->rule == "sweep_shard")
+      runners.sweep = [&](const batch::SweepStageInputs& in) {
+        return runSweepShard(in, stage->shard, stage->shards);
+      };
+    if (stage->rule == "sweep_merge")
+      runners.sweep = [&](const batch::SweepStageInputs& in) {
+        return mergeSweepShards(in, stage->shards);
+      };
+    output = batch::runStage(options, stage->run_stage, log, runners);
   }
   const json receipt = {{"format", "privmap-workflow-receipt"},
                         {"stage", stage->id},

@@ -28,6 +28,7 @@
 #include "privmap/crowds/crowd_study.hpp"
 #include "privmap/experiment/experiment.hpp"
 #include "privmap/experiment/run_command.hpp"
+#include "privmap/experiment/sweep_folder.hpp"
 #include "privmap/foundation/content_hash.hpp"
 
 namespace privmap::batch {
@@ -44,6 +45,7 @@ struct RunStage {
   std::string study;                       ///< sweep and crowd stages: the study's name
   std::vector<std::uint64_t> crowd_seeds;  ///< crowd stages: the study's seeds, in order
   std::size_t crowd_sizes = 0;             ///< crowd stages: how many sizes each seed runs
+  std::size_t queries = 0;                 ///< sweep stages: the study's queries
 };
 
 struct RunPlan {
@@ -80,21 +82,39 @@ struct CrowdStageInputs {
   const Progress& progress;                            ///< cancellation
 };
 
-/// Runs a crowd stage its own way (the workflow's shards and merge); returns the file or folder
-/// it wrote and whether it found it already there.
+/// What a sweep stage hands to its runner: the sweep's inputs and options, as `privmap run`
+/// holds them (options.output: where privmap run keeps the sweep folder, cache/sweeps/…).
+struct SweepStageInputs {
+  const StageFolderInputs& inputs;  ///< scene, roadmap, labels, scene file hash, the folder's key
+  const SweepOptions& options;
+  const SweepInputNames& names;
+  const std::filesystem::path& root;  ///< the run folder
+  const std::string& study;
+  const std::function<void(const std::string&)>& log;  ///< one line at a time
+  const Progress& progress;                            ///< cancellation
+};
+
+/// What a stage wrote: the file or folder and whether it found it already there.
 struct RunStageOutput {
   std::filesystem::path path;  ///< the output, in the run folder
   ContentHash key;             ///< what it is named or stamped by
   bool cached = false;
 };
-using CrowdStageRunner = std::function<RunStageOutput(const CrowdStageInputs&)>;
+
+/// Runs crowd or sweep stages their own way (the workflow's shards and merges); an empty one
+/// runs the stage as `privmap run` does.
+struct RunStageRunners {
+  std::function<RunStageOutput(const CrowdStageInputs&)> crowd;
+  std::function<RunStageOutput(const SweepStageInputs&)> sweep;
+};
 
 /// Runs the stage `id` of the experiment's plan into `options.output` (claimed for this
 /// experiment by prepareRunFolder; InputError otherwise, and for an id not in the plan or a
-/// needed stage whose output is not in the cache). A crowd stage runs its whole study, as
-/// `privmap run` does, unless `crowd` is given. Holds no lock on the run folder, so stages run
-/// concurrently (each writes only its own output); Cancelled when options.cancelled says so.
+/// needed stage whose output is not in the cache). A crowd or sweep stage runs its whole study,
+/// as `privmap run` does, unless `runners` has one for it. Holds no lock on the run folder, so
+/// stages run concurrently (each writes only its own output); Cancelled when
+/// options.cancelled says so.
 RunStageOutput runStage(const RunOptions& options, const std::string& id, std::ostream& log,
-                        const CrowdStageRunner& crowd = {});
+                        const RunStageRunners& runners = {});
 
 }  // namespace privmap::batch

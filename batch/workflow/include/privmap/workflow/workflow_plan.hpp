@@ -7,8 +7,9 @@
 //   {"format": "privmap-workflow-plan", "version": 1, "experiment": <absolute path>,
 //    "experiment_name": …, "output": <absolute path of the run folder>,
 //    "stages": [{"id", "rule", "needs": [ids], "run_stage": <run stage id>,
-//                "shard": j, "shards": n, "seeds": [...]}, …]}
-// rules: roadmap, labels, sweep, crowd_shard, crowd_merge, report. Stages come after those
+//                "shard": j, "shards": n, "seeds": [...], "first_query", "queries"}, …]}
+// rules: roadmap, labels, sweep (or sweep_shard and sweep_merge), crowd_shard, crowd_merge,
+// report. Stages come after those
 // they need; the last is "report", which needs every other stage.
 
 #include <cstdint>
@@ -25,6 +26,9 @@ struct WorkflowSettings {
   /// Shards per crowd study (at most one per seed): each shard runs every size of its seeds,
   /// so each seed's crowd still grows from its smaller sizes (nested_crowd.hpp).
   std::size_t crowd_shards = 4;
+  /// Shards per weight study, split by query (at most one per query): each shard draws the
+  /// study's queries, connects and answers only its range.
+  std::size_t sweep_shards = 1;
 };
 
 struct WorkflowStage {
@@ -32,8 +36,9 @@ struct WorkflowStage {
   std::string rule;                   ///< roadmap, labels, sweep, crowd_shard, crowd_merge, report
   std::vector<std::string> needs;     ///< ids of stages of this plan
   std::string run_stage;              ///< the run stage it runs (empty for the report)
-  std::size_t shard = 0, shards = 0;  ///< crowd_shard: which of how many (0-based)
+  std::size_t shard = 0, shards = 0;  ///< *_shard: which of how many (0-based); *_merge: how many
   std::vector<std::uint64_t> seeds;   ///< crowd_shard: the seeds it runs
+  std::size_t first_query = 0, queries = 0;  ///< sweep_shard: the range of queries it answers
 };
 
 struct WorkflowPlan {
@@ -52,8 +57,13 @@ WorkflowPlan makeWorkflowPlan(const batch::RunPlan& run, const std::filesystem::
                               const std::filesystem::path& output,
                               const WorkflowSettings& settings);
 
-/// The seeds of shard `shard` of `shards`: contiguous, the first seeds.size() % shards shards
-/// one seed longer.
+/// Shard `shard` of `shards` of `count` items, as [first, first + size): contiguous, the first
+/// count % shards shards one item longer.
+struct ShardRange {
+  std::size_t first = 0, size = 0;
+};
+ShardRange shardRange(std::size_t count, std::size_t shard, std::size_t shards);
+/// The seeds of shard `shard` of `shards` (shardRange of the seeds).
 std::vector<std::uint64_t> shardSeeds(const std::vector<std::uint64_t>& seeds, std::size_t shard,
                                       std::size_t shards);
 

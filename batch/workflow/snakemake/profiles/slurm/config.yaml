@@ -9,6 +9,7 @@
 #   roadmap      PRM* build, parallel; about 1-10 s per 1000 vertices on 2 cores
 #   labels       ray tracing, parallel; the dearest per-roadmap stage
 #   sweep        one job per weight study; memory grows with queries x weights
+#   sweep_shard  a range of a weight study's queries (PRIVMAP_SWEEP_SHARDS); sweep_merge joins them
 #   crowd_shard  a few seeds of a crowd study, every size; the bulk of a crowd sweep
 #   crowd_merge  reads the shards, writes the study folder; single-threaded, I/O
 #   report       privmap run over the finished cache: figures, pictures, report.md
@@ -28,6 +29,8 @@ set-threads:
   - roadmap=4
   - labels=8
   - sweep=4
+  - sweep_shard=4
+  - sweep_merge=1
   - crowd_shard=4
   - crowd_merge=1
   - report=2
@@ -38,6 +41,10 @@ set-resources:
   - labels:runtime=240
   - sweep:mem_mb=4000
   - sweep:runtime=60
+  - sweep_shard:mem_mb=4000
+  - sweep_shard:runtime=60
+  - sweep_merge:mem_mb=8000
+  - sweep_merge:runtime=30
   - crowd_shard:mem_mb=4000
   - crowd_shard:runtime=240
   - crowd_merge:mem_mb=8000
