@@ -5,8 +5,8 @@
 #   tests/workflow/snakemake_test.sh kill PRIVMAP    # Snakemake killed midway, run again
 #   tests/workflow/snakemake_test.sh slurm PRIVMAP   # a local single-node Slurm, --slurm
 #
-# Each runs a miniature experiment (two weight studies on the tiny scene, a crowd study of
-# 3 seeds in 2 shards on the work floor) with `privmap run` and with scripts/run-snakemake,
+# Each runs a miniature experiment (two weight studies on the tiny scene, each in 2 shards by
+# query but on Slurm, a crowd study of 3 seeds in 2 shards on the work floor) with `privmap run` and with scripts/run-snakemake,
 # and checks that every study's runs.csv and summary.json are the same bytes and that
 # report.md has the same tables.
 set -euo pipefail
@@ -22,7 +22,16 @@ cleanup() {
 }
 trap cleanup EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
+# The crowd study in 2 shards by seed; here (not on Slurm, where each job costs a Snakemake
+# start-up on the node) each weight study in 2 shards by query.
 export PRIVMAP="$privmap" PRIVMAP_CROWD_SHARDS=2 PRIVMAP_REPORT_OPTIONS=--no-plots
+jobs_expected=14
+if [ "$mode" = slurm ]; then
+  export PRIVMAP_SWEEP_SHARDS=1
+  jobs_expected=10
+else
+  export PRIVMAP_SWEEP_SHARDS=2
+fi
 
 cp "$repo/tests/data/tiny_scene.yaml" "$work/tiny.yaml"
 cp "$repo/tests/data/two_link.yaml" "$repo/tests/data/two_link.urdf" "$work/"
@@ -59,10 +68,14 @@ same_results() {  # same_results OUT: every study's tables and the report's tabl
   for file in report.md run.json; do [ -s "$out/$file" ] || fail "$out/$file missing"; done
   ls "$out/cache/roadmaps"/*.roadmap "$out/cache/labels"/*.labels >/dev/null ||
     fail "$out/cache: no roadmaps or labels"
-  # The crowd study came from its two shards, merged.
+  # The crowd study came from its two shards, merged; so did the sweeps when sharded.
   [ "$(ls -d "$out"/cache/crowd-shards/floor_*/shard-*-of-2 | wc -l)" -eq 2 ] ||
     fail "$out: the crowd study was not run in 2 shards"
   ls "$out"/workflow/stages/crowd_merge/*.json >/dev/null || fail "$out: no crowd merge ran"
+  if [ "$PRIVMAP_SWEEP_SHARDS" = 2 ]; then
+    [ "$(ls -d "$out"/cache/sweep-shards/arm_*/shard-*-of-2 | wc -l)" -eq 4 ] ||
+      fail "$out: the sweeps were not run in 2 shards each"
+  fi
   echo "same bytes: runs.csv and summary.json of ${studies[*]}, report tables ($out)"
 }
 
@@ -82,7 +95,7 @@ case "$mode" in
       { cat "$work/local.log"; fail "run-snakemake --cores 2 failed"; }
     same_results "$work/local"
     jobs=$(receipts "$work/local")
-    [ "$jobs" -eq 10 ] || fail "expected 10 stage jobs, found $jobs receipts"
+    [ "$jobs" -eq "$jobs_expected" ] || fail "expected $jobs_expected stage jobs, found $jobs receipts"
     # Run again: nothing to do, the same bytes.
     before=$(md5sum "$work/local/studies/floor/runs.csv")
     run_snakemake "$work/local" --cores 2 >"$work/again.log" 2>&1 || fail "second run failed"
@@ -103,7 +116,7 @@ case "$mode" in
     kill -KILL -- "-$leader" 2>/dev/null || fail "the run finished before it could be killed"
     wait "$leader" 2>/dev/null || true
     [ ! -e "$work/killed/report.md" ] || fail "the killed run had finished"
-    echo "killed after $(receipts "$work/killed") of 10 stages"
+    echo "killed after $(receipts "$work/killed") of $jobs_expected stages"
     run_snakemake "$work/killed" --cores 2 --quiet >"$work/rerun.log" 2>&1 ||
       { cat "$work/rerun.log"; fail "the rerun after the kill failed"; }
     same_results "$work/killed"
@@ -119,9 +132,10 @@ case "$mode" in
       { cat "$work/cluster.log"; tail -20 "$slurm_dir"/log/*.log; fail "run-snakemake on Slurm failed"; }
     same_results "$work/cluster"
     submitted=$(grep -c "has been submitted with SLURM jobid" "$work/cluster.log" || true)
-    [ "$submitted" -eq 10 ] || { cat "$work/cluster.log"; fail "expected 10 Slurm jobs, $submitted submitted"; }
+    [ "$submitted" -eq "$jobs_expected" ] ||
+      { cat "$work/cluster.log"; fail "expected $jobs_expected Slurm jobs, $submitted submitted"; }
     ran=$(ls "$work"/cluster/workflow/.snakemake/slurm_logs/rule_*/*.log | wc -l)
-    [ "$ran" -eq 10 ] || fail "expected 10 Slurm job logs, found $ran"
+    [ "$ran" -eq "$jobs_expected" ] || fail "expected $jobs_expected Slurm job logs, found $ran"
     echo "$submitted Slurm jobs"
     ;;
   *)

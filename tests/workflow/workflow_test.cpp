@@ -83,12 +83,13 @@ void expectStageRefused(const test::CommandRun& run, const std::string& fragment
   EXPECT_NE(line.find(fragment), std::string::npos) << run.err;
 }
 
-WorkflowPlan prepare(const fs::path& experiment, const fs::path& output, std::size_t shards) {
+WorkflowPlan prepare(const fs::path& experiment, const fs::path& output, std::size_t shards,
+                     std::size_t sweep_shards = 1) {
   batch::RunOptions options;
   options.experiment = experiment;
   options.output = output;
   const fs::path root = batch::prepareRunFolder(options);
-  return makeWorkflowPlan(batch::planRun(experiment), experiment, root, {shards});
+  return makeWorkflowPlan(batch::planRun(experiment), experiment, root, {shards, sweep_shards});
 }
 
 TEST(ShardSeeds, ContiguousBalancedAndCoveringEverySeedOnce) {
@@ -136,8 +137,18 @@ TEST(WorkflowPlan, StagesSharedBetweenStudiesShardedAndInOrder) {
   const WorkflowPlan back = readPlan(file);
   EXPECT_EQ(planJson(back), planJson(plan));
   EXPECT_TRUE(back.experiment.is_absolute());
-  // More shards than seeds: one per seed.
+  // More shards than seeds: one per seed; weight studies in query ranges.
   EXPECT_EQ(makeWorkflowPlan(run, experiment, dir / "out", {50}).stages.size(), 11u);
+  const WorkflowPlan by_query = makeWorkflowPlan(run, experiment, dir / "out", {2, 4});
+  EXPECT_EQ(by_query.stages.size(), 18u);  // each sweep: 4 shards and a merge
+  std::size_t next = 0;
+  for (const WorkflowStage& s : by_query.stages)
+    if (s.rule == "sweep_shard") {
+      EXPECT_EQ(s.first_query, next % 10) << s.id;
+      EXPECT_EQ(s.queries, s.shard < 2 ? 3u : 2u) << s.id;  // 10 queries: 3, 3, 2, 2
+      next = (next + s.queries) % 10;
+    }
+  EXPECT_EQ(planJson(readPlan(dir.write("q.json", planJson(by_query).dump()))), planJson(by_query));
 }
 
 TEST(WorkflowPlan, AnIdChangesExactlyWhenItsStageMayCompute) {
@@ -168,7 +179,9 @@ TEST(WorkflowStages, OneAtATimeGiveTheBytesOfPrivmapRunShardsMergedAndAllCachedA
   std::ostringstream out, log;
   batch::runExperiment(whole, out, log);
 
-  const WorkflowPlan plan = prepare(experiment, dir / "staged", 2);
+  // The crowd study in 2 shards by seed, each weight study in 3 by query.
+  const WorkflowPlan plan = prepare(experiment, dir / "staged", 2, 3);
+  ASSERT_EQ(plan.stages.size(), 16u);
   runAllStages(plan);
   for (const char* study : {"arm_cone", "arm_rays", "floor"})
     for (const char* file : {"runs.csv", "summary.json"})
@@ -246,7 +259,7 @@ TEST(WorkflowRefusals, TheMergeRefusesAShardOfAnotherExperiment) {
   const auto run =
       test::privmap("stage " + (dir / "ours/workflow/plan.json").string() + " " + merge->id);
   expectStageRefused(run,
-                     "shard-2-of-2/manifest.json: study_inputs_hash: a shard of crowd study "
+                     "shard-2-of-2/manifest.json: study_inputs_hash: a shard of study "
                      "'floor' of other inputs");
   EXPECT_TRUE(fs::is_empty(dir / "ours/cache/crowds"));
   EXPECT_FALSE(fs::exists(dir / "ours/workflow/stages/crowd_merge"));
