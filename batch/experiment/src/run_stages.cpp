@@ -97,13 +97,17 @@ RoadmapJob* planRoadmap(RunState& st, const Study& s, std::uint64_t seed) {
 }
 
 /// One roadmap per distinct (scene validity, group, settings), a study's replicates included.
-void runRoadmapStage(RunState& st) {
+void planRoadmapStage(RunState& st) {
   for (const Study& s : st.experiment.studies) {
     std::vector<RoadmapJob*>& replicas = st.replicate_roadmaps.emplace_back();
     for (const std::uint64_t seed : replicateRoadmapSeeds(s))
       replicas.push_back(planRoadmap(st, s, seed));
     st.study_roadmap.push_back(replicas.front());
   }
+}
+
+void runRoadmapStage(RunState& st) {
+  planRoadmapStage(st);
   runAll(st.roadmaps, [&](auto& entry) { runJob(entry.second, st.log); });
 }
 
@@ -132,7 +136,7 @@ LabelJob* planLabels(RunState& st, const Study& s, const RoadmapJob& r) {
 /// One label file per distinct (roadmap, visibility, resolution), a study's replicates
 /// included; crowd studies label per crowd instead. Either way the resolution is checked
 /// against every roadmap before any labelling.
-void runLabelStage(RunState& st) {
+void planLabelStage(RunState& st) {
   for (std::size_t i = 0; i < st.experiment.studies.size(); ++i) {
     const Study& s = st.experiment.studies[i];
     std::vector<LabelJob*>& replicas = st.replicate_labels.emplace_back();
@@ -144,11 +148,15 @@ void runLabelStage(RunState& st) {
     }
     st.study_labels.push_back(s.crowd ? nullptr : replicas.front());
   }
+}
+
+void runLabelStage(RunState& st) {
+  planLabelStage(st);
   runAll(st.labels, [&](auto& entry) { runJob(entry.second, st.log); });
 }
 
-/// A sweep per weight study, a crowd study per crowd study, all concurrently.
-void runStudyStage(RunState& st) {
+/// A sweep per weight study (and per replicate), a crowd study per crowd study.
+void planStudyStage(RunState& st) {
   for (std::size_t i = 0; i < st.experiment.studies.size(); ++i) {
     const Study& s = st.experiment.studies[i];
     const std::string command = st.options.command + "  # study " + s.name;
@@ -190,6 +198,11 @@ void runStudyStage(RunState& st) {
   // Replicates last: st.sweeps is complete, so their base sweeps keep their addresses.
   for (std::size_t i = 0, k = 0; i < st.experiment.studies.size(); ++i)
     if (!st.experiment.studies[i].crowd) planReplicates(st, i, st.sweeps[k++]);
+}
+
+/// Every planned sweep and crowd study, all concurrently.
+void runStudyStage(RunState& st) {
+  planStudyStage(st);
   tbb::task_group tasks;
   forEachSweep(st, [&](SweepJob& job) {
     tasks.run([&] { runJob(job, st.scenes.at(job.study->scene), st.log); });
