@@ -63,10 +63,11 @@ endif()
 
 # The lane loops reproduce forwardKinematics' poses bit for bit: no FMA contraction (the AVX-512
 # copy could otherwise contract where the portable one cannot), no errno from sqrt (so it
-# vectorises). ISA flags only on the AVX-512 copy, and only AVX-512F (what laneIsa() checks).
+# vectorises): the visibility files' options. ISA flags only on the AVX-512 copy, and only
+# AVX-512F (what laneIsa() checks).
 set_source_files_properties(${PRIVMAP_LANE_SOURCES} PROPERTIES
-  COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-fno-trapping-math")
+  COMPILE_OPTIONS "${PRIVMAP_VISIBILITY_FP_OPTIONS}")
 if(PRIVMAP_VISIBILITY_AVX512)
   set_source_files_properties(src/lanes/avx512.cpp PROPERTIES
-    COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-fno-trapping-math;-mavx512f")
+    COMPILE_OPTIONS "${PRIVMAP_VISIBILITY_FP_OPTIONS};-mavx512f")
 endif()
