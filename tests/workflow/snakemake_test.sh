@@ -6,9 +6,10 @@
 #   tests/workflow/snakemake_test.sh slurm PRIVMAP   # a local single-node Slurm, --slurm
 #
 # Each runs a miniature experiment (two weight studies on the tiny scene, each in 2 shards by
-# query but on Slurm, a crowd study of 3 seeds in 2 shards on the work floor) with `privmap run` and with scripts/run-snakemake,
-# and checks that every study's runs.csv and summary.json are the same bytes and that
-# report.md has the same tables.
+# query but on Slurm, one with two roadmap replicates that the report stage pools; a crowd
+# study of 3 seeds in 2 shards on the work floor) with `privmap run` and with
+# scripts/run-snakemake, and checks that every study's runs.csv and summary.json are the same
+# bytes and that report.md has the same tables.
 set -euo pipefail
 
 mode="$1"
@@ -40,7 +41,8 @@ name: mini
 defaults: {queries: 30, roadmap: {vertices: 300}}
 studies:
   - {name: arm_cone, scene: tiny.yaml, group: arm, labels: {model: analytic}}
-  - {name: arm_rays, scene: tiny.yaml, group: arm, weights: [1, 5, -5]}
+  - {name: arm_rays, scene: tiny.yaml, group: arm, weights: [1, 5, -5],
+     replicates: {roadmaps: 2}}
   - name: floor
     scene: $repo/scenes/workfloor.yaml
     group: base_head
