@@ -7,6 +7,7 @@
 
 #include "lanes/lane_dispatch.hpp"
 #include "privmap/kernels/lane_collision.hpp"
+#include "privmap/kernels/lane_environment.hpp"
 
 namespace privmap::kernels {
 
@@ -51,6 +52,16 @@ bool cpuHasAvx512F() noexcept {
 }
 
 LaneIsa laneIsa() noexcept { return detail::isaChoice().load(std::memory_order_relaxed); }
+
+std::string laneIsaEnvironmentProblem() {
+  const char* env = std::getenv("PRIVMAP_LANES");
+  const std::string value = env ? env : "";
+  if (value.empty() || value == "portable" || value == "off") return {};
+  if (value != "avx512")
+    return "PRIVMAP_LANES: must be avx512, portable or off, found '" + value + "'";
+  if (!cpuHasAvx512F()) return "PRIVMAP_LANES: avx512 asked for, but this CPU has no AVX-512F";
+  return {};
+}
 
 void setLaneIsa(LaneIsa isa) {
   if (isa == LaneIsa::Avx512 && !cpuHasAvx512F())

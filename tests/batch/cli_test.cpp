@@ -70,6 +70,13 @@ TEST(Cli, InspectFkAndCollisionAnswerEveryRow) {
   EXPECT_EQ(lines[1]["obstacle"], "human 'worker_1'");
 }
 
+TEST(Cli, AnUnknownLaneInstructionSetIsRefused) {
+  ::setenv("PRIVMAP_LANES", "sse9", 1);
+  const auto run = privmap("robot --help");
+  ::unsetenv("PRIVMAP_LANES");
+  expectCleanFailure(run, "PRIVMAP_LANES: must be avx512, portable or off, found 'sse9'", 1);
+}
+
 TEST(Cli, BadInputFailsCleanly) {
   test::TempDir dir;
   expectCleanFailure(privmap("inspect scene --scene " + (dir / "none.yaml").string()), "none.yaml");

@@ -14,6 +14,7 @@
 #include "privmap/foundation/input_error.hpp"
 #include "privmap/foundation/progress.hpp"
 #include "privmap/kernels/embree_device.hpp"
+#include "privmap/kernels/lane_environment.hpp"
 
 namespace {
 
@@ -56,6 +57,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
+    if (const std::string lanes = kernels::laneIsaEnvironmentProblem(); !lanes.empty())
+      throw InputError(lanes);
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
