@@ -2,6 +2,7 @@
 # scene loaded for work (LoadedScene) with the roadmap files that belong to it.
 privmap_add_library(scenes
   src/scene_loader.cpp
+  src/scene_cameras.cpp
   src/mesh_loader.cpp
   src/crowd.cpp
   src/world_builder.cpp

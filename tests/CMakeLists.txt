@@ -100,6 +100,8 @@ privmap_test_suite(batch_tests
   batch/shipped_roadmap_test.cpp
   batch/edge_labels_test.cpp
   batch/label_file_test.cpp
+  batch/camera_labels_test.cpp
+  batch/targeted_sweep_test.cpp
   batch/sweep_test.cpp
   batch/ompl_privacy_baseline_test.cpp
   batch/privacy_objective_test.cpp

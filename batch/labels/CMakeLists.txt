@@ -5,6 +5,8 @@ privmap_add_library(labels
   src/privacy_cost.cpp
   src/edge_labeller.cpp
   src/label_file.cpp
+  src/label_rig.cpp
+  src/label_focus.cpp
   src/label_settings.cpp
   src/label_stage.cpp
   src/privacy_objective.cpp

@@ -3,6 +3,7 @@
 privmap_add_library(sweep
   src/sweep_queries.cpp
   src/sweep.cpp
+  src/sweep_focus.cpp
   src/sweep_outputs.cpp
   src/sweep_stage.cpp
   src/run_table.cpp

@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "privmap/foundation/input_error.hpp"
+#include "privmap/foundation/utf8_text.hpp"
 #include "privmap/foundation/yaml_input.hpp"
 
 namespace privmap::roadmap {
@@ -263,6 +264,21 @@ std::int32_t requireVariable(const yaml::YamlNode& node, const std::string& name
   return var;
 }
 
+}  // namespace
+
+CameraMount readCameraMount(const yaml::YamlNode& camera, const RobotModel& m) {
+  CameraMount mount;
+  mount.link = requireLink(camera["link"], m);
+  const Eigen::Vector3d axis = camera["axis"].asVector3();
+  if (axis.norm() < 1e-9) camera["axis"].fail("the viewing axis must not be zero");
+  mount.axis = axis.normalized();
+  mount.camera_in_link =
+      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), mount.axis).toRotationMatrix();
+  return mount;
+}
+
+namespace {
+
 /// One `groups:` entry: its joints (each once, at least one) with their limits, and its camera.
 PlanningGroup readGroup(const std::string& name, const yaml::YamlNode& node, const RobotModel& m) {
   node.allowOnly({"joints", "camera"});
@@ -281,16 +297,23 @@ PlanningGroup readGroup(const std::string& name, const yaml::YamlNode& node, con
     g.lower[i] = m.variables()[g.variables[i]].lower;
     g.upper[i] = m.variables()[g.variables[i]].upper;
   }
-  const yaml::YamlNode camera = node["camera"];
-  camera.allowOnly({"link", "axis"});
-  g.camera.link = requireLink(camera["link"], m);
-  const Eigen::Vector3d axis = camera["axis"].asVector3();
-  if (axis.norm() < 1e-9) camera["axis"].fail("the viewing axis must not be zero");
-  g.camera.axis = axis.normalized();
-  g.camera.camera_in_link =
-      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), g.camera.axis)
-          .toRotationMatrix();
+  node["camera"].allowOnly({"link", "axis"});
+  g.camera = readCameraMount(node["camera"], m);
   return g;
+}
+
+/// `cameras:`: name -> {link, axis}, each name a plain word and not "camera" (the word for a
+/// group's own camera).
+std::vector<NamedCamera> readCameras(const yaml::YamlNode& node, const RobotModel& m) {
+  std::vector<NamedCamera> cameras;
+  for (const auto& [name, entry] : node.entries()) {
+    if (const std::string problem = nameProblem(name); !problem.empty())
+      entry.fail("the camera name " + problem);
+    if (name == "camera") entry.fail("'camera' names a group's own camera; choose another name");
+    entry.allowOnly({"link", "axis"});
+    cameras.push_back({name, readCameraMount(entry, m)});
+  }
+  return cameras;
 }
 
 std::map<std::string, PlanningGroup> readGroups(const yaml::YamlNode& node, const RobotModel& m) {
@@ -363,14 +386,15 @@ RobotModel RobotModel::fromUrdf(const std::filesystem::path& urdf_path,
 RobotModel RobotModel::load(const std::filesystem::path& description,
                             bool with_allowed_collisions) {
   const yaml::YamlNode root = yaml::YamlNode::loadFile(description);
-  root.allowOnly({"name", "urdf", "planar_base", "groups", "named_states", "floor_contact",
-                  "allowed_collisions"});
+  root.allowOnly({"name", "urdf", "planar_base", "groups", "cameras", "named_states",
+                  "floor_contact", "allowed_collisions"});
   RobotModel m = fromUrdf(root["urdf"].asPath(), root.get("planar_base", std::string()));
   m.description_path_ = description;
   if (root.has("name")) m.name_ = root["name"].asString();
 
   // Sections in file order, so that a broken description reports the same first error.
   if (const auto groups = root.optional("groups")) m.groups_ = readGroups(*groups, m);
+  if (const auto cameras = root.optional("cameras")) m.cameras_ = readCameras(*cameras, m);
   if (const auto states = root.optional("named_states"))
     m.named_states_ = readNamedStates(*states, m);
   if (const auto floor = root.optional("floor_contact"))

@@ -16,6 +16,12 @@ groups:
   base_head:
     joints: [base_x, base_y, base_yaw, head_pan_joint, head_tilt_joint]
     camera: {link: head_camera_rgb_optical_frame, axis: [0, 0, 1]}
+# The two cameras a Fetch carries, for labelling with several at once (docs/cameras.md): the
+# wrist camera the arm aims, and the head camera, which rides along on the torso while the arm
+# moves. Each group's own camera above is one of them.
+cameras:
+  wrist: {link: gripper_link, axis: [1, 0, 0]}
+  head: {link: head_camera_rgb_optical_frame, axis: [0, 0, 1]}
 named_states:
   # Fetch's stowed arm, used while the base drives.
   tucked:

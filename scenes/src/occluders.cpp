@@ -21,19 +21,30 @@ kernels::RegionSpheres regionSpheres(const Scene& scene) {
   return spheres;
 }
 
-kernels::VisibilityKernel visibilityKernel(const Scene& scene,
-                                           std::shared_ptr<const kernels::EmbreeDevice> device,
-                                           const kernels::VisibilitySettings& settings) {
+std::vector<kernels::VisibilityKernel> visibilityKernels(
+    const Scene& scene, std::shared_ptr<const kernels::EmbreeDevice> device,
+    const kernels::VisibilitySettings& settings, std::span<const SceneCamera> cameras) {
   if (settings.rays == 0) throw InputError("visibility: --rays must be at least 1");
   const bool needs_occluders =
       settings.model == kernels::VisibilityModel::Rays && settings.occlusion;
+  const auto occluders = needs_occluders ? buildOccluders(scene, std::move(device)) : nullptr;
+  std::vector<kernels::VisibilityKernel> kernels;
+  kernels.reserve(cameras.size());
   try {
-    return kernels::VisibilityKernel(
-        regionSpheres(scene), scene.camera.halfAngle(), scene.camera.range, settings,
-        needs_occluders ? buildOccluders(scene, std::move(device)) : nullptr);
+    for (const SceneCamera& c : cameras)
+      kernels.emplace_back(regionSpheres(scene), c.spec.halfAngle(), c.spec.range, settings,
+                           occluders);
   } catch (const std::invalid_argument& e) {
     throw InputError(scene.file.string() + ": " + e.what());
   }
+  return kernels;
+}
+
+kernels::VisibilityKernel visibilityKernel(const Scene& scene,
+                                           std::shared_ptr<const kernels::EmbreeDevice> device,
+                                           const kernels::VisibilitySettings& settings) {
+  const SceneCamera own{std::string(kGroupCamera), {}, scene.camera};
+  return std::move(visibilityKernels(scene, std::move(device), settings, {&own, 1}).front());
 }
 
 }  // namespace privmap::scenes

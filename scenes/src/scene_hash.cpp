@@ -79,7 +79,8 @@ ContentHash validityHash(const Scene& scene, const std::string& group_name) {
   return h.digest();
 }
 
-ContentHash visibilityHash(const Scene& scene, const kernels::VisibilitySettings& settings) {
+ContentHash visibilityHash(const Scene& scene, const kernels::VisibilitySettings& settings,
+                           std::span<const SceneCamera> cameras) {
   FileHashes files(scene);
   Hasher h;
   h.string("privmap scene visibility v1");
@@ -93,6 +94,18 @@ ContentHash visibilityHash(const Scene& scene, const kernels::VisibilitySettings
   for (const PrivacyRegion& r : scene.regions)
     h.f64(r.center.x()).f64(r.center.y()).f64(r.center.z()).f64(r.radius);
   if (occlusion) hashGeometry(h, scene, files);
+  // The group's own camera alone hashes as before several cameras, so its labels stay valid.
+  const bool own_alone =
+      cameras.empty() || (cameras.size() == 1 && cameras[0].name == kGroupCamera);
+  if (!own_alone) {
+    h.string("cameras");
+    h.u64(cameras.size());
+    for (const SceneCamera& c : cameras) {
+      h.string(c.name).u64(static_cast<std::uint64_t>(c.mount.link));
+      h.f64(c.mount.axis.x()).f64(c.mount.axis.y()).f64(c.mount.axis.z());
+      h.f64(c.spec.fov_deg).f64(c.spec.range);
+    }
+  }
   return h.digest();
 }
 

@@ -236,14 +236,53 @@ void requireWorkspaceForBase(const YamlNode& root, const Scene& scene) {
   }
 }
 
-/// `camera:` overrides the defaults already in `camera` field by field.
-void readCamera(const YamlNode& node, CameraSpec& camera) {
-  node.allowOnly({"fov_deg", "range"});
+/// `fov_deg` and `range` override the defaults already in `camera` field by field.
+void readConeFields(const YamlNode& node, CameraSpec& camera) {
   if (const auto fov = node.optional("fov_deg")) {
     camera.fov_deg = fov->asDoubleIn(positiveUpTo(180, "degrees"));
     if (camera.fov_deg >= 180.0) fov->fail("must be below 180 degrees");
   }
   if (const auto range = node.optional("range")) camera.range = range->asDoubleIn(kExtent);
+}
+
+/// `camera:`, the group's camera's cone.
+void readCamera(const YamlNode& node, CameraSpec& camera) {
+  node.allowOnly({"fov_deg", "range"});
+  readConeFields(node, camera);
+}
+
+/// The robot's named cameras with the scene's cone, then `cameras:`, a list of {name, link,
+/// axis, fov_deg, range}: a robot camera's name re-aims or re-cones it (every field optional),
+/// a new name needs link and axis.
+void readSceneCameras(const YamlNode* node, const roadmap::RobotModel& robot, Scene& scene) {
+  for (const roadmap::NamedCamera& c : robot.cameras())
+    scene.cameras.push_back({c.name, c.mount, scene.camera});
+  if (!node) return;
+  std::vector<std::string> listed;
+  for (const YamlNode& item : node->items()) {
+    item.allowOnly({"name", "link", "axis", "fov_deg", "range"});
+    const std::string name = item["name"].asString();
+    if (const std::string problem = nameProblem(name); !problem.empty())
+      item["name"].fail("the camera name " + problem);
+    if (name == kGroupCamera)
+      item["name"].fail("'camera' names the group's own camera; choose another name");
+    if (std::find(listed.begin(), listed.end(), name) != listed.end())
+      item["name"].fail("camera '" + name + "' is listed twice");
+    listed.push_back(name);
+    auto it = std::find_if(scene.cameras.begin(), scene.cameras.end(),
+                           [&](const SceneCamera& c) { return c.name == name; });
+    if (it == scene.cameras.end()) {
+      if (!item.has("link") || !item.has("axis"))
+        item.fail("camera '" + name + "' is not one of the robot's: it needs link and axis");
+      it = scene.cameras.insert(scene.cameras.end(), {name, {}, scene.camera});
+    }
+    if (item.has("link") || item.has("axis")) {
+      if (!item.has("link") || !item.has("axis"))
+        item.fail("camera '" + name + "': give link and axis together");
+      it->mount = roadmap::readCameraMount(item, robot);
+    }
+    readConeFields(item, it->spec);
+  }
 }
 
 /// A human's name is a body's and its privacy region's.
@@ -366,8 +405,8 @@ roadmap::PlanningGroup Scene::group(const std::string& name) const {
 Scene loadScene(const std::filesystem::path& file) {
   const YamlNode root = YamlNode::loadFile(file);
   root.allowOnly({"name", "description", "robot", "groups", "base_pose", "state", "joints",
-                  "workspace", "floor", "camera", "obstacles", "humans", "privacy_regions",
-                  "crowd"});
+                  "workspace", "floor", "camera", "cameras", "obstacles", "humans",
+                  "privacy_regions", "crowd"});
   Scene scene;
   scene.file = file;
 
@@ -383,6 +422,8 @@ Scene loadScene(const std::filesystem::path& file) {
   requireWorkspaceForBase(root, scene);
   if (const auto floor = root.optional("floor")) scene.floor = floor->asBool();
   if (const auto cam = root.optional("camera")) readCamera(*cam, scene.camera);
+  const auto cameras = root.optional("cameras");
+  readSceneCameras(cameras ? &*cameras : nullptr, robot, scene);
   SceneNames names;
   readObstaclesAndPeople(root, scene, names);
   addHumanRegions(scene);

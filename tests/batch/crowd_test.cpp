@@ -236,18 +236,16 @@ TEST(CrowdLabels, OcclusionNeverSeesWhatTheOcclusionFreeModelDoesNot) {
   for (std::size_t e = 0; e < g.edgeCount(); ++e) {
     std::vector<std::vector<std::uint32_t>> seen_off;
     const auto a = g.state(g.source(e)), b = g.state(g.target(e));
-    l_off.visitMidpoints(a, b, g.length(e), ws_off,
-                         [&](std::uint32_t, const roadmap::CameraPose&,
-                             const kernels::PoseVisibility& p) { seen_off.push_back(p.seen); });
-    l_on.visitMidpoints(
-        a, b, g.length(e), ws_on,
-        [&](std::uint32_t i, const roadmap::CameraPose&, const kernels::PoseVisibility& p) {
-          ++segments;
-          for (const std::uint32_t r : p.seen)
-            ASSERT_TRUE(std::binary_search(seen_off[i].begin(), seen_off[i].end(), r))
-                << "edge " << e << " segment " << i << " region " << r;
-          hidden += p.seen.size() < seen_off[i].size();
-        });
+    l_off.visitMidpoints(a, b, g.length(e), ws_off, [&](std::uint32_t, const SegmentSight& s) {
+      seen_off.emplace_back(s.seen.begin(), s.seen.end());
+    });
+    l_on.visitMidpoints(a, b, g.length(e), ws_on, [&](std::uint32_t i, const SegmentSight& p) {
+      ++segments;
+      for (const std::uint32_t r : p.seen)
+        ASSERT_TRUE(std::binary_search(seen_off[i].begin(), seen_off[i].end(), r))
+            << "edge " << e << " segment " << i << " region " << r;
+      hidden += p.seen.size() < seen_off[i].size();
+    });
   }
   EXPECT_GT(hidden, 0u) << "some segment should have someone hidden behind someone, of "
                         << segments;

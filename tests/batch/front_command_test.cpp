@@ -212,9 +212,9 @@ TEST(FrontCommand, AQueryWithNoPathIsReportedUnsolved) {
   const LabelFile l = loadLabels(t.labels);
   const EdgeMeasures edges(r.graph, l.labels, l.info.bundleRays());
   std::vector<SweepQuery> queries(2);
-  queries[0].start.connections.push_back({0, {}, {}, 1});
-  queries[0].goal.connections.push_back({1, {}, {}, 1});
-  queries[1].start.connections.push_back({0, {}, {}, 1});  // its goal has no connection
+  queries[0].start.connections.push_back({0, {}, {}, 1, {}, {}});
+  queries[0].goal.connections.push_back({1, {}, {}, 1, {}, {}});
+  queries[1].start.connections.push_back({0, {}, {}, 1, {}, {}});  // its goal has no connection
   queries[1].goal.in_view = true;
   const TradeOffResult result = computeTradeOffs(r.graph, edges, 2, queries, {true, 1});
   const Table fronts(frontsCsv(result, true));

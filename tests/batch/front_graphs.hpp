@@ -27,7 +27,7 @@ struct FrontGraph {
 inline batch::QueryConnection dyadicConnection(std::mt19937_64& rng, std::uint32_t vertex) {
   std::uniform_int_distribution<int> eighths(0, 8), quarters(0, 4);
   const double length = eighths(rng) / 8.0;
-  return {vertex, {length, length * quarters(rng) / 4.0, 0.0}, {}, 4};
+  return {vertex, {length, length * quarters(rng) / 4.0, 0.0}, {}, 4, {}, {}};
 }
 
 /// n vertices on a line, each pair joined with probability p; edges of 1/8 to 2 seeing

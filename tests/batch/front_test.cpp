@@ -145,8 +145,8 @@ TEST(Fronts, BlockedEdgesAreNeverTakenAndCutOffQueriesAreUnsolved) {
   for (int e = 0; e < 3; ++e) labels.append({4, 0, 0, 0, 0}, {});
   const EdgeMeasures m(graph, labels, 0);
   SweepQuery q;
-  q.start.connections.push_back({0, {0.0, 0.0, 0.0}, {}, 0});
-  q.goal.connections.push_back({2, {0.0, 0.0, 0.0}, {}, 0});
+  q.start.connections.push_back({0, {0.0, 0.0, 0.0}, {}, 0, {}, {}});
+  q.goal.connections.push_back({2, {0.0, 0.0, 0.0}, {}, 0, {}, {}});
   const std::vector<SweepQuery> queries{q};
   std::vector<std::uint8_t> blocked(3, 0);
   blocked[graph.neighborEdges(0)[1]] = 1;  // vertex 0's second neighbour is 2

@@ -10,6 +10,8 @@
 #include <limits>
 
 #include "../test_support.hpp"
+#include "privmap/foundation/binary_io.hpp"
+#include "privmap/labels/label_focus.hpp"
 #include "privmap/roadmap/motion_validation.hpp"
 
 namespace privmap::batch {
@@ -37,6 +39,10 @@ EdgeLabels threeEdges() {
   l.exposed_rays = {100, 0, 3000};
   l.region_offsets = {0, 1, 1, 3};
   l.region_seen = {{0, 2}, {0, 1}, {1, 3}};
+  // One camera: a (region, camera) pair is its region.
+  // Edge 2: one segment sees alice and desk, two desk alone.
+  l.sighting_offsets = {0, 3, 3, 10};
+  l.sighting_words = {2, 1, 0, 1, 2, 0, 1, 2, 1, 1};
   return l;
 }
 
@@ -148,6 +154,7 @@ TEST(LabelFileChecks, CountsMustFollowTheRoadmapTheyAreCheckedAgainst) {
   one.violating = {0};
   one.exposed_rays = {0};
   one.region_offsets = {0, 0};
+  one.sighting_offsets = {0, 0};
   const LabelFile good = parseLabels(serializeLabels(li, one), "t.labels");
   EXPECT_NO_THROW(requireLabelsForRoadmap(good, "t.labels", r, "r.roadmap"));
   one.segments = {4};
@@ -157,6 +164,119 @@ TEST(LabelFileChecks, CountsMustFollowTheRoadmapTheyAreCheckedAgainst) {
   const LabelFile three = parseLabels(serializeLabels(li, threeEdges()), "t.labels");
   expectInputError([&] { requireLabelsForRoadmap(three, "t.labels", r, "r.roadmap"); },
                    {"t.labels: edge count: 3 labels for the 1 edges of r.roadmap"});
+}
+
+/// threeEdges() seen by two cameras, wrist (0) and head (1): edge 0's two alice segments are
+/// one wrist's and one both cameras'; edge 2's are the head's alone.
+EdgeLabels threeEdgesTwoCameras() {
+  EdgeLabels l = threeEdges();
+  l.cameras = 2;
+  l.camera_exposed_rays = {60, 40, 0, 0, 0, 3000};  // edge-major: [e * 2 + camera]
+  // Pairs region * 2 + camera: alice by wrist 0, alice by head 1, desk by head 3.
+  l.sighting_offsets = {0, 7, 7, 14};
+  l.sighting_words = {1, 1, 0, 1, 2, 0, 1, 1, 2, 1, 3, 2, 1, 3};
+  return l;
+}
+
+LabelInfo twoCameraInfo() {
+  LabelInfo i = raysInfo();
+  i.cameras = {"wrist", "head"};
+  return i;
+}
+
+/// The bytes of format 1 for labels of one camera (what privmap wrote before several
+/// cameras): the 112-byte header, region names only, no camera or sighting sections.
+std::string formatOne(const LabelInfo& info, const EdgeLabels& labels) {
+  const std::string two = serializeLabels(info, labels);
+  std::uint64_t meta = 0, total = 0;
+  std::memcpy(&meta, two.data() + 64, 8);
+  BinaryWriter names;
+  for (const std::string& r : info.regions) names.putString(r);
+  names.pad8();
+  const std::size_t edges = labels.edgeCount();
+  const std::size_t arrays = edges * 16 + (edges + 1) * 8 + labels.region_seen.size() * 8;
+  std::string one = two.substr(0, 112) + names.bytes() + two.substr(128 + meta, arrays);
+  const std::uint32_t version = 1;
+  std::memcpy(one.data() + 8, &version, 4);
+  const std::uint64_t meta_one = names.bytes().size();
+  std::memcpy(one.data() + 64, &meta_one, 8);
+  total = one.size() + 16;
+  std::memcpy(one.data() + 104, &total, 8);
+  one.append(16, '\0');
+  test::reseal(one);
+  return one;
+}
+
+TEST(LabelFileCameras, SeveralCamerasRoundTripWithTheirNames) {
+  const LabelFile back =
+      parseLabels(serializeLabels(twoCameraInfo(), threeEdgesTwoCameras()), "t.labels");
+  EXPECT_EQ(back.labels, threeEdgesTwoCameras());
+  EXPECT_EQ(back.info.cameras, (std::vector<std::string>{"wrist", "head"}));
+}
+
+TEST(LabelFileCameras, SightingsThatDoNotAddUpAreRefused) {
+  EdgeLabels l = threeEdgesTwoCameras();
+  l.sighting_words[0] = 2;  // edge 0's runs now count three violating segments, not two
+  refuseWritten(twoCameraInfo(), l, {"t.labels: sighting words: edge 0: the runs do not add up"});
+  l = threeEdgesTwoCameras();
+  l.sighting_words[10] = 0;  // edge 2: pairs out of order
+  refuseWritten(twoCameraInfo(), l, {"t.labels: sighting words: edge 2"});
+  l = threeEdgesTwoCameras();
+  l.camera_exposed_rays[1] = 41;
+  refuseWritten(twoCameraInfo(), l,
+                {"t.labels: camera exposed rays: edge 0: the cameras' rays do not add up"});
+  LabelInfo twice = twoCameraInfo();
+  twice.cameras = {"head", "head"};
+  refuseWritten(twice, threeEdgesTwoCameras(), {"t.labels: camera names: 'head' appears twice"});
+}
+
+TEST(LabelFileCameras, FormatOneFilesAreReadButCannotBeFocused) {
+  const LabelFile old = parseLabels(formatOne(raysInfo(), threeEdges()), "old.labels");
+  EXPECT_EQ(old.labels.segments, threeEdges().segments);
+  EXPECT_EQ(old.labels.violating, threeEdges().violating);
+  EXPECT_EQ(old.labels.region_seen, threeEdges().region_seen);
+  EXPECT_FALSE(old.labels.sightings_known);
+  EXPECT_EQ(old.info.cameras, std::vector<std::string>{"camera"});
+  // The whole focus is the labels themselves; any other needs the sightings format 1 lacks.
+  EXPECT_EQ(focusLabelFile(old, "old.labels", {}).labels, old.labels);
+  expectInputError([&] { requireSightings(old, "old.labels", "targets"); },
+                   {"old.labels: sightings: label format 1 keeps no per-camera sightings, which "
+                    "targets needs; relabel with privmap label"});
+  LabelFocus alice;
+  alice.regions = {1, 0};
+  expectInputError([&] { focusLabelFile(old, "old.labels", alice); },
+                   {"old.labels: focus:", "relabel"});
+  std::string future = formatOne(raysInfo(), threeEdges());
+  const std::uint32_t three = 3;
+  std::memcpy(future.data() + 8, &three, 4);
+  test::reseal(future);
+  expectInputError([&] { parseLabels(future, "new.labels"); },
+                   {"new.labels: version: this privmap reads label formats 1 and 2, the file has "
+                    "format 3"});
+}
+
+TEST(LabelFileCameras, FocusOnOneCameraOrOnePersonCountsWhatItSaw) {
+  const EdgeLabels both = threeEdgesTwoCameras();
+  LabelFocus head;
+  head.cameras = {1};
+  const EdgeLabels h = focusLabels(both, 2, head);
+  EXPECT_EQ(h.cameras, 1u);
+  EXPECT_EQ(h.violating, (std::vector<std::uint32_t>{1, 0, 3}));
+  EXPECT_EQ(h.exposed_rays, (std::vector<std::uint64_t>{40, 0, 3000}));
+  EXPECT_EQ(h.region_seen, (std::vector<RegionSeen>{{0, 1}, {0, 1}, {1, 3}}));
+  EXPECT_EQ(h.sighting_words, (std::vector<std::uint32_t>{1, 1, 0, 1, 2, 0, 1, 2, 1, 1}));
+  LabelFocus desk;
+  desk.regions = {0, 1};
+  const EdgeLabels d = focusLabels(both, 2, desk);
+  EXPECT_EQ(d.violating, (std::vector<std::uint32_t>{0, 0, 3}));
+  EXPECT_EQ(d.exposed_rays, (std::vector<std::uint64_t>{0, 0, 0}));  // rays are not per region
+  EXPECT_EQ(d.region_seen, (std::vector<RegionSeen>{{1, 3}}));
+  // Focused labels are labels: they write and read back.
+  LabelInfo one = raysInfo();
+  EXPECT_EQ(parseLabels(serializeLabels(one, h), "h.labels").labels, h);
+  LabelFocus none;
+  none.cameras = {2};
+  EXPECT_THROW(focusLabels(both, 2, none), std::invalid_argument);
 }
 
 }  // namespace

@@ -46,7 +46,7 @@ TEST_P(ShippedSweep, SearchesFindDijkstrasCostsBitForBit) {
     privacyCosts(weights[w], edges.length, edges.violation, costs);
     for (std::size_t q = 0; q < run.queries.size(); ++q) {
       SCOPED_TRACE("w=" + std::to_string(weights[w]) + " query " + std::to_string(q));
-      queryLinks(run.queries[q], weights[w], start, goal);
+      queryLinks(run.queries[q], weights[w], edges, start, goal);
       const roadmap::PathResult expected = dijkstra.search(costs, start, goal);
       const PathRecord& found = run.result.at(q, w);
       ASSERT_EQ(found.solved, expected.found);

@@ -200,9 +200,9 @@ TEST(Sweep, AQueryThatCannotConnectIsReportedUnsolved) {
   const LabelFile l = loadLabels(t.labels);
   const EdgeMeasures edges(r.graph, l.labels, l.info.bundleRays());
   std::vector<SweepQuery> queries(2);
-  queries[0].start.connections.push_back({0, {}, {}, 1});
-  queries[0].goal.connections.push_back({1, {}, {}, 1});
-  queries[1].start.connections.push_back({0, {}, {}, 1});  // its goal has no connection
+  queries[0].start.connections.push_back({0, {}, {}, 1, {}, {}});
+  queries[0].goal.connections.push_back({1, {}, {}, 1, {}, {}});
+  queries[1].start.connections.push_back({0, {}, {}, 1, {}, {}});  // its goal has no connection
   queries[1].start.in_view = true;
   const std::vector<double> weights{1, 5};
   const SweepResult result = runSweep(r.graph, edges, 2, queries, weights, 2);
@@ -228,8 +228,8 @@ TEST(Sweep, BlockedEdgesAreNeverTaken) {
   std::vector<SweepQuery> queries;
   for (std::uint32_t q = 0; q < 20; ++q) {
     SweepQuery s;
-    s.start.connections.push_back({q, {}, {}, 1});
-    s.goal.connections.push_back({static_cast<std::uint32_t>(79 - q), {}, {}, 1});
+    s.start.connections.push_back({q, {}, {}, 1, {}, {}});
+    s.goal.connections.push_back({static_cast<std::uint32_t>(79 - q), {}, {}, 1, {}, {}});
     queries.push_back(std::move(s));
   }
   std::vector<std::uint8_t> blocked(r.graph.edgeCount(), 0);

@@ -48,14 +48,14 @@ TrajectoryLabels labelTrajectory(const EdgeLabeller& labeller, const Trajectory&
       return t0 + f * dt;
     };
     tally.segments = labeller.visitMidpoints(
-        wp[m], wp[m + 1], length, ws,
-        [&](std::uint32_t i, const roadmap::CameraPose&, const kernels::PoseVisibility& pose) {
-          if (pose.seen.empty()) return;
+        wp[m], wp[m + 1], length, ws, [&](std::uint32_t i, const SegmentSight& sight) {
+          if (sight.seen.empty()) return;
           ++tally.violating;
-          tally.exposed_rays += pose.rays_exposed;
+          for (const kernels::PoseVisibility& pose : sight.visibility)
+            tally.exposed_rays += pose.rays_exposed;
           const double f0 = static_cast<double>(i) / n, f1 = static_cast<double>(i + 1) / n;
           const double piece = length / n;
-          for (const std::uint32_t r : pose.seen)
+          for (const std::uint32_t r : sight.seen)
             addSeen(out.regions[r], static_cast<double>(m) + f0, static_cast<double>(m) + f1, piece,
                     time_at(f0), time_at(f1));
           if (timed) *out.violating_time += dt / n;
@@ -68,7 +68,7 @@ TrajectoryLabels labelTrajectory(const EdgeLabeller& labeller, const Trajectory&
     out.exposure += mm.exposure;
     out.segments += tally.segments;
   }
-  if (const auto* occluders = labeller.kernel().occluders()) occluders->device().throwIfError();
+  labeller.throwIfEmbreeError();
   return out;
 }
 

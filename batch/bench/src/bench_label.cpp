@@ -71,18 +71,15 @@ SampledSegments sampleSegments(const roadmap::RoadmapGraph& g, const scenes::Loa
   SampledSegments out;
   for (const std::size_t e : sample) {
     const auto a = g.state(g.source(e)), b = g.state(g.target(e));
-    labeller.visitMidpoints(
-        a, b, g.length(e), ws,
-        [&](std::uint32_t, const roadmap::CameraPose& c, const kernels::PoseVisibility& p) {
-          out.verdict.push_back(!p.seen.empty());
-          out.apex.push_back(c.position);
-          out.frame.push_back(c.frame);
-        });
-    reference.visitMidpoints(
-        a, b, g.length(e), reference_ws,
-        [&](std::uint32_t, const roadmap::CameraPose&, const kernels::PoseVisibility& p) {
-          out.reference_verdict.push_back(!p.seen.empty());
-        });
+    labeller.visitMidpoints(a, b, g.length(e), ws, [&](std::uint32_t, const SegmentSight& s) {
+      out.verdict.push_back(!s.seen.empty());
+      out.apex.push_back(s.cameras[0].position);
+      out.frame.push_back(s.cameras[0].frame);
+    });
+    reference.visitMidpoints(a, b, g.length(e), reference_ws,
+                             [&](std::uint32_t, const SegmentSight& s) {
+                               out.reference_verdict.push_back(!s.seen.empty());
+                             });
   }
   return out;
 }

@@ -33,12 +33,12 @@ struct Answers {
 
 template <class Search>
 Answers answerAll(Search& search, std::span<const SweepQuery> queries, double weight,
-                  std::span<const double> costs) {
+                  const EdgeMeasures& edges, std::span<const double> costs) {
   Answers out;
   std::vector<roadmap::SearchLink> start, goal;
   const auto t = Clock::now();
   for (const SweepQuery& query : queries) {
-    queryLinks(query, weight, start, goal);
+    queryLinks(query, weight, edges, start, goal);
     if constexpr (std::is_same_v<Search, roadmap::BidirectionalSearch>) {
       const roadmap::StraightLineBound bound{query.start.q, query.goal.q, 1.0 / std::abs(weight)};
       out.paths.push_back(search.search(costs, start, goal, &bound));
@@ -80,8 +80,8 @@ json benchCase(const BenchCase& c, std::size_t vertices, std::size_t query_count
   bool identical = true;
   for (const double w : paperWeights()) {
     privacyCosts(w, edges.length, edges.violation, costs);
-    const Answers d = answerAll(dijkstra, queries, w, costs);
-    const Answers b = answerAll(bidirectional, queries, w, costs);
+    const Answers d = answerAll(dijkstra, queries, w, edges, costs);
+    const Answers b = answerAll(bidirectional, queries, w, edges, costs);
     std::size_t differ = 0;
     for (std::size_t q = 0; q < queries.size(); ++q) {
       const roadmap::PathResult &x = d.paths[q], &y = b.paths[q];

@@ -30,6 +30,7 @@ LabelSummary labelCommand(const LabelCommandOptions& options, std::ostream& out)
   settings.allow_large = options.allow_large;
   settings.visibility = options.visibility;
   settings.resolution = options.resolution;
+  settings.cameras = options.cameras;
   settings.threads = options.threads;
   const LabelResult result = computeLabels(scene, r, settings, progressBars(options.quiet),
                                            options.scene.string(), options.roadmap.string());
@@ -55,6 +56,10 @@ void addLabelCommand(CLI::App& app) {
       ->required();
   addVisibilityOptions(*cmd, args->visibility,
                        "Longest segment (default: the roadmap's motion-check resolution)");
+  cmd->add_option("--cameras", args->options.cameras,
+                  "Cameras to look through, by name: the scene's or the robot's (default: the "
+                  "group's own, 'camera')")
+      ->delimiter(',');
   addThreadsOption(*cmd, args->options.threads);
   addAllowLargeFlag(*cmd, args->options.allow_large);
   cmd->add_flag("--quiet", args->options.quiet, "No progress bar");

@@ -79,6 +79,15 @@ void addSweepCommand(CLI::App& app, const std::string& command_line) {
   cmd->add_flag("--query-vertices", args->options.query_vertices,
                 "Start and goal among roadmap vertices (no connection edges)");
   cmd->add_flag("--save-paths", args->options.save_paths, "Also write paths.jsonl");
+  cmd->add_option("--cameras", args->options.focus.cameras,
+                  "Which of the labels' cameras the weights see (default: all)")
+      ->delimiter(',');
+  cmd->add_option("--targets", args->options.focus.targets,
+                  "People (regions) the weights seek or avoid; the others as --others-weight")
+      ->delimiter(',');
+  cmd->add_option("--others-weight", args->options.focus.others_weight,
+                  "Weight of seeing the people who are not targets (1: ignored)")
+      ->capture_default_str();
   addThreadsOption(*cmd, args->options.threads);
   addAllowLargeFlag(*cmd, args->options.allow_large);
   cmd->add_option("-o,--output", args->options.output, "Output folder")->required();

@@ -38,13 +38,16 @@ std::vector<std::uint8_t> edgesNearNewPeople(const EdgeEnvelopes& envelopes,
 EdgeLabels spliceLabels(const EdgeLabels& fresh, const EdgeLabels& previous,
                         std::span<const std::uint8_t> take_fresh,
                         std::span<const std::uint32_t> region_map) {
+  if (fresh.cameras != 1 || previous.cameras != 1)
+    throw std::logic_error("nested crowd: crowds are labelled through the group's camera alone");
   EdgeLabels out;
   std::vector<RegionSeen> renumbered;
+  std::vector<std::uint32_t> words;
   for (std::size_t e = 0; e < fresh.edgeCount(); ++e) {
     const EdgeLabels& from = take_fresh[e] ? fresh : previous;
     const MotionTally tally{from.segments[e], from.violating[e], from.exposed_rays[e]};
     if (take_fresh[e]) {
-      out.append(tally, fresh.regionsSeen(e));
+      out.append(tally, fresh.regionsSeen(e), fresh.sightings(e));
       continue;
     }
     renumbered.clear();
@@ -52,7 +55,12 @@ EdgeLabels spliceLabels(const EdgeLabels& fresh, const EdgeLabels& previous,
       renumbered.push_back({region_map[r.region], r.segments});
     assert(std::is_sorted(renumbered.begin(), renumbered.end(),
                           [](const auto& a, const auto& b) { return a.region < b.region; }));
-    out.append(tally, renumbered);
+    // One camera: a pair is its region. The map keeps the order of regions, so each run's
+    // pairs stay ascending and the runs' order holds.
+    words.assign(previous.sightings(e).begin(), previous.sightings(e).end());
+    for (std::size_t i = 0; i + 1 < words.size(); i += 2 + words[i + 1])
+      for (std::size_t p = i + 2; p < i + 2 + words[i + 1]; ++p) words[p] = region_map[words[p]];
+    out.append(tally, renumbered, words);
   }
   return out;
 }

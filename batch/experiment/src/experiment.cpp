@@ -11,6 +11,7 @@
 
 #include "privmap/foundation/input_error.hpp"
 #include "privmap/foundation/text_format.hpp"
+#include "privmap/foundation/utf8_text.hpp"
 #include "privmap/foundation/yaml_input.hpp"
 #include "privmap/labels/label_settings.hpp"
 #include "privmap/labels/privacy_cost.hpp"
@@ -147,8 +148,44 @@ stats::BootstrapSettings readIntervals(const YamlNode& node) {
   return settings;
 }
 
+/// A list of distinct plain names (cameras or people; whether the scene has them is checked
+/// when the run loads it).
+std::vector<std::string> readNames(const YamlNode& node, const char* what) {
+  std::vector<std::string> names;
+  for (const YamlNode& item : node.items()) {
+    const std::string name = item.asString();
+    if (const std::string problem = nameProblem(name); !problem.empty())
+      item.fail(std::string("the ") + what + " name " + problem);
+    if (std::find(names.begin(), names.end(), name) != names.end())
+      item.fail(std::string(what) + " '" + name + "' is listed twice");
+    names.push_back(name);
+  }
+  if (names.empty()) node.fail(std::string("list at least one ") + what);
+  if (std::string_view(what) == "camera" && names.size() > kMaxLabelCameras)
+    node.fail("at most " + std::to_string(kMaxLabelCameras) + " cameras");
+  return names;
+}
+
+/// `focus: {cameras, targets, others_weight}`.
+SweepFocus readFocus(const YamlNode& node) {
+  node.allowOnly({"cameras", "targets", "others_weight"});
+  SweepFocus focus;
+  if (const auto cameras = node.optional("cameras")) focus.cameras = readNames(*cameras, "camera");
+  if (const auto targets = node.optional("targets")) focus.targets = readNames(*targets, "person");
+  if (const auto others = node.optional("others_weight")) {
+    focus.others_weight = others->asDouble();
+    if (!isValidPrivacyWeight(focus.others_weight))
+      others->fail("privacy weight " + numberText(focus.others_weight) +
+                   " is not allowed: |w| must be at least 1 and at most 1e6");
+    if (focus.targets.empty())
+      others->fail("weighs the people who are not targets; name the targets too");
+  }
+  return focus;
+}
+
 void readLabels(const YamlNode& node, StudyLabels& labels, bool allow_large) {
-  node.allowOnly({"model", "occlusion", "rays", "resolution"});
+  node.allowOnly({"model", "occlusion", "rays", "resolution", "cameras"});
+  if (const auto cameras = node.optional("cameras")) labels.cameras = readNames(*cameras, "camera");
   if (const auto model = node.optional("model")) {
     const std::string m = model->asString();
     const auto parsed = parseVisibilityModel(m);
@@ -297,7 +334,7 @@ void checkCrowdFronts(const YamlNode& node, Study& study) {
 
 Study readStudy(const YamlNode& node, const Study& defaults, std::size_t line, bool allow_large) {
   node.allowOnly({"name", "title", "scene", "group", "weights", "queries", "seed", "roadmap",
-                  "labels", "replicates", "crowd", "fronts", "planners"});
+                  "labels", "replicates", "crowd", "fronts", "planners", "focus", "sensors"});
   Study study = defaults;
   study.line = line;
   study.name = readName(node["name"]);
@@ -315,6 +352,12 @@ Study readStudy(const YamlNode& node, const Study& defaults, std::size_t line, b
   checkGroup(group, study, scene_root);
 
   readSettings(node, study, allow_large);
+  if (const auto focus = node.optional("focus")) study.focus = readFocus(*focus);
+  if (const auto sensors = node.optional("sensors")) {
+    study.sensors = readSwitch(*sensors);
+    if (study.sensors && study.labels.cameras.size() < 2)
+      sensors->fail("compares cameras: give the study two or more in labels.cameras");
+  }
   if (const auto planners = node.optional("planners"))
     study.planners = readStudyPlanners(*planners, study);
   if (const auto crowd = node.optional("crowd")) {
@@ -325,6 +368,11 @@ Study readStudy(const YamlNode& node, const Study& defaults, std::size_t line, b
                   " has a crowd of its own; a crowd study's scene is the environment its crowds "
                   "join, so give it none");
     study.crowd = readStudyCrowd(*crowd);
+    for (const char* field : {"focus", "sensors"})
+      if (const auto given = node.optional(field))
+        given->fail("a crowd study sees through its group's camera alone; leave it out");
+    if (node.has("labels") && node["labels"].has("cameras"))
+      node["labels"]["cameras"].fail("a crowd study sees through its group's camera alone");
     checkCrowdLabels(node, study);
     checkCrowdFronts(node, study);
     checkCrowdReplicates(node, study);
@@ -406,6 +454,19 @@ std::string describeStudy(const Study& study) {
     replicates = " x " + std::to_string(r) + (r == 1 ? " roadmap" : " roadmaps") + " x " +
                  std::to_string(s) + (s == 1 ? " query seed" : " query seeds");
   }
+  const auto joined = [](const std::vector<std::string>& names) {
+    std::string out;
+    for (const std::string& n : names) out += (out.empty() ? "" : "+") + n;
+    return out;
+  };
+  if (!study.labels.cameras.empty()) labels += ", cameras " + joined(study.labels.cameras);
+  const SweepFocus& f = study.focus;
+  if (!f.cameras.empty()) labels += ", weights see " + joined(f.cameras);
+  if (!f.targets.empty())
+    labels +=
+        ", targets " + joined(f.targets) +
+        (std::abs(f.others_weight) != 1.0 ? " (others w = " + numberText(f.others_weight) + ")"
+                                          : "");
   return study.name + ": " + study.scene.filename().string() + " " + study.group + ", " + crowd +
          labels + ", " + std::to_string(w) + (w == 1 ? " weight" : " weights") + " x " +
          std::to_string(q) + (q == 1 ? " query" : " queries") + replicates;

@@ -74,9 +74,11 @@ void runJob(LabelJob& job, StageContext& log) {
     try {
       LabelFile l = loadLabels(job.file);
       requireLabelsForRoadmap(l, job.file.string(), *r.roadmap, r.file.string());
-      requireLabelsForScene(l, job.file.string(),
-                            scenes::visibilityHash(scene.scene, job.visibility),
-                            scene.scene.file.string());
+      requireLabelsForScene(
+          l, job.file.string(),
+          scenes::visibilityHash(scene.scene, job.visibility,
+                                 scene.scene.labelCameras(r.group, job.cameras, "cameras")),
+          scene.scene.file.string());
       keep(std::move(l));
       job.cached = true;
       log.line("[labels] " + what + ": cached");
@@ -88,6 +90,7 @@ void runJob(LabelJob& job, StageContext& log) {
   LabelSettings settings;
   settings.visibility = job.visibility;
   settings.resolution = job.resolution;
+  settings.cameras = job.cameras;
   settings.threads = r.settings.threads;
   settings.allow_large = job.allow_large;
   const LabelResult result = computeLabels(scene, *r.roadmap, settings, log.progress,

@@ -68,7 +68,8 @@ struct LabelJob {
   const RoadmapJob* roadmap = nullptr;
   kernels::VisibilitySettings visibility;
   std::optional<double> resolution;
-  bool allow_large = false;  ///< the experiment's allow_large (checked when planned)
+  std::vector<std::string> cameras;  ///< by name; empty: the group's own camera
+  bool allow_large = false;          ///< the experiment's allow_large (checked when planned)
   ContentHash key;
   std::filesystem::path file;
   std::shared_ptr<const LabelFile> labels;  ///< the file's contents, kept for the sweep

@@ -47,8 +47,8 @@ std::vector<StudyIds> studyIds(const RunState& st) {
     study.string(s.name).string(id.roadmap);
     if (!s.crowd) {
       Hasher h;
-      h.string("privmap stage labels v1").hash(r.key);
-      h.hash(scenes::visibilityHash(scene.loaded.scene, s.labels.visibility));
+      h.string("privmap stage labels v2").hash(r.key);
+      h.hash(studyVisibilityHash(scene.loaded.scene, s));
       h.f64(s.labels.resolution.value_or(r.settings.resolution));
       id.labels = "labels-" + scene.stem + "_" + r.group + "_" +
                   visibilityModelName(s.labels.visibility.model) + "_" + key16(h.digest());

@@ -50,7 +50,15 @@ SweepSettings studySweepSettings(const RunState& st, const Study& s) {
   settings.threads = st.options.threads;
   settings.allow_large = st.experiment.allow_large;
   settings.intervals = st.experiment.intervals;
+  settings.focus = s.focus;
   return settings;
+}
+
+ContentHash studyVisibilityHash(const scenes::Scene& scene, const Study& s) {
+  const std::string field =
+      s.scene.filename().string() + ": study '" + s.name + "': labels.cameras";
+  return scenes::visibilityHash(scene, s.labels.visibility,
+                                scene.labelCameras(s.group, s.labels.cameras, field));
 }
 
 void loadScenes(RunState& st) {
@@ -115,8 +123,8 @@ void runRoadmapStage(RunState& st) {
 LabelJob* planLabels(RunState& st, const Study& s, const RoadmapJob& r) {
   const double resolution = s.labels.resolution.value_or(r.settings.resolution);
   Hasher h;
-  h.string("privmap run labels v1").hash(r.checksum);
-  h.hash(scenes::visibilityHash(r.scene->loaded.scene, s.labels.visibility)).f64(resolution);
+  h.string("privmap run labels v2").hash(r.checksum);  // v2: label format 2
+  h.hash(studyVisibilityHash(r.scene->loaded.scene, s)).f64(resolution);
   const ContentHash key = h.digest();
   auto [it, fresh] = st.labels.try_emplace(key.hex());
   if (fresh) {
@@ -124,6 +132,7 @@ LabelJob* planLabels(RunState& st, const Study& s, const RoadmapJob& r) {
     job.roadmap = &r;
     job.visibility = s.labels.visibility;
     job.resolution = s.labels.resolution;
+    job.cameras = s.labels.cameras;
     job.allow_large = st.experiment.allow_large;
     job.key = key;
     job.file = st.root / "cache/labels" /

@@ -66,6 +66,9 @@ inline std::string titleOf(const Study& s) { return s.title.empty() ? s.name : s
 
 /// A weight study's sweep settings (its fronts and planner studies draw the same queries).
 SweepSettings studySweepSettings(const RunState& st, const Study& s);
+/// scenes::visibilityHash of the study's labels: its visibility settings and cameras (an
+/// unknown camera is an InputError naming the study's labels.cameras).
+ContentHash studyVisibilityHash(const scenes::Scene& scene, const Study& s);
 
 /// Every scene the experiment names, loaded once, with the hash of its file.
 void loadScenes(RunState& st);

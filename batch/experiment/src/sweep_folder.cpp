@@ -12,22 +12,27 @@ namespace {
 using nlohmann::json;
 
 json manifestJson(const SweepRun& run, const SweepOptions& o, const StageFolderInputs& in) {
-  return stageManifest("privmap-sweep", 1, o, in,
-                       {{"weights", o.weights},
-                        {"queries", o.queries},
-                        {"seed", o.seed},
-                        {"query_vertices", o.query_vertices},
-                        {"save_paths", o.save_paths},
-                        {"threads", o.threads},
-                        {"intervals",
-                         {{"method", stats::bootstrapMethod(1)},
-                          {"confidence", o.intervals.confidence},
-                          {"resamples", o.intervals.resamples},
-                          {"seed", o.intervals.seed}}}},
-                       {{"solved", run.solved},
-                        {"unattached_queries", run.unattached},
-                        {"query_seconds", run.query_seconds},
-                        {"search_seconds", run.result.seconds}});
+  json manifest = stageManifest("privmap-sweep", 1, o, in,
+                                {{"weights", o.weights},
+                                 {"queries", o.queries},
+                                 {"seed", o.seed},
+                                 {"query_vertices", o.query_vertices},
+                                 {"save_paths", o.save_paths},
+                                 {"threads", o.threads},
+                                 {"intervals",
+                                  {{"method", stats::bootstrapMethod(1)},
+                                   {"confidence", o.intervals.confidence},
+                                   {"resamples", o.intervals.resamples},
+                                   {"seed", o.intervals.seed}}}},
+                                {{"solved", run.solved},
+                                 {"unattached_queries", run.unattached},
+                                 {"query_seconds", run.query_seconds},
+                                 {"search_seconds", run.result.seconds}});
+  if (!o.focus.whole())
+    manifest["focus"] = {{"cameras", o.focus.cameras},
+                         {"targets", o.focus.targets},
+                         {"others_weight", o.focus.others_weight}};
+  return manifest;
 }
 
 }  // namespace
@@ -39,6 +44,13 @@ ContentHash sweepInputsHash(const ContentHash& scene_file, const ContentHash& ro
   h.hash(scene_file).hash(roadmap_checksum).hash(labels_checksum);
   h.f64s(o.weights).u64(o.queries).u64(o.seed).u64(o.query_vertices).u64(o.save_paths);
   h.u64(o.intervals.resamples).f64(o.intervals.confidence).u64(o.intervals.seed);
+  if (!o.focus.whole()) {  // unfocused sweeps keep their keys
+    h.string("focus").u64(o.focus.cameras.size());
+    for (const std::string& c : o.focus.cameras) h.string(c);
+    h.u64(o.focus.targets.size());
+    for (const std::string& t : o.focus.targets) h.string(t);
+    h.f64(o.focus.others_weight);
+  }
   return h.digest();
 }
 

@@ -39,7 +39,15 @@ FrontRun runFrontStage(const scenes::LoadedScene& scene, const roadmap::Roadmap&
   static_cast<StageQueries&>(run) =
       drawStageQueries(scene, roadmap, labels, settings, progress, names);
 
-  const EdgeMeasures edges(roadmap.graph, labels.labels, labels.info.bundleRays());
+  // The front of what the weights see: the focus's cameras and targets (V: the targets').
+  if (std::abs(settings.focus.others_weight) != 1.0)
+    throw InputError(
+        "focus.others_weight: a trade-off front weighs one seen length against "
+        "the unseen; a third weight for the others has no front");
+  FocusedSweep focused =
+      focusSweep(roadmap.graph, labels, names.labels, run.queries, settings.focus, "focus");
+  run.queries = std::move(focused.queries);
+  const EdgeMeasures& edges = *focused.edges;
   const std::size_t regions = labels.info.regions.size();
   run.result = computeTradeOffs(roadmap.graph, edges, regions, run.queries,
                                 {settings.full, settings.threads}, labels.labels.blocked, progress);

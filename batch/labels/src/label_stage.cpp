@@ -4,6 +4,7 @@
 
 #include "privmap/foundation/input_error.hpp"
 #include "privmap/foundation/text_format.hpp"
+#include "privmap/labels/label_rig.hpp"
 #include "privmap/scenes/occluders.hpp"
 #include "privmap/scenes/scene_hash.hpp"
 
@@ -29,19 +30,19 @@ LabelResult computeLabels(const scenes::LoadedScene& scene, const roadmap::Roadm
   require(checkSegmentCount(roadmap.graph, resolution, settings.allow_large), "resolution", lift);
 
   const roadmap::ConfigurationChecker checker = scene.checker(group);
-  const kernels::VisibilityKernel kernel =
-      scenes::visibilityKernel(scene.scene, scene.device, settings.visibility);
-  const EdgeLabeller labeller(checker, kernel, resolution);
+  const LabelRig rig(scene, checker, settings.visibility, settings.cameras, resolution);
 
   LabelResult result;
   progress.start("label " + group, roadmap.graph.edgeCount());
-  result.labels = labelRoadmap(roadmap.graph, labeller, settings.threads, progress, &result.stats);
+  result.labels =
+      labelRoadmap(roadmap.graph, rig.labeller(), settings.threads, progress, &result.stats);
   progress.finish();
 
   result.info.roadmap_checksum = roadmap.checksum;
-  result.info.visibility_hash = scenes::visibilityHash(scene.scene, settings.visibility);
+  result.info.visibility_hash = rig.visibilityHash();
   result.info.visibility = settings.visibility;
   result.info.resolution = resolution;
+  result.info.cameras = rig.cameraNames();
   for (const auto& region : scene.scene.regions) result.info.regions.push_back(region.name);
   return result;
 }

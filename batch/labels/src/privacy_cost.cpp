@@ -68,6 +68,15 @@ void privacyCosts(double w, std::span<const double> lengths, std::span<const dou
   }
 }
 
+void targetedCosts(double w, double others_weight, std::span<const double> lengths,
+                   std::span<const double> targets, std::span<const double> others,
+                   std::span<double> out) noexcept {
+  if (std::abs(others_weight) == 1.0) return privacyCosts(w, lengths, targets, out);
+  assert(others.size() == lengths.size());
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out[i] = targetedCost(w, others_weight, lengths[i], targets[i], others[i]);
+}
+
 std::vector<double> parsePrivacyWeights(std::string_view list, const std::string& field) {
   NumberListRules rules{"weight", "weights", listHint(), {}};
   rules.check = [&](double w, const std::string& quoted) {

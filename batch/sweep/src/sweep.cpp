@@ -27,6 +27,18 @@ EdgeMeasures::EdgeMeasures(const roadmap::RoadmapGraph& graph, const EdgeLabels&
   }
 }
 
+double EdgeMeasures::cost(double w, std::size_t e) const noexcept {
+  return targetedCost(w, others_weight, length[e], violation[e], others.empty() ? 0.0 : others[e]);
+}
+
+void EdgeMeasures::costs(double w, std::span<double> out) const noexcept {
+  targetedCosts(w, others_weight, length, violation, others, out);
+}
+
+double EdgeMeasures::cost(double w, const MotionMeasures& c) const noexcept {
+  return targetedCost(w, others_weight, c.length, c.violation, c.others);
+}
+
 double SweepResult::lengthRatio(std::size_t query, std::size_t weight) const noexcept {
   const PathRecord& r = at(query, weight);
   const PathRecord& a = agnostic[query];
@@ -42,6 +54,7 @@ using Clock = std::chrono::steady_clock;
 void addConnection(PathRecord& r, const QueryConnection& c) {
   r.length += c.measures.length;
   r.violation += c.measures.violation;
+  r.others += c.measures.others;
   r.exposure += c.measures.exposure;
   for (const RegionSeen& s : c.regions_seen)
     r.seen[s.region] += seenLength(c.measures.length, c.segments, s);
@@ -52,11 +65,12 @@ PathRecord answer(roadmap::BidirectionalSearch& search, const roadmap::RoadmapGr
                   const EdgeMeasures& edges, std::size_t regions, const SweepQuery& query,
                   double weight, std::span<const double> costs,
                   std::vector<roadmap::SearchLink>& start, std::vector<roadmap::SearchLink>& goal) {
-  queryLinks(query, weight, start, goal);
+  queryLinks(query, weight, edges, start, goal);
 
   // Steered by the straight-line bound: every weight's cost is at least L/|w|
   // (privacy_cost.hpp). Ends given as bare links, without configurations, go unsteered.
-  const roadmap::StraightLineBound bound{query.start.q, query.goal.q, 1.0 / std::abs(weight)};
+  const roadmap::StraightLineBound bound{query.start.q, query.goal.q,
+                                         costPerLengthBound(weight, edges.others_weight)};
   const bool steered =
       query.start.q.size() == graph.dimension() && query.goal.q.size() == graph.dimension();
   const auto t0 = Clock::now();
@@ -78,12 +92,12 @@ PathRecord answer(roadmap::BidirectionalSearch& search, const roadmap::RoadmapGr
 
 }  // namespace
 
-void queryLinks(const SweepQuery& query, double weight, std::vector<roadmap::SearchLink>& start,
-                std::vector<roadmap::SearchLink>& goal) {
-  const auto links = [weight](const QueryEnd& end, std::vector<roadmap::SearchLink>& out) {
+void queryLinks(const SweepQuery& query, double weight, const EdgeMeasures& edges,
+                std::vector<roadmap::SearchLink>& start, std::vector<roadmap::SearchLink>& goal) {
+  const auto links = [&](const QueryEnd& end, std::vector<roadmap::SearchLink>& out) {
     out.clear();
     for (const QueryConnection& c : end.connections)
-      out.push_back({c.vertex, privacyCost(weight, c.measures.length, c.measures.violation)});
+      out.push_back({c.vertex, edges.cost(weight, c.measures)});
   };
   links(query.start, start);
   links(query.goal, goal);
@@ -91,12 +105,13 @@ void queryLinks(const SweepQuery& query, double weight, std::vector<roadmap::Sea
 
 void measureRecord(PathRecord& r, const roadmap::RoadmapGraph& graph, const EdgeMeasures& edges,
                    std::size_t regions, const SweepQuery& query) {
-  r.length = r.violation = r.exposure = 0.0;
+  r.length = r.violation = r.others = r.exposure = 0.0;
   r.seen.assign(regions, 0.0);
   addConnection(r, query.start.connections[r.start_link]);
   for (const std::uint32_t e : r.edges) {
     r.length += edges.length[e];
     r.violation += edges.violation[e];
+    if (!edges.others.empty()) r.others += edges.others[e];
     r.exposure += edges.exposure[e];
     const std::uint32_t segments = edges.labels->segments[e];
     for (const RegionSeen& s : edges.labels->regionsSeen(e))
@@ -107,13 +122,9 @@ void measureRecord(PathRecord& r, const roadmap::RoadmapGraph& graph, const Edge
 
 double weightedPathCost(double weight, const PathRecord& path, const EdgeMeasures& edges,
                         const SweepQuery& query) {
-  const auto link = [&](const QueryConnection& c) {
-    return batch::privacyCost(weight, c.measures.length, c.measures.violation);
-  };
-  double cost = link(query.start.connections[path.start_link]);
-  for (const std::uint32_t e : path.edges)
-    cost += batch::privacyCost(weight, edges.length[e], edges.violation[e]);
-  return cost + link(query.goal.connections[path.goal_link]);
+  double cost = edges.cost(weight, query.start.connections[path.start_link].measures);
+  for (const std::uint32_t e : path.edges) cost += edges.cost(weight, e);
+  return cost + edges.cost(weight, query.goal.connections[path.goal_link].measures);
 }
 
 PathMeasure measurePath(const PathRecord& path, const EdgeMeasures& edges,
@@ -153,7 +164,7 @@ SweepResult runSweep(const roadmap::RoadmapGraph& graph, const EdgeMeasures& edg
 
   std::vector<std::vector<double>> costs(passes.size(), std::vector<double>(graph.edgeCount()));
   for (std::size_t w = 0; w < passes.size(); ++w) {
-    batch::privacyCosts(passes[w], edges.length, edges.violation, costs[w]);
+    edges.costs(passes[w], costs[w]);
     // The search never takes an edge of infinite cost.
     for (std::size_t e = 0; e < blocked.size(); ++e)
       if (blocked[e]) costs[w][e] = std::numeric_limits<double>::infinity();

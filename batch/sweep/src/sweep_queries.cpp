@@ -23,15 +23,17 @@ constexpr std::uint64_t kQueryVertexStream = 0x5eed7;
 /// The end's in-view flag and (with `connections`) its connections' labels, by `labeller`.
 void labelEnd(QueryEnd& end, const roadmap::RoadmapGraph& graph, const EdgeLabeller& labeller,
               EdgeLabeller::Workspace& ws, bool connections) {
-  end.in_view = labeller.seesAt(end.q, ws);
+  end.in_view = labeller.sightsAt(end.q, ws, end.view_pairs);
   if (!connections) return;
   for (QueryConnection& c : end.connections) {
     // The roadmap metric exactly as the labeller and the roadmap compute it.
     const auto target = graph.state(c.vertex);
     const double length = roadmap::euclideanDistance(end.q, target);
     c.regions_seen.clear();
-    const MotionTally t = labeller.label(end.q, target, length, ws, c.regions_seen);
+    c.sightings.clear();
+    const MotionTally t = labeller.label(end.q, target, length, ws, c.regions_seen, &c.sightings);
     c.segments = t.segments;
+    c.tally = t;
     c.measures = measures(length, t.segments, t.violating, t.exposed_rays, labeller.bundleRays());
   }
 }
@@ -54,7 +56,7 @@ std::vector<SweepQuery> vertexQueries(const roadmap::RoadmapGraph& graph,
     for (auto [end, v] : {std::pair{&query.start, s}, std::pair{&query.goal, g}}) {
       const auto state = graph.state(v);
       end->q.assign(state.begin(), state.end());
-      end->connections.push_back({v, {}, {}, 0});
+      end->connections.push_back({v, {}, {}, 0, {}, {}});
       labelEnd(*end, graph, labeller, ws, /*connections=*/false);
     }
   }
@@ -84,12 +86,12 @@ std::vector<QueryEnd> connectEnds(const roadmap::RoadmapGraph& graph, const Edge
       for (const roadmap::QueryLink& link :
            roadmap::connectToRoadmap(graph, nn, checker, motion, end.q, resolution)) {
         if (!options.blocked_vertices.empty() && options.blocked_vertices[link.vertex]) continue;
-        end.connections.push_back({link.vertex, {}, {}, 0});
+        end.connections.push_back({link.vertex, {}, {}, 0, {}, {}});
       }
       labelEnd(end, graph, labeller, ws, /*connections=*/true);
     });
   });
-  if (const auto* occluders = labeller.kernel().occluders()) occluders->device().throwIfError();
+  labeller.throwIfEmbreeError();
   return ends;
 }
 
@@ -156,7 +158,48 @@ std::vector<SweepQuery> relabelQueries(const std::vector<SweepQuery>& queries,
       labelEnd(end, graph, labeller, ws, /*connections=*/!options.vertices);
     });
   });
-  if (const auto* occluders = labeller.kernel().occluders()) occluders->device().throwIfError();
+  labeller.throwIfEmbreeError();
+  return out;
+}
+
+}  // namespace privmap::batch
+
+namespace privmap::batch {
+
+std::vector<SweepQuery> focusQueries(const std::vector<SweepQuery>& queries, std::uint32_t cameras,
+                                     std::size_t region_count, const LabelFocus& focus,
+                                     std::uint64_t bundle_rays) {
+  std::vector<SweepQuery> out = queries;
+  if (focus.whole()) return out;
+  // An end's view as one motion of one segment seeing its pairs.
+  FocusScratch scratch;
+  std::vector<RegionSeen> regions;
+  std::vector<std::uint32_t> words;
+  for (SweepQuery& query : out)
+    for (QueryEnd* end : {&query.start, &query.goal}) {
+      const std::vector<std::uint32_t> view = end->view_pairs;
+      std::vector<std::uint32_t> run{1, static_cast<std::uint32_t>(view.size())};
+      run.insert(run.end(), view.begin(), view.end());
+      regions.clear();
+      end->view_pairs.clear();
+      const MotionTally one{1, view.empty() ? 0u : 1u, 0};
+      const MotionTally seen =
+          focusMotion({one, {}, view.empty() ? std::span<const std::uint32_t>() : std::span(run)},
+                      cameras, region_count, focus, regions, words, scratch);
+      if (seen.violating) end->view_pairs.assign(words.begin() + 2, words.end());
+      words.clear();
+      end->in_view = seen.violating > 0;
+      for (QueryConnection& c : end->connections) {
+        if (c.segments == 0) continue;  // a vertex end's zero-length connection
+        const std::vector<std::uint32_t> all = std::move(c.sightings);
+        c.regions_seen.clear();
+        c.sightings.clear();
+        c.tally = focusMotion({c.tally, {}, all}, cameras, region_count, focus, c.regions_seen,
+                              c.sightings, scratch);
+        c.measures = measures(c.measures.length, c.tally.segments, c.tally.violating,
+                              c.tally.exposed_rays, bundle_rays);
+      }
+    }
   return out;
 }
 

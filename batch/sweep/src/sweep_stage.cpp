@@ -5,6 +5,7 @@
 #include "privmap/foundation/input_error.hpp"
 #include "privmap/foundation/stopwatch.hpp"
 #include "privmap/foundation/text_format.hpp"
+#include "privmap/labels/label_rig.hpp"
 #include "privmap/scenes/occluders.hpp"
 #include "privmap/scenes/scene_hash.hpp"
 
@@ -32,8 +33,11 @@ void requireSweepInputsMatch(const scenes::LoadedScene& scene, const roadmap::Ro
                                  scenes::validityHash(scene.scene, roadmap.info.group), names.scene,
                                  roadmap.info.group);
   requireLabelsForRoadmap(labels, names.labels, roadmap, names.roadmap);
+  const auto cameras = scene.scene.labelCameras(roadmap.info.group, labels.info.cameras,
+                                                names.labels + ": camera names");
   requireLabelsForScene(labels, names.labels,
-                        scenes::visibilityHash(scene.scene, labels.info.visibility), names.scene);
+                        scenes::visibilityHash(scene.scene, labels.info.visibility, cameras),
+                        names.scene);
 }
 
 StageQueries drawStageQueries(const scenes::LoadedScene& scene, const roadmap::Roadmap& roadmap,
@@ -42,9 +46,9 @@ StageQueries drawStageQueries(const scenes::LoadedScene& scene, const roadmap::R
   requireSweepInputsMatch(scene, roadmap, labels, names);
   const auto start = Clock::now();
   const roadmap::ConfigurationChecker checker = scene.checker(roadmap.info.group);
-  const kernels::VisibilityKernel kernel =
-      scenes::visibilityKernel(scene.scene, scene.device, labels.info.visibility);
-  const EdgeLabeller labeller(checker, kernel, labels.info.resolution);
+  const LabelRig rig(scene, checker, labels.info.visibility, labels.info.cameras,
+                     labels.info.resolution, names.labels + ": camera names");
+  const EdgeLabeller& labeller = rig.labeller();
   QueryOptions options;
   options.count = settings.queries;
   options.seed = settings.seed;
@@ -70,9 +74,12 @@ SweepRun runSweepStage(const scenes::LoadedScene& scene, const roadmap::Roadmap&
   static_cast<StageQueries&>(run) =
       drawStageQueries(scene, roadmap, labels, settings, progress, names);
 
-  const EdgeMeasures edges(roadmap.graph, labels.labels, labels.info.bundleRays());
+  // What the weights see: the labels' cameras and people the settings choose.
+  FocusedSweep focused =
+      focusSweep(roadmap.graph, labels, names.labels, run.queries, settings.focus, "focus");
+  run.queries = std::move(focused.queries);
   // Labels of a crowd instance carry the edges its people block.
-  run.result = runSweep(roadmap.graph, edges, labels.info.regions.size(), run.queries,
+  run.result = runSweep(roadmap.graph, *focused.edges, labels.info.regions.size(), run.queries,
                         settings.weights, settings.threads, labels.labels.blocked);
   for (const auto& record : run.result.records) run.solved += record.solved;
   return run;

@@ -36,9 +36,8 @@ PathTrack trackPath(const batch::EdgeLabeller& labeller, const ViewPath& path) {
     if (length == 0.0) continue;
     const double start = t.length;
     const std::uint32_t n = labeller.visitMidpoints(
-        a, b, length, ws,
-        [&](std::uint32_t, const roadmap::CameraPose&, const kernels::PoseVisibility& seen) {
-          t.seen.emplace_back(seen.seen.begin(), seen.seen.end());
+        a, b, length, ws, [&](std::uint32_t, const batch::SegmentSight& sight) {
+          t.seen.emplace_back(sight.seen.begin(), sight.seen.end());
         });
     const double step = length / n;
     for (std::uint32_t s = 1; s <= n; ++s) {

@@ -14,6 +14,10 @@
 #include "privmap/kernels/kinematic_tree.hpp"
 #include "privmap/kernels/robot_spheres.hpp"
 
+namespace privmap::yaml {
+class YamlNode;
+}
+
 namespace privmap::roadmap {
 
 /// One configuration variable: a non-fixed URDF joint, or a virtual planar-base joint.
@@ -31,6 +35,12 @@ struct CameraMount {
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
   /// Link frame <- camera frame, whose +z is `axis` (the frame ray bundles are laid out in).
   Eigen::Matrix3d camera_in_link = Eigen::Matrix3d::Identity();
+};
+
+/// A camera the robot description names (`cameras:`), for labelling with several cameras.
+struct NamedCamera {
+  std::string name;
+  CameraMount mount;
 };
 
 /// A planning group: the variables a planner moves, in order, and the camera it carries.
@@ -83,6 +93,8 @@ class RobotModel {
   std::int32_t variableIndex(const std::string& name) const noexcept;
 
   const std::map<std::string, PlanningGroup>& groups() const noexcept { return groups_; }
+  /// The named cameras, in file order.
+  const std::vector<NamedCamera>& cameras() const noexcept { return cameras_; }
   /// Throws InputError listing the known groups when absent.
   const PlanningGroup& group(const std::string& name) const;
 
@@ -112,6 +124,7 @@ class RobotModel {
   std::vector<bool> link_is_virtual_;
   std::vector<Variable> variables_;
   std::map<std::string, PlanningGroup> groups_;
+  std::vector<NamedCamera> cameras_;
   std::map<std::string, Eigen::VectorXd> named_states_;
   std::vector<AllowedCollision> allowed_;
   std::vector<std::vector<bool>> allowed_matrix_;
@@ -125,6 +138,10 @@ struct CameraPose {
   Eigen::Vector3d axis;            ///< unit viewing direction in the world
   Eigen::Matrix3d frame;           ///< world <- camera frame; frame.col(2) == axis
 };
+
+/// The `link` and `axis` fields of a camera mount in a robot description or scene (InputError
+/// at the field for an unknown link or a zero axis; other fields are the caller's to check).
+CameraMount readCameraMount(const yaml::YamlNode& node, const RobotModel& robot);
 
 CameraPose cameraPose(const CameraMount& mount, const Eigen::Isometry3d* link_poses) noexcept;
 /// The same from the pose of the camera's link alone.

@@ -3,6 +3,8 @@
 // visibility kernel put together from them.
 
 #include <memory>
+#include <span>
+#include <vector>
 
 #include "privmap/kernels/embree_device.hpp"
 #include "privmap/kernels/occluder_scene.hpp"
@@ -24,5 +26,11 @@ kernels::RegionSpheres regionSpheres(const Scene& scene);
 kernels::VisibilityKernel visibilityKernel(const Scene& scene,
                                            std::shared_ptr<const kernels::EmbreeDevice> device,
                                            const kernels::VisibilitySettings& settings);
+
+/// One kernel per camera (its cone), all over the scene's regions and sharing one occluder
+/// scene (built once, when the settings need it).
+std::vector<kernels::VisibilityKernel> visibilityKernels(
+    const Scene& scene, std::shared_ptr<const kernels::EmbreeDevice> device,
+    const kernels::VisibilitySettings& settings, std::span<const SceneCamera> cameras);
 
 }  // namespace privmap::scenes

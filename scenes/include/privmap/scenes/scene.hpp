@@ -7,7 +7,9 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "privmap/roadmap/robot_model.hpp"
@@ -53,6 +55,17 @@ struct CameraSpec {
   double halfAngle() const noexcept;  ///< radians
 };
 
+/// A camera a labelling may look through (docs/cameras.md): the robot description's named
+/// cameras and the scene's own `cameras:`, each with its cone.
+struct SceneCamera {
+  std::string name;
+  roadmap::CameraMount mount;
+  CameraSpec spec;
+};
+
+/// The word for a group's own camera in camera lists.
+inline constexpr std::string_view kGroupCamera = "camera";
+
 /// Axis-aligned bounds of the planar base, metres.
 struct Workspace {
   double x_min = 0, x_max = 0, y_min = 0, y_max = 0;
@@ -78,7 +91,8 @@ struct Scene {
   Eigen::VectorXd fixed_configuration;  ///< full configuration: values outside the group
   std::optional<Workspace> workspace;   ///< bounds of a planar base
   bool floor = true;                    ///< the plane z = 0 is solid
-  CameraSpec camera;
+  CameraSpec camera;                    ///< the group's camera's cone, and every camera's default
+  std::vector<SceneCamera> cameras;     ///< the robot's named cameras, then the scene's own
   std::vector<Obstacle> obstacles;
   std::vector<Human> humans;           ///< listed humans, then generated crowd members
   std::vector<PrivacyRegion> regions;  ///< one per human (same order), then free-standing
@@ -87,6 +101,13 @@ struct Scene {
   /// The group with this scene's bounds (the workspace for base x/y). Throws InputError when
   /// the scene does not declare the group.
   roadmap::PlanningGroup group(const std::string& name) const;
+
+  /// The cameras a labelling of `group` looks through, by name ("camera": the group's own;
+  /// empty: the group's own alone). Throws InputError "<field>: unknown camera 'x' (the scene
+  /// has: camera, wrist, head)" for a name it lacks, and for a repeated name.
+  std::vector<SceneCamera> labelCameras(const std::string& group,
+                                        std::span<const std::string> names,
+                                        const std::string& field) const;
 };
 
 /// Loads and validates a scene file. Throws InputError ("file:line: field: problem").

@@ -27,6 +27,10 @@ ContentHash validityHash(const Scene& scene, const std::string& group);
 /// solid geometry as validityHash covers it (floor, obstacles, humans). Not covered: the ray
 /// tracing mode (every mode gives the same answers), names, the robot (the roadmap's own hash
 /// covers it).
-ContentHash visibilityHash(const Scene& scene, const kernels::VisibilitySettings& settings);
+///
+/// `cameras` (names, as Scene::labelCameras takes them; empty: the group's own camera): with
+/// any other list, each camera's name, link, axis, field of view and range are covered too.
+ContentHash visibilityHash(const Scene& scene, const kernels::VisibilitySettings& settings,
+                           std::span<const SceneCamera> cameras = {});
 
 }  // namespace privmap::scenes

@@ -7,6 +7,7 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "privmap/labels/label_stage.hpp"
 
@@ -16,6 +17,7 @@ struct LabelCommandOptions {
   std::filesystem::path scene, roadmap, output;
   kernels::VisibilitySettings visibility;
   std::optional<double> resolution;  ///< unset: the roadmap's motion-validation resolution
+  std::vector<std::string> cameras;  ///< by name; empty: the group's own camera
   std::size_t threads = 0;           ///< 0: all cores
   bool quiet = false;                ///< no progress bar
   bool allow_large = false;          ///< lift the default ray and segment limits

@@ -34,7 +34,17 @@
 //       queries: 50                    # optional
 //       seed: 2                        # optional
 //       roadmap: {vertices: 1000}      # optional: merges field by field over defaults.roadmap
-//       labels: {model: analytic}      # optional: merges field by field over defaults.labels
+//       labels: {model: analytic}      # optional: merges field by field over defaults.labels;
+//                                      # labels.cameras: [wrist, head] looks through several
+//                                      # cameras (the scene's, by name; docs/cameras.md)
+//       focus: {cameras: [wrist], targets: [left], others_weight: 2}
+//                                      # optional: what the weights see: some of the labels'
+//                                      # cameras (default all), some people as targets (default
+//                                      # everyone), how seeing the others costs (1: ignored;
+//                                      # needs targets). Not for crowd studies
+//       sensors: true                  # optional: the cameras-and-targets study on the
+//                                      # study's labels (two or more cameras; docs/cameras.md).
+//                                      # Not for crowd studies
 //       replicates: {roadmaps: 3}      # optional: merges field by field over
 //                                      # defaults.replicates (not for crowd studies, whose
 //                                      # crowd seeds are their replicates)
@@ -92,6 +102,7 @@
 #include "privmap/planners/planner_study_settings.hpp"
 #include "privmap/scenes/scene.hpp"
 #include "privmap/stats/bootstrap.hpp"
+#include "privmap/sweep/sweep_focus.hpp"
 
 namespace privmap::batch {
 
@@ -105,6 +116,7 @@ struct StudyRoadmap {
 struct StudyLabels {
   kernels::VisibilitySettings visibility;  ///< model, occlusion, rays (tracing: the default)
   std::optional<double> resolution;        ///< unset: the roadmap's motion-check resolution
+  std::vector<std::string> cameras;        ///< by name (docs/cameras.md); empty: the group's own
 };
 
 /// A study's replicates: roadmaps x queries sweeps, replicate (i, j) on the roadmap of seed
@@ -148,6 +160,8 @@ struct Study {
   /// held true: every crowd is labelled with occlusion on and off.
   std::optional<StudyCrowd> crowd;
   std::optional<StudyFronts> fronts;  ///< set when the study asks for trade-off fronts
+  SweepFocus focus;                   ///< what the weights see (whole: every camera, anyone)
+  bool sensors = false;               ///< the cameras-and-targets study (docs/cameras.md)
   /// Set when the study asks for a planner study (its `threads` unset: the run's).
   std::optional<PlannerStudySettings> planners;
   std::size_t line = 0;  ///< 1-based line of the study in the file, for messages

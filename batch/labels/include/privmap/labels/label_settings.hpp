@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "privmap/foundation/setting_check.hpp"
 #include "privmap/kernels/visibility.hpp"
@@ -19,8 +20,10 @@ namespace privmap::batch {
 struct LabelSettings {
   kernels::VisibilitySettings visibility;  ///< model, occlusion, rays
   std::optional<double> resolution;        ///< unset: the roadmap's motion-check resolution
-  std::size_t threads = 0;                 ///< 0: all cores
-  bool allow_large = false;                ///< lift the default work-size limits (below)
+  /// The cameras to look through, by name (empty: the group's own; docs/cameras.md).
+  std::vector<std::string> cameras;
+  std::size_t threads = 0;   ///< 0: all cores
+  bool allow_large = false;  ///< lift the default work-size limits (below)
 };
 
 /// Rays in a bundle: 1 to 16384 (16 times the default), at most 4194304 with allow_large (each

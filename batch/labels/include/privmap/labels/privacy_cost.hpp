@@ -8,6 +8,7 @@
 //   |w| = 1, agnostic:                     c = L                    (plain path length)
 // The costs depend only on cached labels (L, V), so a weight costs one pass over the edges.
 
+#include <algorithm>
 #include <cmath>
 #include <span>
 #include <string>
@@ -58,6 +59,38 @@ inline double privacyCost(double w, double length, double violation) noexcept {
   if (w < -1.0) return detail::violatingCost(-w, length, violation);
   return length;
 }
+
+/// The cost of a targeted double agent (docs/cameras.md): the target's seen length V (0 ≤ V ≤
+/// L) is costed by w as the paper costs seen length, and the rest of the edge, L − V, by the
+/// others' weight w_o on the part O of it that sees someone else (0 ≤ O ≤ L − V):
+///   c = a(w)·V + b(w)·privacyCost(w_o, L − V, O),
+/// where privacyCost(w, L, V) = a(w)·V + b(w)·(L − V) defines a and b (w and 1/w for w > 1,
+/// 1/|w| and |w| for w < −1). |w_o| = 1 ignores the others: it returns privacyCost(w, L, V)
+/// itself, bit for bit. w_o > 1 makes seeing the others dear. Precondition: both weights valid.
+inline double targetedCost(double w, double others_weight, double length, double target,
+                           double others) noexcept {
+  if (std::abs(others_weight) == 1.0) return privacyCost(w, length, target);
+  const double rest = privacyCost(others_weight, length - target, others);
+  if (w > 1.0) return w * target + rest / w;
+  if (w < -1.0) return target / -w + -w * rest;
+  return target + rest;
+}
+
+/// The least cost per unit length targetedCost can give (the search's straight-line bound):
+/// the smallest of its factors, on target, on the others alone and on nobody. 1/|w| with
+/// |w_o| = 1, as privacyCost.
+inline double costPerLengthBound(double w, double others_weight) noexcept {
+  const auto seen = [](double x) { return x > 1.0 ? x : x < -1.0 ? 1.0 / -x : 1.0; };
+  const auto unseen = [](double x) { return x > 1.0 ? 1.0 / x : x < -1.0 ? -x : 1.0; };
+  if (std::abs(others_weight) == 1.0) return 1.0 / std::abs(w);
+  return std::min({seen(w), unseen(w) * seen(others_weight), unseen(w) * unseen(others_weight)});
+}
+
+/// out[i] = targetedCost(w, others_weight, lengths[i], targets[i], others[i]) (`others` may
+/// be empty when |w_o| = 1).
+void targetedCosts(double w, double others_weight, std::span<const double> lengths,
+                   std::span<const double> targets, std::span<const double> others,
+                   std::span<double> out) noexcept;
 
 /// out[i] = privacyCost(w, lengths[i], violations[i]) for every edge, bit-identical to the
 /// scalar function. The branch on w is taken once, outside the loop, so each loop vectorises.

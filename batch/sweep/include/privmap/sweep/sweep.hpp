@@ -19,12 +19,24 @@
 namespace privmap::batch {
 
 /// The roadmap's labels as per-edge lengths, from the label file's counts.
+/// In a targeted sweep (sweep_focus.hpp) `violation` is the targets' seen length, `others`
+/// the length that sees someone else but no target, and costs are targetedCost with
+/// `others_weight`.
 struct EdgeMeasures {
   std::vector<double> length, violation, exposure;
+  std::vector<double> others;  ///< empty unless targeted with |others_weight| != 1
+  double others_weight = 1.0;
   const EdgeLabels* labels = nullptr;  ///< for the per-region seen lengths
 
   EdgeMeasures(const roadmap::RoadmapGraph& graph, const EdgeLabels& labels,
                std::uint64_t bundle_rays);
+
+  /// An edge's cost at weight w.
+  double cost(double w, std::size_t e) const noexcept;
+  /// Every edge's cost at weight w into `out`.
+  void costs(double w, std::span<double> out) const noexcept;
+  /// A query connection's cost at weight w, as an edge's.
+  double cost(double w, const MotionMeasures& connection) const noexcept;
 };
 
 /// One query answered at one weight.
@@ -32,7 +44,8 @@ struct PathRecord {
   bool solved = false;
   double cost = 0.0;                            ///< the minimised cost (the weight's objective)
   double length = 0.0;                          ///< ΣL
-  double violation = 0.0;                       ///< ΣV
+  double violation = 0.0;                       ///< ΣV (targeted: of the targets)
+  double others = 0.0;                          ///< targeted: Σ length seeing only others
   double exposure = 0.0;                        ///< Σ exposure integral (rays model)
   std::vector<double> seen;                     ///< seen length per region (all regions)
   std::vector<std::uint32_t> vertices;          ///< roadmap vertices along the path
@@ -71,10 +84,10 @@ void measureRecord(PathRecord& r, const roadmap::RoadmapGraph& graph, const Edge
 double weightedPathCost(double weight, const PathRecord& path, const EdgeMeasures& edges,
                         const SweepQuery& query);
 
-/// The search links of a query's two ends at a weight: one per connection, costed by
-/// privacyCost as the sweep costs them (`start` and `goal` are overwritten).
-void queryLinks(const SweepQuery& query, double weight, std::vector<roadmap::SearchLink>& start,
-                std::vector<roadmap::SearchLink>& goal);
+/// The search links of a query's two ends at a weight: one per connection, costed as the
+/// sweep costs edges (`start` and `goal` are overwritten).
+void queryLinks(const SweepQuery& query, double weight, const EdgeMeasures& edges,
+                std::vector<roadmap::SearchLink>& start, std::vector<roadmap::SearchLink>& goal);
 
 /// Answers every query at every weight (weights must be valid: |w| >= 1). regions: the number
 /// of privacy regions. threads = 0: all cores. `blocked` (empty: none) marks edges no path may

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "privmap/labels/edge_labeller.hpp"
+#include "privmap/labels/label_focus.hpp"
 #include "privmap/roadmap/roadmap_graph.hpp"
 
 namespace privmap::batch {
@@ -23,12 +24,15 @@ struct QueryConnection {
   MotionMeasures measures;               ///< length, violation, exposure
   std::vector<RegionSeen> regions_seen;  ///< segment counts per region seen
   std::uint32_t segments = 0;
+  MotionTally tally;                     ///< the counts behind `measures`
+  std::vector<std::uint32_t> sightings;  ///< its sighting words (edge_labels.hpp)
 };
 
 struct QueryEnd {
   std::vector<double> q;                     ///< the configuration
   std::vector<QueryConnection> connections;  ///< nearest first; empty: not attached
-  bool in_view = false;  ///< the camera at q itself sees a region: no path avoids violating
+  bool in_view = false;  ///< a camera at q itself sees a region: no path avoids violating
+  std::vector<std::uint32_t> view_pairs;  ///< the (region, camera) pairs seen at q, ascending
 };
 
 struct SweepQuery {
@@ -68,5 +72,12 @@ std::vector<SweepQuery> connectQueries(
 std::vector<SweepQuery> relabelQueries(const std::vector<SweepQuery>& queries,
                                        const roadmap::RoadmapGraph& graph,
                                        const EdgeLabeller& labeller, const QueryOptions& options);
+
+/// The queries seen through a focus (label_focus.hpp) of labels with `cameras` cameras and
+/// `region_count` regions: every connection's label and every end's in-view flag as the
+/// focused roadmap labels count them. `bundle_rays`: N of the exposure integral.
+std::vector<SweepQuery> focusQueries(const std::vector<SweepQuery>& queries, std::uint32_t cameras,
+                                     std::size_t region_count, const LabelFocus& focus,
+                                     std::uint64_t bundle_rays);
 
 }  // namespace privmap::batch

@@ -16,6 +16,7 @@
 #include "privmap/scenes/loaded_scene.hpp"
 #include "privmap/stats/bootstrap.hpp"
 #include "privmap/sweep/sweep.hpp"
+#include "privmap/sweep/sweep_focus.hpp"
 #include "privmap/sweep/sweep_queries.hpp"
 
 namespace privmap::batch {
@@ -32,6 +33,8 @@ struct SweepSettings {
   /// (query_count = 0: to the last): a shard of a sweep, whose records are those of the same
   /// queries in the whole sweep.
   std::size_t first_query = 0, query_count = 0;
+  /// The cameras and people the weights see (sweep_focus.hpp; whole: every camera, anyone).
+  SweepFocus focus;
 };
 
 /// Queries: 1 to 100000 by default (1000 times the paper's), at most 100 million with
