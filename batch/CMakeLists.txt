@@ -5,6 +5,7 @@ add_subdirectory(stats)       # privmap::stats: bootstrap intervals, paired test
 add_subdirectory(labels)      # privmap::labels: edge labels, the labeller, label files, costs
 add_subdirectory(sweep)       # privmap::sweep: queries, weight sweeps, their tables
 add_subdirectory(fronts)      # privmap::fronts: every weight at once, hulls, Pareto fronts
+add_subdirectory(sensors)     # privmap::sensors: several cameras and targeted double agents
 add_subdirectory(audit)       # privmap::audit: any trajectory's privacy and implied weights
 add_subdirectory(crowds)      # privmap::crowds: crowd instances and studies on one roadmap
 add_subdirectory(planners)    # privmap::planners: OMPL planners measured, via OMPL's Benchmark

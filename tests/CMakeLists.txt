@@ -119,6 +119,7 @@ privmap_test_suite(batch_tests
   batch/audit_test.cpp
   batch/experiment_planners_test.cpp
   batch/experiment_fronts_test.cpp
+  batch/experiment_sensors_test.cpp
 )
 target_link_libraries(batch_tests PRIVATE privmap_cli privmap_bench privmap::fronts TBB::tbb)
 target_compile_definitions(batch_tests PRIVATE PRIVMAP_EXE="$<TARGET_FILE:privmap>")

@@ -22,6 +22,8 @@ privmap_add_library(experiment
   src/run_replicates.cpp
   src/replicate_runs.cpp
   src/run_fronts.cpp
+  src/run_sensors.cpp
+  src/sensor_report.cpp
   src/run_planners.cpp
   src/run_pictures.cpp
   src/run_record.cpp
@@ -42,5 +44,5 @@ add_dependencies(privmap_experiment privmap_git_revision)
 set_property(SOURCE src/python_scripts.cpp APPEND PROPERTY COMPILE_DEFINITIONS
              PRIVMAP_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 target_link_libraries(privmap_experiment
-  PUBLIC privmap::crowds privmap::planners privmap::view privmap::fronts privmap::sweep privmap::labels
+  PUBLIC privmap::crowds privmap::planners privmap::view privmap::fronts privmap::sensors privmap::sweep privmap::labels
   PRIVATE TBB::tbb)

@@ -50,7 +50,8 @@ TEST(CameraLabels, OnlyTheHeadCameraSeesBobWhileTheArmMoves) {
   const auto scene = scenes::LoadedScene::load(test::testData() / "two_cameras_scene.yaml");
   const roadmap::ConfigurationChecker checker = scene.checker("arm");
   const roadmap::RoadmapGraph graph = roadmapOf(scene, "arm", 120);
-  for (const kernels::VisibilitySettings& visibility : {analytic(), kernels::VisibilitySettings{}}) {
+  for (const kernels::VisibilitySettings& visibility :
+       {analytic(), kernels::VisibilitySettings{}}) {
     const EdgeLabels tool = labelWith(scene, checker, graph, visibility, {"camera"});
     const EdgeLabels head = labelWith(scene, checker, graph, visibility, {"head"});
     const EdgeLabels both = labelWith(scene, checker, graph, visibility, {"camera", "head"});
@@ -110,14 +111,17 @@ TEST(CameraLabels, CamerasAreNamedAndMountedOnRealLinks) {
   expectInputError([&] { LabelRig(scene, checker, {}, std::vector<std::string>{"nose"}, 0.05); },
                    {"cameras: unknown camera 'nose'", "has: camera, wrist, head"});
   expectInputError(
-      [&] { LabelRig(scene, checker, {}, std::vector<std::string>{"head", "head"}, 0.05); },
+      [&] {
+        LabelRig(scene, checker, {}, std::vector<std::string>{"head", "head"}, 0.05);
+      },
       {"cameras: camera 'head' is named twice"});
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "privmap_cameras";
   std::filesystem::create_directories(dir);
   const auto sceneWith = [&](const std::string& cameras) {
     const auto file = dir / "scene.yaml";
     std::ofstream(file) << "name: s\nrobot: " << (test::testData() / "two_link.yaml").string()
-                        << "\ngroups: [arm]\ncameras:\n" << cameras;
+                        << "\ngroups: [arm]\ncameras:\n"
+                        << cameras;
     return file;
   };
   expectInputError(
@@ -128,10 +132,12 @@ TEST(CameraLabels, CamerasAreNamedAndMountedOnRealLinks) {
   expectInputError(
       [&] { scenes::loadScene(sceneWith("  - {name: camera, link: base, axis: [1, 0, 0]}\n")); },
       {"cameras[0].name: 'camera' names the group's own camera"});
-  expectInputError([&] {
-    scenes::loadScene(sceneWith("  - {name: eye, link: base, axis: [1, 0, 0], fov_deg: 190}\n"));
-  },
-                   {"cameras[0].fov_deg"});
+  expectInputError(
+      [&] {
+        scenes::loadScene(
+            sceneWith("  - {name: eye, link: base, axis: [1, 0, 0], fov_deg: 190}\n"));
+      },
+      {"cameras[0].fov_deg"});
 }
 
 }  // namespace

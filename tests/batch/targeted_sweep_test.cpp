@@ -105,8 +105,8 @@ TEST(TargetedSweep, FindsTheCheapestPathOfEveryPathUnderTheTargetedCost) {
   for (int trial = 0; trial < 6; ++trial) {
     const TwoPeopleGraph t = randomGraph(rng, 8, 0.45);
     // Dyadic lengths and weights: every cost is exact, so the costs compare bit for bit.
-    for (const auto& [w, others] : {std::pair{-4.0, 2.0}, std::pair{-4.0, 1.0},
-                                    std::pair{4.0, 1.0}, std::pair{-2.0, -8.0}}) {
+    for (const auto& [w, others] :
+         {std::pair{-4.0, 2.0}, std::pair{-4.0, 1.0}, std::pair{4.0, 1.0}, std::pair{-2.0, -8.0}}) {
       SweepFocus focus;
       focus.targets = {"alice"};
       focus.others_weight = others;
@@ -169,17 +169,32 @@ TEST(TargetedSweep, BadTargetsAndWeightsAreOneLineErrors) {
   const auto focused = [&](SweepFocus focus) {
     focusSweep(t.graph, t.labels, "t.labels", t.queries, focus, "focus");
   };
-  expectInputError([&] { focused({{}, {"carol"}, 1.0}); },
-                   {"focus.targets: unknown region 'carol' (the scene has: alice, bob)"});
-  expectInputError([&] { focused({{}, {"alice", "alice"}, 1.0}); },
-                   {"focus.targets: 'alice' is named twice"});
-  expectInputError([&] { focused({{}, {"alice"}, 0.5}); },
-                   {"focus.others_weight: privacy weight 0.5 is not allowed: |w| must be at "
-                    "least 1"});
-  expectInputError([&] { focused({{}, {}, 3.0}); },
-                   {"focus.others_weight: weighs the people who are not targets"});
-  expectInputError([&] { focused({{"head"}, {}, 1.0}); },
-                   {"focus.cameras: unknown camera 'head' (the labels have: camera)"});
+  expectInputError(
+      [&] {
+        focused({{}, {"carol"}, 1.0});
+      },
+      {"focus.targets: unknown region 'carol' (the scene has: alice, bob)"});
+  expectInputError(
+      [&] {
+        focused({{}, {"alice", "alice"}, 1.0});
+      },
+      {"focus.targets: 'alice' is named twice"});
+  expectInputError(
+      [&] {
+        focused({{}, {"alice"}, 0.5});
+      },
+      {"focus.others_weight: privacy weight 0.5 is not allowed: |w| must be at "
+       "least 1"});
+  expectInputError(
+      [&] {
+        focused({{}, {}, 3.0});
+      },
+      {"focus.others_weight: weighs the people who are not targets"});
+  expectInputError(
+      [&] {
+        focused({{"head"}, {}, 1.0});
+      },
+      {"focus.cameras: unknown camera 'head' (the labels have: camera)"});
 }
 
 }  // namespace

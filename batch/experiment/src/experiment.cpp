@@ -230,6 +230,45 @@ std::optional<YamlNode> sceneTopLevel(const std::filesystem::path& scene) {
   return std::nullopt;
 }
 
+/// The study's cameras and targets checked against its scene (parsed, not built), so that a
+/// name it lacks fails here, before any stage writes a file.
+void checkCamerasAndTargets(const YamlNode& node, const Study& study) {
+  const bool targets = !study.focus.targets.empty();
+  if (study.labels.cameras.empty() && study.focus.cameras.empty() && !targets) return;
+  const scenes::Scene scene = scenes::loadScene(study.scene);
+  const auto at = [&](const char* section, const char* key) {
+    const auto s = node.optional(section);
+    return s && s->has(key) ? (*s)[key] : node;
+  };
+  const auto known = [](const std::vector<std::string>& names) {
+    std::string out;
+    for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+    return out;
+  };
+  std::vector<std::string> cameras{std::string(scenes::kGroupCamera)};
+  for (const scenes::SceneCamera& c : scene.cameras) cameras.push_back(c.name);
+  for (const std::string& name : study.labels.cameras)
+    if (std::find(cameras.begin(), cameras.end(), name) == cameras.end())
+      at("labels", "cameras")
+          .fail("labels.cameras: unknown camera '" + name + "' (" +
+                study.scene.filename().string() + " has: " + known(cameras) + ")");
+  const std::vector<std::string> labelled = study.labels.cameras.empty()
+                                                ? std::vector<std::string>{cameras.front()}
+                                                : study.labels.cameras;
+  for (const std::string& name : study.focus.cameras)
+    if (std::find(labelled.begin(), labelled.end(), name) == labelled.end())
+      at("focus", "cameras")
+          .fail("focus.cameras: '" + name + "' is not among the labels' " + "cameras (" +
+                known(labelled) + ")");
+  std::vector<std::string> people;
+  for (const scenes::PrivacyRegion& r : scene.regions) people.push_back(r.name);
+  for (const std::string& name : study.focus.targets)
+    if (std::find(people.begin(), people.end(), name) == people.end())
+      at("focus", "targets")
+          .fail("focus.targets: unknown person '" + name + "' (" + study.scene.filename().string() +
+                " has: " + known(people) + ")");
+}
+
 /// Fails when the scene's `groups` list lacks the study's group.
 void checkGroup(const YamlNode& node, const Study& study, const std::optional<YamlNode>& scene) {
   std::vector<std::string> groups;
@@ -357,6 +396,8 @@ Study readStudy(const YamlNode& node, const Study& defaults, std::size_t line, b
     study.sensors = readSwitch(*sensors);
     if (study.sensors && study.labels.cameras.size() < 2)
       sensors->fail("compares cameras: give the study two or more in labels.cameras");
+    if (study.sensors && !study.focus.whole())
+      sensors->fail("chooses its own cameras and targets: leave the study's focus out");
   }
   if (const auto planners = node.optional("planners"))
     study.planners = readStudyPlanners(*planners, study);
@@ -377,6 +418,7 @@ Study readStudy(const YamlNode& node, const Study& defaults, std::size_t line, b
     checkCrowdFronts(node, study);
     checkCrowdReplicates(node, study);
   }
+  checkCamerasAndTargets(node, study);
   return study;
 }
 

@@ -137,6 +137,7 @@ RunSummary runExperiment(const RunOptions& options, std::ostream& out, std::ostr
     if (!st.replicates.empty()) timed(st, "replicates", runReplicateStage);
     if (hasFrontStudies(st)) timed(st, "fronts", runTradeOffStage);
     if (hasPlannerStudies(st)) timed(st, "planners", runPlannerStage);
+    if (hasSensorStudies(st)) timed(st, "sensors", runSensorStudies);
     timed(st, "figures", runFigureStage);
     runPictureStage(st);  // not a timed stage: run.json is the same with or without pictures
   });

@@ -75,6 +75,7 @@ RunSummary writeRunRecord(const RunState& st, Clock::time_point start) {
   facts.overview_figure = figureOf(st, "overview");
   addFrontOutcomes(st, outcomes, facts);
   addPlannerOutcomes(st, outcomes);
+  addSensorOutcomes(st, outcomes);
   facts.comparisons = compareRunStudies(st);
   writeFileAtomically(st.root / "comparisons.json", facts.comparisons.dump(2) + "\n");
   writeFileAtomically(st.root / "report.md", runReport(facts, outcomes) + picturesReport(st));
@@ -95,6 +96,8 @@ RunSummary writeRunRecord(const RunState& st, Clock::time_point start) {
       studies.back()["fronts"] = fronts;
     if (const json planners = plannerStageJson(st, *job.study); !planners.is_null())
       studies.back()["planners"] = planners;
+    if (const json sensors = sensorStageJson(st, *job.study); !sensors.is_null())
+      studies.back()["sensors"] = sensors;
     if (const json replicates = replicateStageJson(st, *job.study); !replicates.is_null())
       studies.back()["replicates"] = replicates;
   }
@@ -114,6 +117,7 @@ RunSummary writeRunRecord(const RunState& st, Clock::time_point start) {
   for (const CrowdJob& job : st.crowds) count(job.cached);
   countFrontStages(st, summary);
   countPlannerStages(st, summary);
+  countSensorStages(st, summary);
   countReplicateStages(st, summary);
 
   json stages = json::object();

@@ -6,6 +6,7 @@
 #include "privmap/experiment/front_report.hpp"
 #include "privmap/experiment/planner_report.hpp"
 #include "privmap/experiment/report_numbers.hpp"
+#include "privmap/experiment/sensor_report.hpp"
 #include "privmap/experiment/study_comparison.hpp"
 #include "privmap/foundation/text_format.hpp"
 
@@ -238,6 +239,7 @@ std::string runReport(const RunFacts& facts, const std::vector<StudyOutcome>& st
     weightTable(md, s);
     frontSection(md, s);
     plannerSection(md, s);
+    sensorSection(md, s);
   }
   return md.str();
 }

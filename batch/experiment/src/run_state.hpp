@@ -18,6 +18,7 @@
 #include "run_pictures.hpp"
 #include "run_planners.hpp"
 #include "run_replicates.hpp"
+#include "run_sensors.hpp"
 
 namespace privmap::batch::run {
 
@@ -47,6 +48,7 @@ struct RunState {
   std::vector<CrowdJob> crowds;
   std::vector<FrontJob> fronts;
   std::vector<PlannerJob> planners;
+  std::vector<SensorJob> sensors;
   std::vector<FigureJob> figures;  ///< queued by the stages, drawn by the figure stage
   bool plotting = false;
   std::vector<PictureJob> pictures;  ///< per weight study, when the run draws pictures

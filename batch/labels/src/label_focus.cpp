@@ -53,8 +53,8 @@ MotionTally focusMotion(const MotionLabelView& motion, std::uint32_t cameras,
   if (all_regions) {
     for (std::uint32_t c = 0; c < cameras; ++c)
       if (const std::int32_t k = focusCamera(focus, c); k >= 0) {
-        const std::uint64_t rays = cameras == 1 ? motion.tally.exposed_rays
-                                                : motion.tally.camera_exposed_rays[c];
+        const std::uint64_t rays =
+            cameras == 1 ? motion.tally.exposed_rays : motion.tally.camera_exposed_rays[c];
         out.camera_exposed_rays[static_cast<std::size_t>(k)] = rays;
         out.exposed_rays += rays;
       }
@@ -134,9 +134,8 @@ EdgeLabels focusLabels(const EdgeLabels& labels, std::size_t region_count,
       tally.camera_exposed_rays[c] = labels.cameraExposedRays(c, e);
     regions.clear();
     words.clear();
-    const MotionTally t =
-        focusMotion({tally, labels.regionsSeen(e), labels.sightings(e)}, labels.cameras,
-                    region_count, focus, regions, words, scratch);
+    const MotionTally t = focusMotion({tally, labels.regionsSeen(e), labels.sightings(e)},
+                                      labels.cameras, region_count, focus, regions, words, scratch);
     out.append(t, regions, words);
   }
   return out;

@@ -30,8 +30,10 @@ namespace {
 
 LabelsHandle label(const SceneHandle& scene, const RoadmapHandle& roadmap, const std::string& model,
                    bool occlusion, double rays, std::optional<double> resolution,
-                   std::size_t threads, bool allow_large, const py::object& progress) {
+                   std::vector<std::string> cameras, std::size_t threads, bool allow_large,
+                   const py::object& progress) {
   LabelSettings settings;
+  settings.cameras = std::move(cameras);
   settings.visibility = visibilitySettings(model, occlusion ? "on" : "off", rays, allow_large);
   if (resolution) require(checkResolution(*resolution), "resolution", {});
   require(checkSegmentCount(roadmap.roadmap->graph,
@@ -211,6 +213,9 @@ void bindLabels(py::module_& m) {
       .def("table", &edgeTable,
            "One column per edge attribute (source, target, length, violation, exposure, "
            "segments, blocked, seen:<region>...), for pandas.DataFrame.")
+      .def_property_readonly(
+          "cameras", [](const LabelsHandle& l) { return l.file->info.cameras; },
+          "The cameras the labels look through, in label order ('camera': the group's own).")
       .def("__repr__", [](const LabelsHandle& l) {
         return "<privmap.Labels " + std::to_string(l.file->labels.edgeCount()) + " edges, " +
                describeVisibility(l.file->info.visibility) + ">";
@@ -219,8 +224,8 @@ void bindLabels(py::module_& m) {
   m.def("label", &label, py::arg("scene"), py::arg("roadmap"), py::kw_only(),
         py::arg("model") = "rays", py::arg("occlusion") = true,
         py::arg("rays") = static_cast<double>(kernels::kDefaultRayCount),
-        py::arg("resolution") = py::none(), py::arg("threads") = 0, py::arg("allow_large") = false,
-        py::arg("progress") = py::none(),
+        py::arg("resolution") = py::none(), py::arg("cameras") = std::vector<std::string>{},
+        py::arg("threads") = 0, py::arg("allow_large") = false, py::arg("progress") = py::none(),
         "Labels every edge of `roadmap` (built in `scene`) as `privmap label` does: the same "
         "settings give the same label file bytes. model: 'rays' or 'analytic'; resolution: the "
         "longest segment (default: the roadmap's motion-check resolution). Releases the GIL; "

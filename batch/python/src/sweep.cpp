@@ -166,9 +166,11 @@ void bindSweep(py::module_& m) {
       "sweep",
       [](const SceneHandle& scene, const RoadmapHandle& roadmap, const LabelsHandle& labels,
          std::vector<double> weights, double queries, std::uint64_t seed, bool query_vertices,
+         std::vector<std::string> cameras, std::vector<std::string> targets, double others_weight,
          std::size_t threads, bool allow_large, const py::object& progress) {
-        const batch::SweepSettings settings =
+        batch::SweepSettings settings =
             sweepSettings(std::move(weights), queries, seed, query_vertices, threads, allow_large);
+        settings.focus = {std::move(cameras), std::move(targets), others_weight};
         auto run = callInterruptibly(
             [&](const Progress& p) {
               return batch::runSweepStage(*scene.scene, *roadmap.roadmap, *labels.file, settings, p,
@@ -179,11 +181,14 @@ void bindSweep(py::module_& m) {
       },
       py::arg("scene"), py::arg("roadmap"), py::arg("labels"), py::kw_only(),
       py::arg("weights") = batch::paperWeights(), py::arg("queries") = 100, py::arg("seed") = 1,
-      py::arg("query_vertices") = false, py::arg("threads") = 0, py::arg("allow_large") = false,
-      py::arg("progress") = py::none(),
+      py::arg("query_vertices") = false, py::arg("cameras") = std::vector<std::string>{},
+      py::arg("targets") = std::vector<std::string>{}, py::arg("others_weight") = 1.0,
+      py::arg("threads") = 0, py::arg("allow_large") = false, py::arg("progress") = py::none(),
       "Answers random queries for every weight on the cached labels, as `privmap sweep` does "
-      "(the same settings give the same runs.csv). Weights |w| >= 1. Releases the GIL; Ctrl-C "
-      "stops it (KeyboardInterrupt).");
+      "(the same settings give the same runs.csv). Weights |w| >= 1. cameras: the labels' "
+      "cameras the weights see (default all); targets: the people they seek or protect "
+      "(default everyone), others_weight: how seeing the others costs (docs/cameras.md). "
+      "Releases the GIL; Ctrl-C stops it (KeyboardInterrupt).");
 }
 
 }  // namespace privmap::python

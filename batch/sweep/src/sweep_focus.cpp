@@ -16,8 +16,7 @@ std::vector<std::uint32_t> cameraIndices(const LabelInfo& info,
     if (it == info.cameras.end()) {
       std::string known;
       for (const std::string& c : info.cameras) known += (known.empty() ? "" : ", ") + c;
-      throw InputError(field + ": unknown camera '" + name + "' (the labels have: " + known +
-                       ")");
+      throw InputError(field + ": unknown camera '" + name + "' (the labels have: " + known + ")");
     }
     const auto index = static_cast<std::uint32_t>(it - info.cameras.begin());
     if (std::find(indices.begin(), indices.end(), index) != indices.end())
@@ -33,8 +32,9 @@ FocusedSweep focusSweep(const roadmap::RoadmapGraph& graph, const LabelFile& lab
                         const SweepFocus& focus, const std::string& field) {
   requireValidPrivacyWeight(focus.others_weight, field + ".others_weight");
   if (focus.targets.empty() && std::abs(focus.others_weight) != 1.0)
-    throw InputError(field + ".others_weight: weighs the people who are not targets; name the "
-                             "targets too");
+    throw InputError(field +
+                     ".others_weight: weighs the people who are not targets; name the "
+                     "targets too");
   if (!focus.whole()) requireSightings(labels, labels_label, field);
   const std::size_t regions = labels.info.regions.size();
   const std::uint64_t bundle = labels.info.bundleRays();
@@ -42,28 +42,28 @@ FocusedSweep focusSweep(const roadmap::RoadmapGraph& graph, const LabelFile& lab
   FocusedSweep out;
   LabelFocus cameras;
   cameras.cameras = cameraIndices(labels.info, focus.cameras, field + ".cameras");
-  out.everyone = focusLabelFile(labels, labels_label, cameras);
-  const auto chosen = static_cast<std::uint32_t>(out.everyone.info.cameras.size());
+  out.everyone = std::make_unique<LabelFile>(focusLabelFile(labels, labels_label, cameras));
+  const auto chosen = static_cast<std::uint32_t>(out.everyone->info.cameras.size());
   out.queries = focusQueries(queries, labels.labels.cameras, regions, cameras, bundle);
   if (focus.targets.empty()) {
-    out.edges = std::make_unique<EdgeMeasures>(graph, out.everyone.labels, bundle);
+    out.edges = std::make_unique<EdgeMeasures>(graph, out.everyone->labels, bundle);
     return out;
   }
 
   const LabelFocus people = regionFocus(focus.targets, labels.info.regions, field + ".targets");
-  out.targets = focusLabels(out.everyone.labels, regions, people);
+  out.targets = std::make_unique<EdgeLabels>(focusLabels(out.everyone->labels, regions, people));
   const std::vector<SweepQuery> targeted =
       focusQueries(out.queries, chosen, regions, people, bundle);
-  auto& edges = *(out.edges = std::make_unique<EdgeMeasures>(graph, out.everyone.labels, bundle));
+  auto& edges = *(out.edges = std::make_unique<EdgeMeasures>(graph, out.everyone->labels, bundle));
   edges.others_weight = focus.others_weight;
   const bool weighs_others = std::abs(focus.others_weight) != 1.0;
   if (weighs_others) edges.others.resize(graph.edgeCount());
   for (std::size_t e = 0; e < graph.edgeCount(); ++e) {
-    const double piece = graph.length(e) / static_cast<double>(out.targets.segments[e]);
-    const std::uint32_t target = out.targets.violating[e];
+    const double piece = graph.length(e) / static_cast<double>(out.targets->segments[e]);
+    const std::uint32_t target = out.targets->violating[e];
     edges.violation[e] = piece * static_cast<double>(target);
     if (weighs_others)
-      edges.others[e] = piece * static_cast<double>(out.everyone.labels.violating[e] - target);
+      edges.others[e] = piece * static_cast<double>(out.everyone->labels.violating[e] - target);
   }
   // The connections: the targets' counts from the targeted queries, everyone's regions kept.
   for (std::size_t q = 0; q < out.queries.size(); ++q)

@@ -12,16 +12,6 @@ namespace {
 
 using nlohmann::json;
 
-/// Quotes a header field when CSV needs it.
-std::string csvName(const std::string& name) {
-  if (name.find_first_of(",\"\n") == std::string::npos) return name;
-  std::string q = "\"";
-  for (const char c : name) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
-
-constexpr double kMissing = std::numeric_limits<double>::quiet_NaN();
-
 }  // namespace
 
 std::string runsCsv(const SweepResult& result, const std::vector<std::string>& regions,

@@ -25,6 +25,9 @@ struct StudyOutcome {
   nlohmann::json planners;      ///< its planner study's summary.json; null without one
   std::string planners_folder;  ///< relative to the report
   std::string planners_figure;  ///< relative to the report; empty when none was drawn
+  nlohmann::json sensors;       ///< its cameras-and-targets summary.json; null without one
+  std::string sensors_folder;   ///< relative to the report
+  std::string sensors_figure;   ///< relative to the report; empty when none was drawn
 };
 
 /// A claim's verdict on one study, judged on the 95% interval of the measure, not its mean

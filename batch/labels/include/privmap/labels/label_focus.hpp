@@ -51,8 +51,7 @@ void checkFocus(const LabelFocus& focus, std::uint32_t cameras, std::size_t regi
 /// Every edge's label through the focus (labels.cameras cameras, `region_count` regions). The
 /// whole focus returns the labels unchanged; any other needs labels.sightings_known
 /// (std::invalid_argument otherwise) and gives labels with the focus's camera count.
-EdgeLabels focusLabels(const EdgeLabels& labels, std::size_t region_count,
-                       const LabelFocus& focus);
+EdgeLabels focusLabels(const EdgeLabels& labels, std::size_t region_count, const LabelFocus& focus);
 
 /// The focus on the named people (regions), by name: InputError "<field>: unknown region
 /// '<name>' (the scene has: a, b, c)" for a name the list lacks, and for a repeated name.

@@ -31,10 +31,10 @@ struct SweepFocus {
 };
 
 /// The labels and queries a focused sweep searches, with its edge measures (which point into
-/// it: keep it where it is).
+/// the labels: both live on the heap, so the whole moves freely).
 struct FocusedSweep {
-  LabelFile everyone;  ///< the chosen cameras' labels of every region
-  EdgeLabels targets;  ///< the chosen cameras' labels of the targets (targeted sweeps)
+  std::unique_ptr<LabelFile> everyone;  ///< the chosen cameras' labels of every region
+  std::unique_ptr<EdgeLabels> targets;  ///< the chosen cameras' labels of the targets, or null
   std::vector<SweepQuery> queries;
   std::unique_ptr<EdgeMeasures> edges;
 };

@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <ostream>
 #include <string>
 
@@ -29,6 +30,17 @@ inline void putNumber(std::ostream& out, double v) {
 }
 
 /// Appends ",<v>" to a CSV row, or just "," for NaN or infinity (a missing value to pandas and R).
+/// A header field or name as CSV needs it: quoted when it holds a comma, a quote or a newline.
+inline std::string csvName(const std::string& name) {
+  if (name.find_first_of(",\"\n") == std::string::npos) return name;
+  std::string q = "\"";
+  for (const char c : name) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+/// A missing value of a CSV table (written as an empty field).
+inline constexpr double kMissing = std::numeric_limits<double>::quiet_NaN();
+
 inline void appendCsvField(std::string& row, double v) {
   row += ',';
   if (std::isfinite(v)) appendNumber(row, v);
