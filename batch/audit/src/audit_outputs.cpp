@@ -34,10 +34,25 @@ json intervalJson(const WeightInterval& w, bool violating) {
 const char* kIntervalColumns[] = {"optimal_preserving", "optimal_violating", "near_preserving",
                                   "near_violating"};
 
+json fitJson(const WeightFit& f) {
+  return {{"verdict", verdictName(f.verdict)},
+          {"epsilon", f.epsilon},
+          {"best_weight", f.best_weight},
+          {"best_gap", f.best_gap},
+          {"agnostic_gap", f.agnostic_gap},
+          {"optimal_weights",
+           {{"preserving", intervalJson(f.optimal_preserving, false)},
+            {"violating", intervalJson(f.optimal_violating, true)}}},
+          {"near_optimal_weights",
+           {{"preserving", intervalJson(f.near_preserving, false)},
+            {"violating", intervalJson(f.near_violating, true)}}}};
+}
+
 }  // namespace
 
 std::string auditCsv(const std::vector<TrajectoryAudit>& audits,
-                     const std::vector<std::string>& regions, bool with_roadmap) {
+                     const std::vector<std::string>& regions,
+                     const std::vector<std::string>& cameras, bool with_roadmap) {
   const bool timed = !audits.empty() && audits.front().labels.duration.has_value();
   std::string out =
       "trajectory,waypoints,valid,invalid_waypoint,invalid_motion,length,violation,"
@@ -51,6 +66,18 @@ std::string auditCsv(const std::vector<TrajectoryAudit>& audits,
   for (const std::string& r : regions) out += ",seen_" + r;
   if (timed)
     for (const std::string& r : regions) out += ",seen_time_" + r;
+  for (const std::string& c : cameras) {
+    out += ",violation_by_" + c;
+    for (const std::string& r : regions) out += ",seen_" + r + "_by_" + c;
+  }
+  if (with_roadmap) {
+    out += ",suspected_target";
+    for (const std::string& r : regions)
+      for (const char* c :
+           {"seen_fraction_", "verdict_", "best_weight_", "best_gap_", "near_preserving_from_",
+            "near_preserving_to_", "near_violating_from_", "near_violating_to_"})
+        out += "," + (c + r);
+  }
   out += '\n';
   for (const TrajectoryAudit& a : audits) {
     const TrajectoryLabels& l = a.labels;
@@ -86,12 +113,38 @@ std::string auditCsv(const std::vector<TrajectoryAudit>& audits,
     for (const RegionExposure& r : l.regions) appendCsvField(out, r.seen_length);
     if (timed)
       for (const RegionExposure& r : l.regions) appendCsvField(out, orNan(r.seen_time));
+    for (const CameraExposure& c : l.cameras) {
+      appendCsvField(out, c.violation);
+      for (const double seen : c.seen) appendCsvField(out, seen);
+    }
+    if (with_roadmap) {
+      const RoadmapComparison& c = *a.roadmap;
+      out += "," + (c.target ? regions[*c.target] : std::string());
+      for (std::size_t r = 0; r < regions.size(); ++r) {
+        if (r >= c.people.size()) {
+          out += ",,,,,,,,";  // not solved, or labels without sightings
+          continue;
+        }
+        const PersonFit& p = c.people[r];
+        appendCsvField(out, p.seen_fraction);
+        out += "," + std::string(verdictName(p.fit.verdict));
+        appendCsvField(out, p.fit.best_weight);
+        appendCsvField(out, p.fit.best_gap);
+        for (const auto& [w, violating] :
+             {std::pair{&p.fit.near_preserving, false}, std::pair{&p.fit.near_violating, true}}) {
+          const auto [from, to] = signedEnds(*w, violating);
+          appendCsvField(out, from);
+          appendCsvField(out, to);
+        }
+      }
+    }
     out += '\n';
   }
   return out;
 }
 
-json auditJson(const TrajectoryAudit& a, const std::vector<std::string>& regions) {
+json auditJson(const TrajectoryAudit& a, const std::vector<std::string>& regions,
+               const std::vector<std::string>& cameras) {
   const TrajectoryLabels& l = a.labels;
   json people = json::object();
   for (std::size_t r = 0; r < regions.size(); ++r) {
@@ -118,29 +171,34 @@ json auditJson(const TrajectoryAudit& a, const std::vector<std::string>& regions
             {"duration", orNull(l.duration)},
             {"violating_time", orNull(l.violating_time)},
             {"regions", std::move(people)}};
+  json by_camera = json::object();
+  for (std::size_t c = 0; c < cameras.size() && c < l.cameras.size(); ++c) {
+    json seen = json::object();
+    for (std::size_t r = 0; r < regions.size(); ++r) seen[regions[r]] = l.cameras[c].seen[r];
+    by_camera[cameras[c]] = {{"violation", l.cameras[c].violation}, {"seen", std::move(seen)}};
+  }
+  j["cameras"] = std::move(by_camera);
   if (a.roadmap) {
     const RoadmapComparison& c = *a.roadmap;
     json r = {{"solved", c.solved}};
     if (c.solved) {
-      const WeightFit& f = c.fit;
       r.update({{"agnostic_length", c.agnostic_length},
                 {"agnostic_violation", c.agnostic_violation},
                 {"length_ratio", c.length_ratio},
                 {"hull_vertices", c.hull_vertices},
                 {"front_paths", c.front_paths},
                 {"least_violation", orNull(c.least_violation)},
-                {"excess_violation", orNull(c.excess_violation)},
-                {"verdict", verdictName(f.verdict)},
-                {"epsilon", f.epsilon},
-                {"best_weight", f.best_weight},
-                {"best_gap", f.best_gap},
-                {"agnostic_gap", f.agnostic_gap},
-                {"optimal_weights",
-                 {{"preserving", intervalJson(f.optimal_preserving, false)},
-                  {"violating", intervalJson(f.optimal_violating, true)}}},
-                {"near_optimal_weights",
-                 {{"preserving", intervalJson(f.near_preserving, false)},
-                  {"violating", intervalJson(f.near_violating, true)}}}});
+                {"excess_violation", orNull(c.excess_violation)}});
+      r.update(fitJson(c.fit));
+      json alone = json::object();
+      for (std::size_t p = 0; p < regions.size() && p < c.people.size(); ++p) {
+        json one = {{"seen_length", c.people[p].seen_length},
+                    {"seen_fraction", c.people[p].seen_fraction}};
+        one.update(fitJson(c.people[p].fit));
+        alone[regions[p]] = std::move(one);
+      }
+      r["people"] = std::move(alone);
+      r["suspected_target"] = c.target ? json(regions[*c.target]) : json();
     }
     j["roadmap"] = std::move(r);
   }

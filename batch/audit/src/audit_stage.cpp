@@ -4,11 +4,21 @@
 
 #include "privmap/foundation/input_error.hpp"
 #include "privmap/foundation/text_format.hpp"
+#include "privmap/labels/label_rig.hpp"
 #include "privmap/labels/label_settings.hpp"
 #include "privmap/roadmap/motion_validation.hpp"
-#include "privmap/scenes/occluders.hpp"
 
 namespace privmap::batch {
+
+namespace {
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string s;
+  for (const std::string& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+}  // namespace
 
 AuditMeasurement auditMeasurement(const AuditRequest& request, const AuditAgainst* against) {
   const std::string field(request.group_field);
@@ -18,8 +28,13 @@ AuditMeasurement auditMeasurement(const AuditRequest& request, const AuditAgains
     if (!request.group.empty() && request.group != built)
       throw InputError(field + ": '" + request.group + "' is not the group of " + against->label +
                        " ('" + built + "')");
+    if (!request.cameras.empty())
+      throw InputError(std::string(request.cameras_field) + ": with labels their own cameras (" +
+                       joined(against->labels.info.cameras) + ") are used; leave it out");
     m.group = built;
     m.visibility = against->labels.info.visibility;
+    m.cameras = against->labels.info.cameras;
+    m.cameras_field = against->label + ": cameras";
     m.resolution = against->labels.info.resolution;
     m.motion_resolution = against->roadmap.info.resolution;
     return m;
@@ -28,6 +43,8 @@ AuditMeasurement auditMeasurement(const AuditRequest& request, const AuditAgains
     throw InputError(field + ": required without a roadmap (which group the trajectories move)");
   m.group = request.group;
   m.visibility = request.visibility;
+  m.cameras = request.cameras.empty() ? std::vector<std::string>{"camera"} : request.cameras;
+  m.cameras_field = request.cameras_field;
   m.resolution = request.resolution.value_or(roadmap::kDefaultMotionResolution);
   require(checkResolution(m.resolution), request.resolution_field, {});
   m.motion_resolution = roadmap::kDefaultMotionResolution;
@@ -46,9 +63,10 @@ std::vector<TrajectoryAudit> auditInScene(const scenes::LoadedScene& scene,
                                           const std::vector<Trajectory>& trajectories,
                                           const AuditSettings& settings, const Progress& progress) {
   const roadmap::ConfigurationChecker checker = scene.checker(m.group);
-  const kernels::VisibilityKernel kernel =
-      scenes::visibilityKernel(scene.scene, scene.device, m.visibility);
-  const EdgeLabeller labeller(checker, kernel, m.resolution);
+  // The labels' cameras with a roadmap, so connections and trajectories are labelled as its
+  // edges were.
+  const LabelRig rig(scene, checker, m.visibility, m.cameras, m.resolution, m.cameras_field);
+  const EdgeLabeller& labeller = rig.labeller();
   if (against)
     return auditTrajectories(labeller,
                              {against->roadmap.graph, against->labels.labels, m.motion_resolution},

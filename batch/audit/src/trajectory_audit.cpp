@@ -8,6 +8,7 @@
 #include "privmap/foundation/text_format.hpp"
 #include "privmap/foundation/thread_arena.hpp"
 #include "privmap/fronts/trade_offs.hpp"
+#include "privmap/labels/label_focus.hpp"
 #include "privmap/sweep/sweep_queries.hpp"
 
 namespace privmap::batch {
@@ -85,12 +86,72 @@ std::vector<TrajectoryAudit> auditTrajectories(const EdgeLabeller& labeller,
   const std::vector<SweepQuery> queries =
       connectQueries(roadmap.graph, labeller, roadmap.motion_resolution, ends, options);
   const EdgeMeasures edges(roadmap.graph, roadmap.labels, labeller.bundleRays());
+  const std::size_t regions = labeller.kernel().regions().size();
   const TradeOffResult fronts =
-      computeTradeOffs(roadmap.graph, edges, labeller.kernel().regions().size(), queries,
-                       {/*full=*/true, settings.threads}, roadmap.labels.blocked, progress);
+      computeTradeOffs(roadmap.graph, edges, regions, queries, {/*full=*/true, settings.threads},
+                       roadmap.labels.blocked, progress);
   for (std::size_t i = 0; i < audits.size(); ++i)
     audits[i].roadmap = compare(audits[i].labels, fronts.queries[i], settings.epsilon);
+  // Labels of format 1 keep no sightings: no person can be seen alone.
+  if (!roadmap.labels.sightings_known) return audits;
+  for (std::size_t r = 0; r < regions; ++r) {
+    progress.throwIfCancelled();
+    LabelFocus person;
+    person.regions.assign(regions, 0);
+    person.regions[r] = 1;
+    const EdgeLabels labels = focusLabels(roadmap.labels, regions, person);
+    const std::vector<SweepQuery> focused =
+        focusQueries(queries, roadmap.labels.cameras, regions, person, labeller.bundleRays());
+    const EdgeMeasures measures(roadmap.graph, labels, labeller.bundleRays());
+    // The hull alone: the fit needs no more.
+    const TradeOffResult hulls =
+        computeTradeOffs(roadmap.graph, measures, regions, focused,
+                         {/*full=*/false, settings.threads}, roadmap.labels.blocked);
+    for (std::size_t i = 0; i < audits.size(); ++i) {
+      RoadmapComparison& c = *audits[i].roadmap;
+      const QueryHull& hull = hulls.queries[i].hull;
+      if (!c.solved) continue;
+      const RegionExposure& seen = audits[i].labels.regions[r];
+      const double length = audits[i].labels.length;
+      PersonFit& p = c.people.emplace_back();
+      p.seen_length = seen.focus_violation;
+      p.seen_fraction = length > 0.0 ? seen.focus_violation / length : 0.0;
+      // Focusing changes no connectivity: the hull is solved when the query is.
+      if (hull.solved)
+        p.fit =
+            fitWeights(hull.vertices, seen.focus_violation, seen.focus_unseen, settings.epsilon);
+    }
+  }
+  for (TrajectoryAudit& a : audits)
+    a.roadmap->target = suspectedTarget(a.roadmap->fit, a.roadmap->people);
   return audits;
+}
+
+std::optional<std::size_t> suspectedTarget(const WeightFit& everyone,
+                                           const std::vector<PersonFit>& people) {
+  constexpr double kTie = 1e-9;  // the fits' relative rounding
+  std::optional<std::size_t> target;
+  for (std::size_t r = 0; r < people.size(); ++r) {
+    const WeightFit& f = people[r].fit;
+    if (f.verdict != AuditVerdict::violating || !(f.best_weight < -1.0)) continue;
+    // Seeking everyone explains it as closely and as strongly: nobody in particular is sought.
+    if (everyone.verdict == AuditVerdict::violating && everyone.best_gap <= f.best_gap + kTie &&
+        everyone.best_weight <= f.best_weight)
+      continue;
+    if (!target) {
+      target = r;
+      continue;
+    }
+    // The closest fit first (an exact one beats one a few percent off), then the strongest.
+    const PersonFit& t = people[*target];
+    const bool closer = f.best_gap < t.fit.best_gap - kTie;
+    const bool tied = !closer && f.best_gap <= t.fit.best_gap + kTie;
+    const bool stronger =
+        f.best_weight < t.fit.best_weight ||
+        (f.best_weight == t.fit.best_weight && people[r].seen_length > t.seen_length);
+    if (closer || (tied && stronger)) target = r;
+  }
+  return target;
 }
 
 namespace {
@@ -112,7 +173,7 @@ std::string weights(const WeightInterval& preserving, const WeightInterval& viol
 
 }  // namespace
 
-std::string describeAudit(const TrajectoryAudit& a) {
+std::string describeAudit(const TrajectoryAudit& a, const std::vector<std::string>& regions) {
   std::ostringstream s;
   const TrajectoryLabels& l = a.labels;
   s << a.name << ": " << a.waypoints << " waypoints, length " << fixed(l.length, 3)
@@ -130,6 +191,13 @@ std::string describeAudit(const TrajectoryAudit& a) {
     if (c.excess_violation)
       s << ", " << fixed(*c.excess_violation, 3)
         << " more violation than the least-violating roadmap path no longer than it";
+    if (c.target) {
+      const std::string who =
+          *c.target < regions.size() ? regions[*c.target] : "region " + std::to_string(*c.target);
+      s << "; seems to target " << who
+        << " (w = " << general(c.people[*c.target].fit.best_weight, 3) << " on " << who
+        << " alone)";
+    }
   } else if (a.roadmap) {
     s << "; no roadmap path joins its ends";
   }

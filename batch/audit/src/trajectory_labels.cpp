@@ -1,5 +1,7 @@
 #include "privmap/audit/trajectory_labels.hpp"
 
+#include <algorithm>
+
 #include "privmap/fronts/front_point.hpp"
 #include "privmap/kernels/embree_device.hpp"
 #include "privmap/roadmap/motion_validation.hpp"
@@ -27,7 +29,11 @@ TrajectoryLabels labelTrajectory(const EdgeLabeller& labeller, const Trajectory&
   const auto& wp = trajectory.waypoints;
   const bool timed = !trajectory.times.empty();
   TrajectoryLabels out;
-  out.regions.resize(labeller.kernel().regions().size());
+  const std::size_t region_count = labeller.kernel().regions().size();
+  out.regions.resize(region_count);
+  out.cameras.resize(labeller.cameras().size(), {0.0, std::vector<double>(region_count, 0.0)});
+  // Per motion: the segments each region is seen in, and the segments each camera sees anyone.
+  std::vector<std::uint32_t> region_segments(region_count), camera_violating(out.cameras.size());
   if (timed) {
     out.duration = trajectory.times.back() - trajectory.times.front();
     out.violating_time = 0.0;
@@ -47,14 +53,23 @@ TrajectoryLabels labelTrajectory(const EdgeLabeller& labeller, const Trajectory&
       if (!timed) return std::nullopt;
       return t0 + f * dt;
     };
+    std::fill(region_segments.begin(), region_segments.end(), 0u);
+    std::fill(camera_violating.begin(), camera_violating.end(), 0u);
     tally.segments = labeller.visitMidpoints(
         wp[m], wp[m + 1], length, ws, [&](std::uint32_t i, const SegmentSight& sight) {
           if (sight.seen.empty()) return;
           ++tally.violating;
+          const double piece = length / n;
+          // Summed as an audit with this camera alone sums them, so the numbers are its own.
+          for (std::size_t c = 0; c < sight.visibility.size(); ++c) {
+            if (sight.visibility[c].seen.empty()) continue;
+            ++camera_violating[c];
+            for (const std::uint32_t r : sight.visibility[c].seen) out.cameras[c].seen[r] += piece;
+          }
+          for (const std::uint32_t r : sight.seen) ++region_segments[r];
           for (const kernels::PoseVisibility& pose : sight.visibility)
             tally.exposed_rays += pose.rays_exposed;
           const double f0 = static_cast<double>(i) / n, f1 = static_cast<double>(i + 1) / n;
-          const double piece = length / n;
           for (const std::uint32_t r : sight.seen)
             addSeen(out.regions[r], static_cast<double>(m) + f0, static_cast<double>(m) + f1, piece,
                     time_at(f0), time_at(f1));
@@ -67,6 +82,14 @@ TrajectoryLabels labelTrajectory(const EdgeLabeller& labeller, const Trajectory&
     out.unseen += unseenLength(mm.length, mm.violation);
     out.exposure += mm.exposure;
     out.segments += tally.segments;
+    for (std::size_t c = 0; c < out.cameras.size(); ++c)
+      out.cameras[c].violation +=
+          measures(length, tally.segments, camera_violating[c], 0, 0).violation;
+    for (std::size_t r = 0; r < region_count; ++r) {
+      const double v = measures(length, tally.segments, region_segments[r], 0, 0).violation;
+      out.regions[r].focus_violation += v;
+      out.regions[r].focus_unseen += unseenLength(mm.length, v);
+    }
   }
   labeller.throwIfEmbreeError();
   return out;

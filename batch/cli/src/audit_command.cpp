@@ -72,24 +72,27 @@ ContentHash auditInputsHash(const AuditOptions& o, const std::vector<fs::path>& 
                             const kernels::VisibilitySettings& visibility, double resolution) {
   Hasher h;
   h.string("privmap audit v1").fileBytes(o.scene).string(group);
+  // Cameras chosen without labels (the labels' checksum covers theirs); none keeps the hash of
+  // an audit before cameras could be chosen.
+  for (const std::string& c : o.cameras) h.string("camera").string(c);
   if (stage) h.hash(stage->roadmap.checksum).hash(stage->labels.checksum);
   h.string(visibilityJson(visibility).dump()).f64(resolution).f64(o.settings.epsilon);
   for (const fs::path& f : files) h.string(f.string()).fileBytes(f);
   return h.digest();
 }
 
-json manifestJson(const AuditOptions& o, const ContentHash& inputs, const std::string& group,
-                  const kernels::VisibilitySettings& visibility, double resolution,
-                  std::size_t trajectories) {
+json manifestJson(const AuditOptions& o, const ContentHash& inputs,
+                  const AuditMeasurement& measured, std::size_t trajectories) {
   json m = manifestHeader("privmap-audit", 1);
   m.update({{"inputs_hash", inputs.hex()},
             {"command", o.command},
             {"scene", o.scene.string()},
-            {"group", group},
+            {"group", measured.group},
             {"roadmap", o.roadmap.empty() ? json() : json(o.roadmap.string())},
             {"labels", o.labels.empty() ? json() : json(o.labels.string())},
-            {"visibility", visibilityJson(visibility)},
-            {"resolution", resolution},
+            {"visibility", visibilityJson(measured.visibility)},
+            {"cameras", measured.cameras},
+            {"resolution", measured.resolution},
             {"epsilon", o.settings.epsilon},
             {"trajectories", trajectories}});
   return m;
@@ -122,8 +125,12 @@ std::vector<TrajectoryAudit> auditCommand(const AuditOptions& o, std::ostream& o
   const scenes::LoadedScene& scene = stage ? stage->scene : *scene_only;
   std::optional<AuditAgainst> against;
   if (stage) against.emplace(AuditAgainst{stage->roadmap, stage->labels, o.roadmap.string()});
-  const AuditMeasurement measurement =
-      auditMeasurement({o.group, o.visibility, o.resolution}, against ? &*against : nullptr);
+  AuditRequest request;
+  request.group = o.group;
+  request.visibility = o.visibility;
+  request.resolution = o.resolution;
+  request.cameras = o.cameras;
+  const AuditMeasurement measurement = auditMeasurement(request, against ? &*against : nullptr);
   const std::string& group = measurement.group;
   const kernels::VisibilitySettings& visibility = measurement.visibility;
   const double resolution = measurement.resolution;
@@ -145,19 +152,19 @@ std::vector<TrajectoryAudit> auditCommand(const AuditOptions& o, std::ostream& o
   std::vector<std::string> regions;
   for (const auto& r : scene.scene.regions) regions.push_back(r.name);
   std::string jsonl;
-  for (const TrajectoryAudit& a : audits) jsonl += auditJson(a, regions).dump() + "\n";
+  const std::vector<std::string>& cameras = measurement.cameras;
+  for (const TrajectoryAudit& a : audits) jsonl += auditJson(a, regions, cameras).dump() + "\n";
   if (folder) {
-    folder->write("audit.csv", auditCsv(audits, regions, stage.has_value()));
+    folder->write("audit.csv", auditCsv(audits, regions, cameras, stage.has_value()));
     folder->write("audit.jsonl", jsonl);
-    folder->write(
-        "manifest.json",
-        manifestJson(o, inputs, group, visibility, resolution, audits.size()).dump(2) + "\n");
+    folder->write("manifest.json",
+                  manifestJson(o, inputs, measurement, audits.size()).dump(2) + "\n");
     folder->commit();
   }
   if (o.json) {
     out << jsonl;
   } else {
-    for (const TrajectoryAudit& a : audits) out << "audit: " << describeAudit(a) << '\n';
+    for (const TrajectoryAudit& a : audits) out << "audit: " << describeAudit(a, regions) << '\n';
     if (folder)
       out << "audit: " << audits.size() << " trajectories -> " << o.output.string() << '\n';
   }
@@ -183,6 +190,10 @@ void addAuditCommand(CLI::App& app, const std::string& command_line) {
       ->required();
   cmd->add_option("--roadmap", o.roadmap, "Labelled roadmap to compare with (needs --labels)");
   cmd->add_option("--labels", o.labels, "Labels of the roadmap (their camera model is used)");
+  cmd->add_option("--cameras", o.cameras,
+                  "Cameras to look through without --labels, by name (default: the group's own, "
+                  "'camera'); with --labels theirs are used")
+      ->delimiter(',');
   cmd->add_option("--epsilon", o.settings.epsilon,
                   "Near-optimal margin: weights under which a trajectory costs at most (1 + e) x "
                   "the best")
@@ -197,11 +208,11 @@ void addAuditCommand(CLI::App& app, const std::string& command_line) {
     AuditOptions& o = args->options;
     const VisibilityOptions& v = args->visibility;
     if (!o.labels.empty())
-      for (const char* given : {"--model", "--occlusion", "--rays", "--resolution"})
+      for (const char* given : {"--model", "--occlusion", "--rays", "--resolution", "--cameras"})
         if (cmd->count(given))
           throw InputError(std::string(given) +
-                           ": with --labels the labels' own camera model "
-                           "and resolution are used; leave it out");
+                           ": with --labels the labels' own cameras, camera "
+                           "model and resolution are used; leave it out");
     o.visibility = visibilitySettings(v.model, v.occlusion, v.rays, false);
     if (cmd->count("--resolution")) o.resolution = v.resolution;
     auditCommand(o, std::cout);

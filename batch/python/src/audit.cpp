@@ -112,8 +112,8 @@ py::object audit(const SceneHandle& scene, const Waypoints& waypoints,
       progress);
   std::vector<std::string> regions;
   for (const auto& r : loaded.scene.regions) regions.push_back(r.name);
-  py::object result = toPython(batch::auditJson(audits.front(), regions));
-  result["summary"] = batch::describeAudit(audits.front());
+  py::object result = toPython(batch::auditJson(audits.front(), regions, measurement.cameras));
+  result["summary"] = batch::describeAudit(audits.front(), regions);
   return result;
 }
 
@@ -130,7 +130,8 @@ void bindAudit(py::module_& m) {
         "Audits one trajectory (k x d waypoints of `group`, optionally timed) as `privmap "
         "audit` does: its length, violation, exposure and who is in view when; with a labelled "
         "roadmap (roadmap=, labels=: their camera model and resolution are used) also the "
-        "weights it is consistent with and a verdict. Returns the audit.jsonl record as a dict, "
+        "weights it is consistent with, a verdict, each person's own fit and the person it seems "
+        "to target. Returns the audit.jsonl record as a dict, "
         "plus 'summary' (the CLI's line).");
 }
 

@@ -6,7 +6,9 @@
 // With a roadmap, a trajectory's first and last waypoints become a query, joined to the
 // roadmap as a sweep joins its random ends (connectQueries), and the query's whole front is
 // computed (hull and BOA*, trade_offs.hpp). The trajectory is measured with the labels' own
-// camera model and resolution, so a trajectory along roadmap edges has its path's (V, U).
+// cameras, camera model and resolution, so a trajectory along roadmap edges has its path's
+// (V, U). Per person, the labels and the query are focused on that region alone and the
+// query's hull computed again, so the audit can say whom a trajectory seems to seek.
 
 #include <cstddef>
 #include <optional>
@@ -28,6 +30,23 @@ struct AuditSettings {
   std::size_t threads = 0;  ///< 0: all cores
 };
 
+/// A trajectory against the roadmap's paths for the same start and goal, when only one person
+/// counts: the labels and the query focused on that region (label_focus.hpp), its hull, and
+/// the trajectory's (V_r, U_r) placed on it.
+struct PersonFit {
+  double seen_length = 0.0;    ///< V_r (as the fronts sum it)
+  double seen_fraction = 0.0;  ///< V_r / L
+  WeightFit fit;
+};
+
+/// The person a trajectory seems to seek (docs/audit.md): among the people whose own fit is
+/// privacy-violating with a best-fit weight w < −1 and whom the all-people fit does not explain
+/// as well (it is not privacy-violating, or its gap is larger, or its weight weaker), the one of
+/// the smallest gap, then the most negative best-fit weight, then the longest seen length, then
+/// the first. Gaps within 1e-9 tie. None when nobody qualifies.
+std::optional<std::size_t> suspectedTarget(const WeightFit& everyone,
+                                           const std::vector<PersonFit>& people);
+
 /// A trajectory against the roadmap's paths for the same start and goal.
 struct RoadmapComparison {
   bool solved = false;  ///< both ends joined the roadmap and a roadmap path joins them
@@ -39,6 +58,11 @@ struct RoadmapComparison {
   /// roadmap path is longer than the trajectory.
   std::optional<double> least_violation, excess_violation;
   WeightFit fit;  ///< meaningful when solved
+  /// Per region (person), the fit when only that person counts (docs/audit.md): in region order
+  /// when solved and the labels keep sightings (format 2), else empty.
+  std::vector<PersonFit> people;
+  /// The person the trajectory seems to seek (suspectedTarget), or none.
+  std::optional<std::size_t> target;
 };
 
 struct TrajectoryAudit {
@@ -59,15 +83,16 @@ std::vector<TrajectoryAudit> auditTrajectories(const EdgeLabeller& labeller,
                                                const AuditSettings& settings,
                                                const Progress& progress = {});
 
-/// A labelled roadmap to audit against: its graph, labels (of `labeller`'s camera model and
-/// resolution) and motion-check resolution.
+/// A labelled roadmap to audit against: its graph, labels (of `labeller`'s cameras, camera
+/// model and resolution) and motion-check resolution.
 struct AuditRoadmap {
   const roadmap::RoadmapGraph& graph;
   const EdgeLabels& labels;
   double motion_resolution = 0.0;
 };
 
-/// The same, and each trajectory compared with the roadmap's paths for its start and goal.
+/// The same, and each trajectory compared with the roadmap's paths for its start and goal: with
+/// everyone counted and, when the labels keep sightings, with each person alone.
 std::vector<TrajectoryAudit> auditTrajectories(const EdgeLabeller& labeller,
                                                const AuditRoadmap& roadmap,
                                                const std::vector<Trajectory>& trajectories,
@@ -77,7 +102,10 @@ std::vector<TrajectoryAudit> auditTrajectories(const EdgeLabeller& labeller,
 /// One line for logs: "NAME: 6 waypoints, length 10.252, violation fraction 0.8491" and, with a
 /// roadmap, "; privacy-violating (optimal for w in [-1e+06, -2.41], within 5% of the best for w
 /// in [-1e+06, -2.25]; best fit w = -2.41, 0.00% above the best there), length x2.000 the
-/// shortest, 0.000 more violation than the least-violating roadmap path no longer than it".
-std::string describeAudit(const TrajectoryAudit& audit);
+/// shortest, 0.000 more violation than the least-violating roadmap path no longer than it" and,
+/// with a suspected target, "; seems to target alice (w = -5.2 on alice alone)". `regions`
+/// names the people (a target is named by index without them).
+std::string describeAudit(const TrajectoryAudit& audit,
+                          const std::vector<std::string>& regions = {});
 
 }  // namespace privmap::batch

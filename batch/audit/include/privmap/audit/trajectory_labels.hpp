@@ -1,7 +1,9 @@
 #pragma once
 // Dense labels of a trajectory: every motion between consecutive waypoints is labelled as a
 // roadmap edge is (EdgeLabeller: segments of at most the labeller's resolution, visibility at
-// each segment's midpoint), so a trajectory that follows roadmap edges gets their labels.
+// each segment's midpoint), so a trajectory that follows roadmap edges gets their labels. With
+// several cameras a segment violates when any camera sees anyone, and each camera's own view
+// is kept too.
 //
 // Positions along the trajectory are given in waypoint units: s = m + f is the point a
 // fraction f (of its length) into motion m, from waypoint m to waypoint m + 1.
@@ -24,11 +26,21 @@ struct ViewInterval {
   double length = 0.0;  ///< joint-space length of the stretch
 };
 
-/// What the camera saw of one region along the trajectory.
+/// What the cameras saw of one region along the trajectory.
 struct RegionExposure {
   double seen_length = 0.0;
   std::optional<double> seen_time;      ///< set for timed trajectories
   std::vector<ViewInterval> intervals;  ///< in trajectory order, disjoint
+  /// The trajectory's (V, U) when only this region counts, summed per motion from its counts as
+  /// the fronts sum a focused roadmap path's (V = k·L/n): what the per-person fit compares.
+  double focus_violation = 0.0, focus_unseen = 0.0;
+};
+
+/// What one of the labeller's cameras saw on its own: the same numbers an audit with that
+/// camera alone gives, bit for bit.
+struct CameraExposure {
+  double violation = 0.0;    ///< the length during which this camera sees some region
+  std::vector<double> seen;  ///< per region, the length during which this camera sees it
 };
 
 /// Whether the trajectory is a valid motion of its group (bounds, obstacles, self-collision at
@@ -47,6 +59,7 @@ struct TrajectoryLabels {
   std::optional<double> duration;  ///< last time − first time, for timed trajectories
   std::optional<double> violating_time;  ///< time during which some region is in view
   std::vector<RegionExposure> regions;   ///< per region of the labeller's kernel
+  std::vector<CameraExposure> cameras;   ///< per camera of the labeller, in its order
   std::uint64_t segments = 0;            ///< midpoints evaluated
   double violationFraction() const noexcept { return length > 0.0 ? violation / length : 0.0; }
 };

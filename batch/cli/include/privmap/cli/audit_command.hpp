@@ -4,7 +4,8 @@
 // docs/audit.md).
 //
 //   privmap audit --scene S --group G --trajectory T.csv [--trajectory DIR ...]
-//                 [--roadmap R --labels L] [--epsilon 0.05] [--json] [-o DIR]
+//                 [--cameras wrist,head] [--roadmap R --labels L] [--epsilon 0.05] [--json]
+//                 [-o DIR]
 //
 // A trajectory file is CSV with a header of the group's joint names (any order) and an
 // optional `time` column, one waypoint a row (the --configs format); a folder stands for its
@@ -30,6 +31,8 @@ struct AuditOptions {
   /// the default motion-check resolution).
   kernels::VisibilitySettings visibility;
   std::optional<double> resolution;
+  /// Without labels, the cameras to look through (empty: the group's own); with labels, theirs.
+  std::vector<std::string> cameras;
   AuditSettings settings;
   bool json = false, quiet = false;
   std::string command;  ///< for the manifest
