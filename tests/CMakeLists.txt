@@ -117,6 +117,7 @@ privmap_test_suite(batch_tests
   batch/sweep_shipped_test.cpp
   batch/front_command_test.cpp
   batch/audit_test.cpp
+  batch/audit_targets_test.cpp
   batch/experiment_planners_test.cpp
   batch/experiment_fronts_test.cpp
 )
