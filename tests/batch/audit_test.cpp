@@ -297,6 +297,12 @@ TEST(AuditCommand, BadInputIsOneLineAndWritesNothing) {
   o.roadmap.clear();
   o.labels.clear();
   refused(o, {"--group", "required"});
+  o.group = "arm";
+  o.cameras = {"nose"};
+  refused(o, {"--cameras: unknown camera 'nose'"});
+  o = tinyAudit(t, {good});
+  o.cameras = {"camera"};
+  refused(o, {"--cameras", "with labels their own cameras (camera) are used"});
   // A roadmap of another scene: the box moved.
   std::string text = test::readAll(t.scene);
   text.replace(text.find("[0.0, 0.8, 0.5]"), 15, "[0.0, 0.9, 0.5]");
