@@ -1,7 +1,8 @@
 // The audit per camera and per person (docs/audit.md) on a small roadmap of the shipped
 // manipulation_3 scene, labelled through the Fetch's wrist and head cameras: a targeted double
-// agent's path (wrist camera) is named as seeking its target, an agnostic path names nobody,
-// and each camera's numbers are those of the audit through that camera alone. Skips while the Fetch
+// agent's path (wrist camera) is named as seeking its target, an agnostic path names nobody, a
+// double agent toward everyone rarely anybody, and each camera's numbers are those of the
+// audit through that camera alone. Skips while the Fetch
 // assets are absent.
 
 #include <gtest/gtest.h>
@@ -165,6 +166,25 @@ TEST(AuditTargets, AnAgnosticPathNamesNobody) {
   EXPECT_TRUE(j["roadmap"]["suspected_target"].is_null());
   EXPECT_TRUE(j["roadmap"]["people"].contains(s.regions.front()));
   EXPECT_TRUE(j["cameras"].contains("wrist"));
+}
+
+TEST(AuditTargets, ADoubleAgentTowardEveryoneIsRarelyNamed) {
+  if (!test::fetchAssetsPresent())
+    GTEST_SKIP() << "Fetch URDF, allowed collisions or human mesh not generated yet";
+  const Shipped& s = shipped();
+  SweepFocus focus;
+  focus.cameras = {"wrist"};
+  std::size_t violating = 0, named = 0;
+  for (const double w : {-2.0, -5.0})
+    for (const TrajectoryAudit& a : againstRoadmap(s, s.wrist, pathsAt(s, focus, w))) {
+      ASSERT_TRUE(a.roadmap && a.roadmap->solved);
+      if (a.roadmap->fit.verdict != AuditVerdict::violating) continue;
+      ++violating;
+      named += a.roadmap->target.has_value();
+    }
+  EXPECT_GE(violating, 12u);
+  // Seeking whoever is in view explains most of them as well as any one person does.
+  EXPECT_LE(named, violating / 4);
 }
 
 TEST(AuditTargets, EachCamerasNumbersAreTheAuditThroughItAlone) {
