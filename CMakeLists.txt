@@ -28,8 +28,8 @@ add_subdirectory(scenes)              # privmap::scenes: scene files, meshes, cr
 add_subdirectory(batch)               # labels … planners, experiment; bench, cli
 
 include(cmake/privmap_layers.cmake)
-privmap_check_layers(foundation stats kernels roadmap scenes labels sweep fronts audit crowds planners
-                     view experiment workflow bench cli python)
+privmap_check_layers(foundation stats kernels roadmap scenes labels sweep fronts sensors audit
+                     crowds planners view experiment workflow bench cli python)
 
 include(cmake/privmap_install.cmake)
 

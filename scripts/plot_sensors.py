@@ -7,9 +7,10 @@ Two panels from the study folder's summary.json:
   * left: at each weight, the mean violation fraction of the paths planned through every
     camera together, measured through each camera alone and through all of them (bars, with
     95% intervals): how much more a second camera sees on the same paths;
-  * right: at each violating weight, per person, the fraction of the path that sees that
-    person for a double agent seeking that person alone (the others ignored: filled; avoided:
-    hatched) against the untargeted double agent of the same weight (grey).
+  * right: at w = -5 (or the study's first violating weight), per person and through each
+    camera alone, the fraction of the path that sees that person for a double agent seeking
+    that person alone, the others ignored (solid), against the untargeted double agent of the
+    same weight through the same camera (hatched).
 
 Output: OUT_PREFIX.png and OUT_PREFIX.pdf, written atomically. Errors (a missing folder or
 file, a summary without the study's fields) are one line on stderr and exit status 1, leaving
@@ -35,8 +36,6 @@ from plotting.errors import PlotError  # noqa: E402
 from plotting.io import output_prefix, read_json, write_figure  # noqa: E402
 
 VIEW_COLOURS = ["#0072B2", "#E69F00", "#009E73", "#CC79A7", "#56B4E9"]
-TARGETED = "#D55E00"
-UNTARGETED = "#999999"
 
 
 def parse_args(argv: list[str]) -> argparse.Namespace:
@@ -89,30 +88,40 @@ def draw_cameras(ax, summary: dict) -> None:
     ax.legend(fontsize=8)
 
 
+def target_weight(summary: dict) -> float | None:
+    """The violating weight the right panel shows: -5 when the study has it, else its first."""
+    weights = sorted({r["weight"] for r in summary["targets"]}, key=abs)
+    if not weights:
+        return None
+    return -5.0 if -5.0 in weights else weights[0]
+
+
 def draw_targets(ax, summary: dict) -> None:
-    rows = summary["targets"]
-    if not rows:
+    weight = target_weight(summary)
+    if weight is None:
         ax.text(0.5, 0.5, "no violating weight in the study", ha="center", va="center")
         ax.set_axis_off()
         return
-    groups = sorted({(r["weight"], r["person"]) for r in rows},
-                    key=lambda g: (-abs(g[0]), summary["people"].index(g[1])))
-    x = np.arange(len(groups))
-    width = 0.27
-    for offset, others, hatch in ((-width, "ignored", None), (0.0, "avoided", "//")):
-        picked = [next(r for r in rows if (r["weight"], r["person"]) == g and r["others"] == others)
-                  for g in groups]
-        means, errors = zip(*(mean_and_error(r["target_fraction"]) for r in picked))
-        ax.bar(x + offset, np.array(means) * 100, width, yerr=np.array(errors).T * 100,
-               capsize=2, color=TARGETED, hatch=hatch, edgecolor="white",
-               label=f"targeted, others {others}")
-    plain = [next(r for r in rows if (r["weight"], r["person"]) == g) for g in groups]
-    means, errors = zip(*(mean_and_error(r["untargeted_target_fraction"]) for r in plain))
-    ax.bar(x + width, np.array(means) * 100, width, yerr=np.array(errors).T * 100, capsize=2,
-           color=UNTARGETED, label="untargeted double agent")
-    ax.set_xticks(x, [f"{p}\nw={w:g}" for w, p in groups], fontsize=8)
+    people = summary["people"]
+    views = summary["views"][:-1]  # each camera alone: the view where planning matters
+    x = np.arange(len(people))
+    width = 0.8 / (2 * len(views))
+    for k, view in enumerate(views):
+        colour = VIEW_COLOURS[k % len(VIEW_COLOURS)]
+        for j, (field, hatch, label) in enumerate(
+                (("target_fraction", None, f"{view}: targeted"),
+                 ("untargeted_target_fraction", "//", f"{view}: untargeted"))):
+            rows = [next(r for r in summary["targets"]
+                         if r["weight"] == weight and r["view"] == view and r["person"] == p
+                         and r["others"] == "ignored") for p in people]
+            means, errors = zip(*(mean_and_error(r[field]) for r in rows))
+            offset = (2 * k + j - (2 * len(views) - 1) / 2) * width
+            ax.bar(x + offset, np.array(means) * 100, width, yerr=np.array(errors).T * 100,
+                   capsize=2, color=colour, hatch=hatch, edgecolor="white",
+                   alpha=1.0 if hatch is None else 0.55, label=label)
+    ax.set_xticks(x, people, fontsize=8)
     ax.set_ylabel("fraction of the path seeing the target (%)")
-    ax.set_title("Targeting one person")
+    ax.set_title(f"A double agent at w = {weight:g} targeting one person")
     ax.legend(fontsize=8)
 
 

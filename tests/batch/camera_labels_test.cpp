@@ -5,6 +5,7 @@
 
 #include "../test_support.hpp"
 #include "privmap/labels/edge_labeller.hpp"
+#include "privmap/labels/label_file.hpp"
 #include "privmap/labels/label_focus.hpp"
 #include "privmap/labels/label_rig.hpp"
 #include "privmap/roadmap/roadmap_builder.hpp"
@@ -102,6 +103,13 @@ TEST(CameraLabels, TheFetchsWristAndHeadCamerasLabelApartAndTogether) {
     EXPECT_LE(both.violating[e], wrist.violating[e] + head.violating[e]);
   }
   EXPECT_GT(h, 0u) << "the head camera should see someone across the counter";
+  // Two cameras' labels write and read back (each camera may expose its whole bundle).
+  LabelInfo info;
+  info.visibility = rays;
+  info.resolution = 0.05;
+  info.regions = {"left", "centre", "right"};
+  info.cameras = {"wrist", "head"};
+  EXPECT_EQ(parseLabels(serializeLabels(info, both), "both.labels").labels, both);
   EXPECT_GT(any, w) << "a second camera should see more than the wrist camera alone";
 }
 

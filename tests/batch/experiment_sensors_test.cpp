@@ -86,7 +86,7 @@ TEST(ExperimentSensors, MiniatureRunWritesTheStudyCachesItAndReportsIt) {
   const test::CsvTable cameras(test::readAll(study / "cameras.csv"));
   EXPECT_EQ(cameras.rows.size(), 8u * 2 * 3);  // queries x weights x views
   const test::CsvTable targets(test::readAll(study / "targets.csv"));
-  EXPECT_EQ(targets.rows.size(), 8u * 1 * 2 * 2);  // queries x violating weights x people x modes
+  EXPECT_EQ(targets.rows.size(), 8u * 1 * 3 * 2 * 2);  // queries x weights x views x people x modes
   // Through both cameras a path is seen at least as much as through either one alone.
   for (std::size_t i = 0; i < cameras.rows.size(); ++i) {
     const auto& row = cameras.rows[i];
@@ -101,10 +101,10 @@ TEST(ExperimentSensors, MiniatureRunWritesTheStudyCachesItAndReportsIt) {
   }
   const json summary = json::parse(test::readAll(study / "summary.json"));
   EXPECT_EQ(summary["views"], json({"camera", "head", "camera+head"}));
-  EXPECT_EQ(summary["targets"].size(), 4u);  // one weight x 2 people x 2 modes
+  EXPECT_EQ(summary["targets"].size(), 12u);  // one weight x 3 views x 2 people x 2 modes
   const std::string report = test::readAll(o.output / "report.md");
   for (const char* s : {"### Several cameras and targeted double agents", "| w | planned through |",
-                        "| w | target | others |"})
+                        "| w | through | others |"})
     EXPECT_NE(report.find(s), std::string::npos) << s << " not in\n" << report;
   EXPECT_EQ(json::parse(test::readAll(o.output / "run.json"))["studies"][0]["sensors"]["cached"],
             false);

@@ -18,7 +18,7 @@ std::string sensorsName(const Study& s) { return s.name + ".sensors"; }
 ContentHash sensorInputsHash(const ContentHash& scene_file, const LabelJob& labels,
                              const SweepSettings& o) {
   Hasher h;
-  h.string("privmap sensors v1");  // bump when the folder's files change
+  h.string("privmap sensors v2");  // bump when the folder's files change
   h.hash(scene_file).hash(labels.roadmap->checksum).hash(labels.checksum);
   h.f64s(o.weights).u64(o.queries).u64(o.seed);
   h.u64(o.intervals.resamples).f64(o.intervals.confidence).u64(o.intervals.seed);
@@ -35,8 +35,11 @@ void planSensors(RunState& st) {
     job.settings = studySweepSettings(st, s);
     job.settings.focus = {};  // the study chooses its own views
     job.key = sensorInputsHash(st.scenes.at(s.scene).file_hash, *job.labels, job.settings);
-    job.files = {s.scene, job.labels->roadmap->file, job.labels->file,
-                 st.root / "cache/sensors" / (s.name + "_" + key16(job.key)), false,
+    job.files = {s.scene,
+                 job.labels->roadmap->file,
+                 job.labels->file,
+                 st.root / "cache/sensors" / (s.name + "_" + key16(job.key)),
+                 false,
                  st.options.command + "  # study " + s.name + " sensors"};
   }
 }
@@ -51,8 +54,7 @@ void runJob(SensorJob& job, const SceneEntry& scene, StageContext& log) {
   }
   const RoadmapJob& r = *job.labels->roadmap;
   const LabelFile& labels = *job.labels->labels;
-  const SweepInputNames names{job.files.scene.string(), r.file.string(),
-                              job.labels->file.string()};
+  const SweepInputNames names{job.files.scene.string(), r.file.string(), job.labels->file.string()};
   const SensorRun run =
       runSensorStage(scene.loaded, *r.roadmap, labels, job.settings, log.progress, names);
   OutputFolder folder(job.files.output, job.key);
@@ -60,15 +62,14 @@ void runJob(SensorJob& job, const SceneEntry& scene, StageContext& log) {
   folder.write("targets.csv", targetsCsv(run));
   folder.write("summary.json", sensorSummary(run, job.settings.intervals).dump(2) + "\n");
   const StageFolderInputs inputs{scene.loaded, *r.roadmap, labels, scene.file_hash, job.key};
-  const json manifest =
-      stageManifest("privmap-sensors", 1, job.files, inputs,
-                    {{"weights", job.settings.weights},
-                     {"queries", job.settings.queries},
-                     {"seed", job.settings.seed},
-                     {"threads", job.settings.threads}},
-                    {{"unattached_queries", run.unattached},
-                     {"query_seconds", run.query_seconds},
-                     {"study_seconds", run.seconds}});
+  const json manifest = stageManifest("privmap-sensors", 1, job.files, inputs,
+                                      {{"weights", job.settings.weights},
+                                       {"queries", job.settings.queries},
+                                       {"seed", job.settings.seed},
+                                       {"threads", job.settings.threads}},
+                                      {{"unattached_queries", run.unattached},
+                                       {"query_seconds", run.query_seconds},
+                                       {"study_seconds", run.seconds}});
   folder.write("manifest.json", manifest.dump(2) + "\n");
   folder.commit();
   job.seconds = secondsSince(t0);
@@ -97,10 +98,11 @@ void runSensorStudies(RunState& st) {
     linkStudy(st.root, sensorsName(*job.study), job.files.output);
     Hasher key;
     key.string("privmap run sensors figure v1").hash(job.key);
-    st.figures.push_back({sensorsName(*job.study), "plot_sensors.py",
-                          {(st.root / "studies" / sensorsName(*job.study)).string(), "--title",
-                           job.study->name},
-                          key.digest()});
+    st.figures.push_back(
+        {sensorsName(*job.study),
+         "plot_sensors.py",
+         {(st.root / "studies" / sensorsName(*job.study)).string(), "--title", job.study->name},
+         key.digest()});
   }
 }
 

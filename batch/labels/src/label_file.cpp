@@ -148,11 +148,12 @@ void checkNames(const BinaryReader& r, const std::vector<std::string>& list, con
   }
 }
 
-// At most the bundle's N rays per violating segment see someone (none without rays).
+// At most each camera's N rays per violating segment see someone (none without rays).
 bool exposureInRange(const LabelHeader& h, const EdgeLabels& l, std::uint64_t e) {
   const std::uint64_t exposed = l.exposed_rays[e];
   if (h.rays == 0) return exposed == 0;
-  return exposed / h.rays + (exposed % h.rays != 0) <= l.violating[e];
+  const std::uint64_t per_segment = h.rays * h.cameras;
+  return exposed / per_segment + (exposed % per_segment != 0) <= l.violating[e];
 }
 
 // One edge's label: segment counts, offsets, mask, and its region entries (sorted, in range).
@@ -161,7 +162,7 @@ void checkEdge(const BinaryReader& r, const LabelHeader& h, const EdgeLabels& l,
     r.fail("violating", "edge " + std::to_string(e) + " has more violating segments than segments");
   if (!exposureInRange(h, l, e))
     r.fail("exposed rays", "edge " + std::to_string(e) + ": " + std::to_string(l.exposed_rays[e]) +
-                               " exposed rays exceed " + std::to_string(h.rays) +
+                               " exposed rays exceed " + std::to_string(h.rays * h.cameras) +
                                " per violating segment (" + std::to_string(l.violating[e]) + ")");
   if (l.region_offsets[e + 1] < l.region_offsets[e])
     r.fail("region offsets", "decrease at edge " + std::to_string(e));

@@ -36,12 +36,15 @@ SensorRun runSensorStage(const scenes::LoadedScene& scene, const roadmap::Roadma
                          const Progress& progress, const SweepInputNames& names) {
   requireValidSweepSettings(settings);
   if (!settings.focus.whole())
-    throw InputError("sensors: the cameras study chooses its own cameras and targets; leave the "
-                     "study's focus out");
+    throw InputError(
+        "sensors: the cameras study chooses its own cameras and targets; leave the "
+        "study's focus out");
   const LabelInfo& info = labels.info;
   if (info.cameras.size() < 2)
-    throw InputError(names.labels + ": cameras: the cameras study needs labels of two or more "
-                     "cameras, the file has " + std::to_string(info.cameras.size()));
+    throw InputError(names.labels +
+                     ": cameras: the cameras study needs labels of two or more "
+                     "cameras, the file has " +
+                     std::to_string(info.cameras.size()));
   requireSightings(labels, names.labels, "the cameras study");
 
   SensorRun run;
@@ -64,8 +67,8 @@ SensorRun runSensorStage(const scenes::LoadedScene& scene, const roadmap::Roadma
   std::vector<FocusedSweep> views;
   std::vector<SweepResult> plans;
   for (const auto& cameras : cameraViews(info.cameras)) {
-    views.push_back(focusSweep(graph, labels, names.labels, run.queries, {cameras, {}, 1.0},
-                               "sensors"));
+    views.push_back(
+        focusSweep(graph, labels, names.labels, run.queries, {cameras, {}, 1.0}, "sensors"));
     run.views.push_back(viewName(cameras, info.cameras));
     plans.push_back(sweep(views.back(), settings.weights));
     progress.throwIfCancelled();
@@ -80,51 +83,55 @@ SensorRun runSensorStage(const scenes::LoadedScene& scene, const roadmap::Roadma
         r.length = path.length;
         r.length_ratio = plans[p].lengthRatio(q, w);
         for (std::size_t v = 0; v < views.size(); ++v)
-          r.fraction.push_back(
-              fractionOf(measurePath(path, *views[v].edges, views[v].queries[q]).violation,
-                         path.length));
+          r.fraction.push_back(fractionOf(
+              measurePath(path, *views[v].edges, views[v].queries[q]).violation, path.length));
       }
 
-  // Targeted double agents through every camera, each person in turn, the others ignored
-  // (one sweep of the violating weights) or avoided as strongly as the target is sought.
-  const FocusedSweep& everyone = views.back();
-  const SweepResult& untargeted = plans.back();
-  const std::size_t nv = run.violating_weights.size();
-  std::vector<SweepResult> ignoring(regions), avoiding(regions * nv);
-  for (std::size_t person = 0; person < regions && nv; ++person) {
-    const std::vector<std::string> target{info.regions[person]};
-    ignoring[person] = sweep(focusSweep(graph, labels, names.labels, run.queries,
-                                        {{}, target, 1.0}, "sensors"),
-                             run.violating_weights);
-    for (std::size_t k = 0; k < nv; ++k) {
-      const double w = run.violating_weights[k];
-      avoiding[person * nv + k] = sweep(
-          focusSweep(graph, labels, names.labels, run.queries, {{}, target, -w}, "sensors"),
-          std::span<const double>(&run.violating_weights[k], 1));
+  // Targeted double agents through each view, each person in turn, the others ignored (one
+  // sweep of the violating weights) or avoided as strongly as the target is sought.
+  const std::size_t nv = run.violating_weights.size(), nviews = views.size();
+  const auto views_of = cameraViews(info.cameras);
+  std::vector<SweepResult> ignoring(nviews * regions), avoiding(nviews * regions * nv);
+  for (std::size_t v = 0; v < nviews && nv; ++v)
+    for (std::size_t person = 0; person < regions; ++person) {
+      const std::vector<std::string> target{info.regions[person]};
+      const std::size_t at = v * regions + person;
+      ignoring[at] = sweep(focusSweep(graph, labels, names.labels, run.queries,
+                                      {views_of[v], target, 1.0}, "sensors"),
+                           run.violating_weights);
+      for (std::size_t k = 0; k < nv; ++k) {
+        const double w = run.violating_weights[k];
+        avoiding[at * nv + k] = sweep(focusSweep(graph, labels, names.labels, run.queries,
+                                                 {views_of[v], target, -w}, "sensors"),
+                                      std::span<const double>(&run.violating_weights[k], 1));
+      }
+      progress.throwIfCancelled();
     }
-    progress.throwIfCancelled();
-  }
   for (std::size_t q = 0; q < queries; ++q)
     for (std::size_t k = 0; k < nv; ++k) {
       std::size_t w = 0;
       while (settings.weights[w] != run.violating_weights[k]) ++w;
-      const PathRecord& plain = untargeted.at(q, w);
-      const double agnostic = untargeted.agnostic[q].solved ? untargeted.agnostic[q].length : 0.0;
-      for (std::size_t person = 0; person < regions; ++person)
-        for (const bool avoids : {false, true}) {
-          const PathRecord& path =
-              avoids ? avoiding[person * nv + k].at(q, 0) : ignoring[person].at(q, k);
-          TargetRecord& r = run.target_records.emplace_back();
-          r.query = q, r.weight = w, r.person = person, r.avoids_others = avoids;
-          r.solved = path.solved && plain.solved && agnostic > 0.0;
-          if (!r.solved) continue;
-          const double anyone = measurePath(path, *everyone.edges, everyone.queries[q]).violation;
-          r.target_fraction = fractionOf(path.violation, path.length);
-          r.others_fraction = fractionOf(anyone - path.violation, path.length);
-          r.length_ratio = path.length / agnostic;
-          r.untargeted_target_fraction = fractionOf(plain.seen[person], plain.length);
-          r.untargeted_length_ratio = plain.length / agnostic;
-        }
+      for (std::size_t v = 0; v < nviews; ++v) {
+        const FocusedSweep& view = views[v];
+        const PathRecord& plain = plans[v].at(q, w);
+        const double agnostic = plans[v].agnostic[q].solved ? plans[v].agnostic[q].length : 0.0;
+        for (std::size_t person = 0; person < regions; ++person)
+          for (const bool avoids : {false, true}) {
+            const std::size_t at = v * regions + person;
+            const PathRecord& path =
+                avoids ? avoiding[at * nv + k].at(q, 0) : ignoring[at].at(q, k);
+            TargetRecord& r = run.target_records.emplace_back();
+            r.query = q, r.weight = w, r.view = v, r.person = person, r.avoids_others = avoids;
+            r.solved = path.solved && plain.solved && agnostic > 0.0;
+            if (!r.solved) continue;
+            const double anyone = measurePath(path, *view.edges, view.queries[q]).violation;
+            r.target_fraction = fractionOf(path.violation, path.length);
+            r.others_fraction = fractionOf(anyone - path.violation, path.length);
+            r.length_ratio = path.length / agnostic;
+            r.untargeted_target_fraction = fractionOf(plain.seen[person], plain.length);
+            r.untargeted_length_ratio = plain.length / agnostic;
+          }
+      }
     }
   run.seconds = secondsSince(start);
   return run;
@@ -132,8 +139,8 @@ SensorRun runSensorStage(const scenes::LoadedScene& scene, const roadmap::Roadma
 
 std::string describeSensors(const SensorRun& run) {
   std::ostringstream s;
-  s << run.cameras.size() << " cameras, " << run.people.size() << " people, "
-    << run.queries.size() << " queries x " << run.weights.size() << " weights";
+  s << run.cameras.size() << " cameras, " << run.people.size() << " people, " << run.queries.size()
+    << " queries x " << run.weights.size() << " weights";
   // The agnostic paths (or the first weight's) through each view, as a quick look.
   std::size_t w = 0;
   while (w + 1 < run.weights.size() && std::abs(run.weights[w]) != 1.0) ++w;

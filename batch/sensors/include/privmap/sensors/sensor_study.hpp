@@ -7,10 +7,12 @@
 //  - Cameras: the weights plan seeing through each camera alone and through all of them; every
 //    path is measured through every view, so "how much more a second camera sees on the same
 //    paths" and "how much more a double agent gets out of two" are paired numbers.
-//  - Targets: for each person and each violating weight, a double agent seeking that person
-//    alone (the others ignored, or avoided with |w| of their own), through all cameras, against
-//    the untargeted double agent of the same weight on the same queries: how much of the target
-//    each captures and at what length.
+//  - Targets: for each view, person and violating weight, a double agent seeking that person
+//    alone (the others ignored, or avoided with |w| of their own) against the untargeted double
+//    agent of the same weight and view on the same queries: how much of the target each
+//    captures and at what length. (A camera that sees everyone from everywhere, as the Fetch's
+//    head camera over the counter does, leaves a targeted agent nothing to choose: the other
+//    views show what targeting buys.)
 
 #include <cstddef>
 #include <string>
@@ -30,12 +32,12 @@ struct CameraRecord {
 
 /// A targeted double agent's path against the untargeted one of the same weight and query.
 struct TargetRecord {
-  std::size_t query = 0, weight = 0, person = 0;
+  std::size_t query = 0, weight = 0, view = 0, person = 0;
   bool avoids_others = false;  ///< the others weighted |w| (avoided), else ignored
   bool solved = false;
-  double target_fraction = 0.0;  ///< the target's seen length / the path's length
-  double others_fraction = 0.0;  ///< seeing someone else but not the target / length
-  double length_ratio = 0.0;     ///< to the agnostic path of the query
+  double target_fraction = 0.0;             ///< the target's seen length / the path's length
+  double others_fraction = 0.0;             ///< seeing someone else but not the target / length
+  double length_ratio = 0.0;                ///< to the agnostic path of the query
   double untargeted_target_fraction = 0.0;  ///< the untargeted agent's capture of the target
   double untargeted_length_ratio = 0.0;
 };
@@ -46,7 +48,7 @@ struct SensorRun : StageQueries {
   std::vector<std::string> people;   ///< the regions' names
   std::vector<double> weights, violating_weights;
   std::vector<CameraRecord> camera_records;  ///< query-major, then weight, then plan
-  std::vector<TargetRecord> target_records;  ///< query-major, then weight, person, mode
+  std::vector<TargetRecord> target_records;  ///< query-major, then weight, view, person, mode
   double seconds = 0.0;
 };
 
