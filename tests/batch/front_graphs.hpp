@@ -30,15 +30,11 @@ inline batch::QueryConnection dyadicConnection(std::mt19937_64& rng, std::uint32
   return {vertex, {length, length * quarters(rng) / 4.0, 0.0}, {}, 4, {}, {}};
 }
 
-/// n vertices on a line, each pair joined with probability p; edges of 1/8 to 2 seeing
-/// 0 to 4 of their 4 segments (violation-heavy or clear with equal chance, so that the
-/// trade-off has several sides). `queries` queries of 1-2 start and 1-2 goal connections.
-inline FrontGraph randomFrontGraph(std::mt19937_64& rng, std::size_t n, double p,
-                                   std::size_t queries) {
+/// n vertices on a line, each pair joined with probability p by an edge of 1/8 to 2 (in 1/16
+/// steps): dyadic lengths, so sums of them are exact.
+inline roadmap::RoadmapGraph randomDyadicGraph(std::mt19937_64& rng, std::size_t n, double p) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::uniform_int_distribution<int> sixteenths(2, 32), quarters(0, 4), links(1, 2);
-  std::uniform_int_distribution<std::uint32_t> vertex(0, static_cast<std::uint32_t>(n - 1));
-  FrontGraph f;
+  std::uniform_int_distribution<int> sixteenths(2, 32);
   std::vector<double> states(n);
   std::vector<roadmap::RoadmapGraph::Edge> edges;
   for (std::size_t a = 0; a < n; ++a) {
@@ -48,7 +44,18 @@ inline FrontGraph randomFrontGraph(std::mt19937_64& rng, std::size_t n, double p
         edges.push_back(
             {static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b), sixteenths(rng) / 16.0});
   }
-  f.graph = roadmap::RoadmapGraph::fromEdges(1, std::move(states), std::move(edges));
+  return roadmap::RoadmapGraph::fromEdges(1, std::move(states), std::move(edges));
+}
+
+/// n vertices on a line, each pair joined with probability p; edges of 1/8 to 2 seeing
+/// 0 to 4 of their 4 segments (violation-heavy or clear with equal chance, so that the
+/// trade-off has several sides). `queries` queries of 1-2 start and 1-2 goal connections.
+inline FrontGraph randomFrontGraph(std::mt19937_64& rng, std::size_t n, double p,
+                                   std::size_t queries) {
+  std::uniform_int_distribution<int> quarters(0, 4), links(1, 2);
+  std::uniform_int_distribution<std::uint32_t> vertex(0, static_cast<std::uint32_t>(n - 1));
+  FrontGraph f;
+  f.graph = randomDyadicGraph(rng, n, p);
   for (std::size_t e = 0; e < f.graph.edgeCount(); ++e)
     f.labels.append({4, static_cast<std::uint32_t>(quarters(rng)), 0, 0, 0}, {});
   for (std::size_t q = 0; q < queries; ++q) {

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "../test_support.hpp"
+#include "front_graphs.hpp"
 #include "privmap/labels/privacy_cost.hpp"
 #include "privmap/sweep/sweep_focus.hpp"
 
@@ -28,19 +29,9 @@ struct TwoPeopleGraph {
 };
 
 TwoPeopleGraph randomGraph(std::mt19937_64& rng, std::size_t n, double p) {
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::uniform_int_distribution<int> sixteenths(2, 32), sight(0, 3);
+  std::uniform_int_distribution<int> sight(0, 3);
   TwoPeopleGraph t;
-  std::vector<double> states(n);
-  std::vector<roadmap::RoadmapGraph::Edge> edges;
-  for (std::size_t a = 0; a < n; ++a) {
-    states[a] = static_cast<double>(a);
-    for (std::size_t b = a + 1; b < n; ++b)
-      if (unit(rng) < p)
-        edges.push_back(
-            {static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b), sixteenths(rng) / 16.0});
-  }
-  t.graph = roadmap::RoadmapGraph::fromEdges(1, std::move(states), std::move(edges));
+  t.graph = test::randomDyadicGraph(rng, n, p);
   t.labels.info.regions = {"alice", "bob"};
   t.labels.info.visibility.model = kernels::VisibilityModel::Analytic;
   t.labels.info.resolution = 1.0;

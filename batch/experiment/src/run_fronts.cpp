@@ -96,11 +96,6 @@ void queueFigures(RunState& st) {
   st.figures.push_back({"fronts_overview", "plot_fronts.py", std::move(args), key.digest()});
 }
 
-json readSummary(const fs::path& folder) {
-  const json j = json::parse(readFileOr(folder / "summary.json", "null"), nullptr, false);
-  return j.is_discarded() ? json() : j;
-}
-
 }  // namespace
 
 bool hasFrontStudies(const RunState& st) {
@@ -125,7 +120,7 @@ void addFrontOutcomes(const RunState& st, std::vector<StudyOutcome>& outcomes, R
   for (const FrontJob& job : st.fronts)
     for (StudyOutcome& o : outcomes)
       if (o.name == job.study->name) {
-        o.fronts = readSummary(job.options.output);
+        o.fronts = readStageSummary(job.options.output);
         o.fronts_folder = "studies/" + frontsName(*job.study);
         // Drawn with the overview, by the same figure job.
         if (!figureOf(st, "fronts_overview").empty())

@@ -29,6 +29,11 @@ std::string readFileOr(const fs::path& file, const std::string& fallback) {
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
+nlohmann::json readStageSummary(const fs::path& folder) {
+  const auto j = nlohmann::json::parse(readFileOr(folder / "summary.json", "null"), nullptr, false);
+  return j.is_discarded() ? nlohmann::json() : j;
+}
+
 void runJob(RoadmapJob& job, StageContext& log) {
   const auto t0 = Clock::now();
   const std::string what = job.scene->stem + " " + job.group;

@@ -131,5 +131,7 @@ std::string key16(const ContentHash& h);
 
 /// The whole file, or `fallback` when it cannot be read.
 std::string readFileOr(const std::filesystem::path& file, const std::string& fallback);
+/// A stage folder's summary.json, null when it is missing or unreadable.
+nlohmann::json readStageSummary(const std::filesystem::path& folder);
 
 }  // namespace privmap::batch::run

@@ -76,11 +76,6 @@ void runJob(SensorJob& job, const SceneEntry& scene, StageContext& log) {
   log.line("[sensors] " + name + ": " + describeSensors(run) + " -> " + job.files.output.string());
 }
 
-json readSummary(const fs::path& folder) {
-  const json j = json::parse(readFileOr(folder / "summary.json", "null"), nullptr, false);
-  return j.is_discarded() ? json() : j;
-}
-
 }  // namespace
 
 bool hasSensorStudies(const RunState& st) {
@@ -110,7 +105,7 @@ void addSensorOutcomes(const RunState& st, std::vector<StudyOutcome>& outcomes) 
   for (const SensorJob& job : st.sensors)
     for (StudyOutcome& o : outcomes)
       if (o.name == job.study->name) {
-        o.sensors = readSummary(job.files.output);
+        o.sensors = readStageSummary(job.files.output);
         o.sensors_folder = "studies/" + sensorsName(*job.study);
         o.sensors_figure = figureOf(st, sensorsName(*job.study));
       }

@@ -108,6 +108,9 @@ class Labels:
     @property
     def seen(self) -> npt.NDArray[np.float64]:
         """E x R (computed): seen length of region r along edge e."""
+    @property
+    def cameras(self) -> list[str]:
+        """The cameras the labels look through, in label order ('camera': the group's own)."""
     def table(self) -> _Columns:
         """source, target, length, violation, exposure, segments, blocked, seen:<region>..."""
 
@@ -150,15 +153,17 @@ def build_roadmap(scene: Scene, group: str, *, vertices: Optional[float] = None,
                   builder: str = "parallel", threads: int = 0, allow_large: bool = False,
                   progress: _Progress = None) -> Roadmap: ...
 def label(scene: Scene, roadmap: Roadmap, *, model: str = "rays", occlusion: bool = True,
-          rays: float = 1024, resolution: Optional[float] = None, threads: int = 0,
+          rays: float = 1024, resolution: Optional[float] = None,
+          cameras: Sequence[str] = (), threads: int = 0,
           allow_large: bool = False, progress: _Progress = None) -> Labels: ...
 def draw_queries(scene: Scene, roadmap: Roadmap, labels: Labels, *, queries: float = 100,
                  seed: int = 1, query_vertices: bool = False, threads: int = 0,
                  allow_large: bool = False, progress: _Progress = None) -> _Columns: ...
 def sweep(scene: Scene, roadmap: Roadmap, labels: Labels, *,
           weights: Sequence[float] = PAPER_WEIGHTS, queries: float = 100, seed: int = 1,
-          query_vertices: bool = False, threads: int = 0, allow_large: bool = False,
-          progress: _Progress = None) -> Sweep: ...
+          query_vertices: bool = False, cameras: Sequence[str] = (),
+          targets: Sequence[str] = (), others_weight: float = 1.0, threads: int = 0,
+          allow_large: bool = False, progress: _Progress = None) -> Sweep: ...
 def fronts(scene: Scene, roadmap: Roadmap, labels: Labels, *,
            weights: Sequence[float] = PAPER_WEIGHTS, queries: float = 100, seed: int = 1,
            query_vertices: bool = False, full: bool = False,
