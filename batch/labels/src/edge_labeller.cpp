@@ -183,15 +183,17 @@ bool EdgeLabeller::sightsAt(std::span<const double> q, Workspace& ws,
 void EdgeLabeller::count(const SegmentSight& sight, Workspace& ws, MotionTally& tally) const {
   const auto cameras = static_cast<std::uint32_t>(cameras_.size());
   ws.pairs.clear();
+  bool traced = false;  // a segment counts once, whichever cameras traced rays
   for (std::uint32_t c = 0; c < cameras; ++c) {
     const kernels::PoseVisibility& pose = sight.visibility[c];
     tally.rays_traced += pose.rays_traced;
-    tally.segments_traced += pose.rays_traced > 0;
+    traced = traced || pose.rays_traced > 0;
     if (pose.seen.empty()) continue;
     tally.exposed_rays += pose.rays_exposed;
     tally.camera_exposed_rays[c] += pose.rays_exposed;
     for (const std::uint32_t r : pose.seen) ws.pairs.push_back(r * cameras + c);
   }
+  tally.segments_traced += traced;
   if (sight.seen.empty()) return;
   ++tally.violating;
   for (const std::uint32_t r : sight.seen)
