@@ -164,12 +164,12 @@ TEST(TargetedSweep, BadTargetsAndWeightsAreOneLineErrors) {
       [&] {
         focused({{}, {"carol"}, 1.0});
       },
-      {"focus.targets: unknown region 'carol' (the scene has: alice, bob)"});
+      {"focus.targets (t.labels): unknown region 'carol' (the scene has: alice, bob)"});
   expectInputError(
       [&] {
         focused({{}, {"alice", "alice"}, 1.0});
       },
-      {"focus.targets: 'alice' is named twice"});
+      {"focus.targets (t.labels): 'alice' is named twice"});
   expectInputError(
       [&] {
         focused({{}, {"alice"}, 0.5});
@@ -185,7 +185,7 @@ TEST(TargetedSweep, BadTargetsAndWeightsAreOneLineErrors) {
       [&] {
         focused({{"head"}, {}, 1.0});
       },
-      {"focus.cameras: unknown camera 'head' (the labels have: camera)"});
+      {"focus.cameras (t.labels): unknown camera 'head' (the labels have: camera)"});
 }
 
 }  // namespace

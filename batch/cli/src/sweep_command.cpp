@@ -67,6 +67,7 @@ void addSweepCommand(CLI::App& app, const std::string& command_line) {
   };
   auto args = std::make_shared<Args>();
   args->options.command = command_line;
+  args->options.focus_field = "--";
   cmd->add_option("--scene", args->options.scene, "Scene YAML")->required();
   cmd->add_option("--roadmap", args->options.roadmap, "Roadmap file")->required();
   cmd->add_option("--labels", args->options.labels, "Label file of the roadmap")->required();

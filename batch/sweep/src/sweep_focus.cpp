@@ -30,18 +30,23 @@ std::vector<std::uint32_t> cameraIndices(const LabelInfo& info,
 FocusedSweep focusSweep(const roadmap::RoadmapGraph& graph, const LabelFile& labels,
                         const std::string& labels_label, const std::vector<SweepQuery>& queries,
                         const SweepFocus& focus, const std::string& field) {
-  requireValidPrivacyWeight(focus.others_weight, field + ".others_weight");
+  const auto name = [&](std::string key) {
+    if (field != "--") return field + "." + key;
+    std::replace(key.begin(), key.end(), '_', '-');
+    return "--" + key;
+  };
+  requireValidPrivacyWeight(focus.others_weight, name("others_weight"));
   if (focus.targets.empty() && std::abs(focus.others_weight) != 1.0)
-    throw InputError(field +
-                     ".others_weight: weighs the people who are not targets; name the "
-                     "targets too");
+    throw InputError(name("others_weight") +
+                     ": weighs the people who are not targets; name the targets too");
   if (!focus.whole()) requireSightings(labels, labels_label, field);
   const std::size_t regions = labels.info.regions.size();
   const std::uint64_t bundle = labels.info.bundleRays();
 
   FocusedSweep out;
   LabelFocus cameras;
-  cameras.cameras = cameraIndices(labels.info, focus.cameras, field + ".cameras");
+  cameras.cameras =
+      cameraIndices(labels.info, focus.cameras, name("cameras") + " (" + labels_label + ")");
   out.everyone = std::make_unique<LabelFile>(focusLabelFile(labels, labels_label, cameras));
   const auto chosen = static_cast<std::uint32_t>(out.everyone->info.cameras.size());
   out.queries = focusQueries(queries, labels.labels.cameras, regions, cameras, bundle);
@@ -50,7 +55,8 @@ FocusedSweep focusSweep(const roadmap::RoadmapGraph& graph, const LabelFile& lab
     return out;
   }
 
-  const LabelFocus people = regionFocus(focus.targets, labels.info.regions, field + ".targets");
+  const LabelFocus people =
+      regionFocus(focus.targets, labels.info.regions, name("targets") + " (" + labels_label + ")");
   out.targets = std::make_unique<EdgeLabels>(focusLabels(out.everyone->labels, regions, people));
   const std::vector<SweepQuery> targeted =
       focusQueries(out.queries, chosen, regions, people, bundle);

@@ -75,8 +75,8 @@ SweepRun runSweepStage(const scenes::LoadedScene& scene, const roadmap::Roadmap&
       drawStageQueries(scene, roadmap, labels, settings, progress, names);
 
   // What the weights see: the labels' cameras and people the settings choose.
-  FocusedSweep focused =
-      focusSweep(roadmap.graph, labels, names.labels, run.queries, settings.focus, "focus");
+  FocusedSweep focused = focusSweep(roadmap.graph, labels, names.labels, run.queries,
+                                    settings.focus, settings.focus_field);
   run.queries = std::move(focused.queries);
   // Labels of a crowd instance carry the edges its people block.
   run.result = runSweep(roadmap.graph, *focused.edges, labels.info.regions.size(), run.queries,

@@ -39,9 +39,11 @@ struct FocusedSweep {
   std::unique_ptr<EdgeMeasures> edges;
 };
 
-/// Throws InputError naming `field` (e.g. "--targets" or "studies[2].targets") for an unknown
-/// camera or region name, a repeat, an invalid others weight, an others weight without targets,
-/// or labels of format 1 (which keep no sightings) when the focus is not whole.
+/// Throws InputError naming the field and the labels for an unknown camera or region name, a
+/// repeat, an invalid others weight, an others weight without targets, or labels of format 1
+/// (which keep no sightings) when the focus is not whole. `field` prefixes the fields:
+/// "focus" names them focus.cameras, focus.targets and focus.others_weight; "--" names them
+/// as the command line spells them (--cameras, --targets, --others-weight).
 FocusedSweep focusSweep(const roadmap::RoadmapGraph& graph, const LabelFile& labels,
                         const std::string& labels_label, const std::vector<SweepQuery>& queries,
                         const SweepFocus& focus, const std::string& field);

@@ -35,6 +35,8 @@ struct SweepSettings {
   std::size_t first_query = 0, query_count = 0;
   /// The cameras and people the weights see (sweep_focus.hpp; whole: every camera, anyone).
   SweepFocus focus;
+  /// How errors name the focus's fields (sweep_focus.hpp): "focus" or "--" (the command line).
+  std::string focus_field = "focus";
 };
 
 /// Queries: 1 to 100000 by default (1000 times the paper's), at most 100 million with
