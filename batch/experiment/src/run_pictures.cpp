@@ -7,6 +7,7 @@
 #include "privmap/foundation/output_folder.hpp"
 #include "privmap/foundation/stopwatch.hpp"
 #include "privmap/foundation/text_format.hpp"
+#include "privmap/labels/label_rig.hpp"
 #include "privmap/scenes/occluders.hpp"
 #include "privmap/view/headless_renderer.hpp"
 #include "privmap/view/sweep_paths.hpp"
@@ -83,9 +84,10 @@ std::vector<view::PathTrack> pictureTracks(const RunState& st, PictureJob& job) 
   }
   job.query = *query;
   const roadmap::ConfigurationChecker checker = scene.loaded.checker(s.group);
-  const kernels::VisibilityKernel kernel =
-      scenes::visibilityKernel(scene.loaded.scene, scene.loaded.device, labels.info.visibility);
-  const EdgeLabeller labeller(checker, kernel, labels.info.resolution);
+  // Tracks seen through the labels' own cameras (the viewer draws the group's camera's cone).
+  const LabelRig rig(scene.loaded, checker, labels.info.visibility, labels.info.cameras,
+                     labels.info.resolution, "labels: camera names");
+  const EdgeLabeller& labeller = rig.labeller();
   std::vector<view::PathTrack> tracks;
   const char* roles[] = {"violating", "agnostic", "preserving"};
   for (std::size_t w = 0; w < weights.size(); ++w) {

@@ -2,6 +2,7 @@
 
 #include <optional>
 
+#include "privmap/labels/label_rig.hpp"
 #include "privmap/labels/label_settings.hpp"
 #include "privmap/planners/planner_outputs.hpp"
 #include "privmap/scenes/occluders.hpp"
@@ -19,15 +20,16 @@ PlannerStudyResult runPlannerStage(const scenes::LoadedScene& scene,
   if (!output.folder.empty()) folder.emplace(output.folder, output.inputs_hash);
 
   const roadmap::ConfigurationChecker checker = scene.checker(roadmap.info.group);
-  const kernels::VisibilityKernel kernel =
-      scenes::visibilityKernel(scene.scene, scene.device, labels.info.visibility);
+  // Paths are measured through the labels' own cameras, with their model and with the cone.
   kernels::VisibilitySettings analytic;
   analytic.model = kernels::VisibilityModel::Analytic;
   analytic.occlusion = false;
-  const kernels::VisibilityKernel cone_kernel =
-      scenes::visibilityKernel(scene.scene, scene.device, analytic);
-  const EdgeLabeller labeller(checker, kernel, labels.info.resolution);
-  const EdgeLabeller cone(checker, cone_kernel, labels.info.resolution);
+  const LabelRig rig(scene, checker, labels.info.visibility, labels.info.cameras,
+                     labels.info.resolution, names.labels + ": camera names");
+  const LabelRig cone_rig(scene, checker, analytic, labels.info.cameras, labels.info.resolution,
+                          names.labels + ": camera names");
+  const EdgeLabeller& labeller = rig.labeller();
+  const EdgeLabeller& cone = cone_rig.labeller();
 
   QueryOptions q;
   q.count = settings.queries;
