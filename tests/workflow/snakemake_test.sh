@@ -131,7 +131,12 @@ case "$mode" in
     slurm_start "$slurm_dir"
     run_snakemake "$work/cluster" --profile "$repo/batch/workflow/snakemake/profiles/slurm" \
       --max-threads "$(nproc)" --latency-wait 5 >"$work/cluster.log" 2>&1 ||
-      { cat "$work/cluster.log"; tail -20 "$slurm_dir"/log/*.log; fail "run-snakemake on Slurm failed"; }
+      {
+        cat "$work/cluster.log"
+        # The daemons' logs and each failed job's own log, so a failure says why.
+        tail -n 20 "$slurm_dir"/log/*.log "$work"/cluster/.snakemake/slurm_logs/*/*.log 2>/dev/null
+        fail "run-snakemake on Slurm failed"
+      }
     same_results "$work/cluster"
     submitted=$(grep -c "has been submitted with SLURM jobid" "$work/cluster.log" || true)
     [ "$submitted" -eq "$jobs_expected" ] ||
