@@ -44,6 +44,11 @@ FocusedSweep focusSweep(const roadmap::RoadmapGraph& graph, const LabelFile& lab
   const std::uint64_t bundle = labels.info.bundleRays();
 
   FocusedSweep out;
+  if (focus.whole()) {  // every plain sweep: the labels as they are, no copy
+    out.queries = queries;
+    out.edges = std::make_unique<EdgeMeasures>(graph, labels.labels, bundle);
+    return out;
+  }
   LabelFocus cameras;
   cameras.cameras =
       cameraIndices(labels.info, focus.cameras, name("cameras") + " (" + labels_label + ")");

@@ -31,7 +31,9 @@ struct SweepFocus {
 };
 
 /// The labels and queries a focused sweep searches, with its edge measures (which point into
-/// the labels: both live on the heap, so the whole moves freely).
+/// the labels: both live on the heap, so the whole moves freely). A whole focus copies no
+/// labels: `everyone` stays null and the measures point at the caller's labels, which must
+/// then outlive it.
 struct FocusedSweep {
   std::unique_ptr<LabelFile> everyone;  ///< the chosen cameras' labels of every region
   std::unique_ptr<EdgeLabels> targets;  ///< the chosen cameras' labels of the targets, or null
